@@ -1,0 +1,135 @@
+"""Kinematics benchmark: IKP (batched and single), DKP warm-started from the
+previous 1 ms tick against a scipy.optimize.root baseline on the same 12
+equations (eq. 13), and the cold-start assembly-mode success rate.
+
+    python benchmarks/bench_kinematics.py [--quick]
+
+Prints medians and ratios measured in this process; copy them to RESULTS.md.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+
+import numpy as np
+import pinocchio as pin
+from scipy.optimize import root
+from tqdm import tqdm
+
+import urs6_pin as u
+from urs6_pin import kinematics as kin
+from urs6_pin.workspace import TargetWorkspace
+
+
+def median_us(fn, args_list):
+    ts = []
+    for a in args_list:
+        t0 = time.perf_counter_ns()
+        fn(*a)
+        ts.append(time.perf_counter_ns() - t0)
+    return statistics.median(ts) / 1e3
+
+
+def scipy_dkp(design, theta, guess: pin.SE3) -> pin.SE3:
+    """Baseline: scipy.optimize.root (MINPACK hybrj) on eq. 13 with its analytic Jacobian."""
+    b = u.proximal_points(design, theta)
+    solver = u.DKPSolver(design)
+
+    def fun(s):
+        f = kin.dkp_residual(design, s, b)
+        X = s.reshape(4, 3).copy()
+        solver.newton(X, b, max_iter=0)       # evaluates f only
+        return f
+
+    def jac(s):
+        solver.newton(s.reshape(4, 3).copy(), b, max_iter=1)
+        return np.array(solver._J)
+
+    s0 = np.concatenate([guess.translation, guess.rotation.T.ravel()])
+    r = root(fun, s0, jac=jac, method="hybr", options={"xtol": 1e-13})
+    if not r.success:
+        raise RuntimeError(r.message)
+    return DKP_TO_POSE(r.x.reshape(4, 3))
+
+
+DKP_TO_POSE = u.DKPSolver._to_pose
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer samples (smoke test)")
+    args = ap.parse_args()
+    n_batch = 100_000 if args.quick else 1_000_000
+    n_ticks = 500 if args.quick else 5000
+    n_cold = 1000 if args.quick else 10_000
+    d = u.Design.default()
+    tw = TargetWorkspace()
+    rng = np.random.default_rng(0)
+    print(f"# urs6 kinematics benchmark  ({platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"numpy {np.__version__}, pin {pin.__version__}, OPENBLAS_CORETYPE={os.environ.get('OPENBLAS_CORETYPE')})")
+
+    # batched IKP
+    R, p = tw.sample(d, n_batch, rng)
+    u.inverse_kinematics_batch(d, R[:1000], p[:1000])
+    ts = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        u.inverse_kinematics_batch(d, R, p)
+        ts.append(time.perf_counter() - t0)
+    rate = n_batch / min(ts)
+    print(f"batched IKP: {rate / 1e6:.2f} M poses/s ({n_batch} poses, best of 3)   target >= 1.0 M/s")
+
+    # single-pose IKP, and numpy-per-leg baseline in the same process
+    poses = tw.sample_poses(d, 5000, rng)
+    t_ikp = median_us(lambda M: u.inverse_kinematics(d, M), [(M,) for M in poses])
+    t_ikp_batch1 = median_us(lambda M: u.inverse_kinematics_batch(d, M.rotation[None], M.translation[None]),
+                             [(M,) for M in poses])
+    print(f"single-pose IKP: {t_ikp:.1f} us median (batched call with N=1: {t_ikp_batch1:.1f} us, "
+          f"ratio {t_ikp_batch1 / t_ikp:.1f}x)   target <= 20 us")
+
+    # DKP warm-started from the previous 1 ms tick along a brisk trajectory
+    t = np.arange(n_ticks) * 1e-3
+    traj_p = d.home.translation + 0.05 * np.column_stack([np.sin(2.0 * t), np.sin(3.1 * t + 1), np.sin(1.7 * t)])
+    traj_w = np.column_stack([0.4 * np.sin(1.3 * t), 0.4 * np.sin(2.3 * t + 2), 0.8 * np.sin(1.1 * t)])
+    traj = [pin.SE3(d.home.rotation @ pin.exp3(w), pp) for w, pp in zip(traj_w, traj_p)]
+    theta = [u.inverse_kinematics(d, M) for M in traj]
+    speed = np.linalg.norm(np.diff(traj_p, axis=0), axis=1).max() / 1e-3
+    solver = u.DKPSolver(d)
+    warm = [(theta[i], traj[i - 1]) for i in range(1, n_ticks)]
+    t_dkp = median_us(solver.solve, warm)
+    its = []
+    for a in warm[:500]:
+        solver.solve(*a)
+        its.append(solver.iterations)
+    n_base = min(len(warm), 1000)
+    t_base = median_us(lambda th, g: scipy_dkp(d, th, g), warm[:n_base])
+    err = max(np.abs(solver.solve(*warm[i]).homogeneous - traj[i + 1].homogeneous).max() for i in range(200))
+    err_b = max(np.abs(scipy_dkp(d, *warm[i]).homogeneous - traj[i + 1].homogeneous).max() for i in range(200))
+    print(f"warm DKP (12-unknown Newton, previous tick as guess, up to {speed:.2f} m/s): {t_dkp:.1f} us median, "
+          f"{statistics.mean(its):.2f} iterations on average, max error {err:.1e}   target <= 40 us")
+    print(f"baseline scipy.optimize.root (hybr, analytic Jacobian) on eq. 13: {t_base:.1f} us median, max error "
+          f"{err_b:.1e}; ratio {t_base / t_dkp:.1f}x   target >= 10x")
+
+    # cold DKP from home: lands in the assembly mode of the pose that produced theta
+    R, p = tw.sample(d, n_cold, rng, boundary_fraction=0.2)
+    th = u.inverse_kinematics_batch(d, R, p)
+    good, ts = 0, []
+    for i in tqdm(range(n_cold), desc="cold DKP", leave=False):
+        t0 = time.perf_counter_ns()
+        try:
+            M = u.forward_kinematics(d, th[i])
+        except u.NoConvergence:
+            continue
+        finally:
+            ts.append(time.perf_counter_ns() - t0)
+        if np.abs(M.translation - p[i]).max() < 1e-9 and np.abs(M.rotation - R[i]).max() < 1e-9:
+            good += 1
+    print(f"cold DKP from home: {100 * good / n_cold:.2f} % of {n_cold} target-workspace poses (20 % on its "
+          f"boundary) in the right assembly mode, {statistics.median(ts) / 1e3:.0f} us median   target >= 99.9 %")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,84 @@
+"""The design file: loading, validation, and the errors that name the field."""
+import copy
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+import urs6_pin as u
+from urs6_pin.design import design_from_dict, default_design_path
+
+
+@pytest.fixture(scope="module")
+def raw():
+    return yaml.safe_load(default_design_path().read_text())
+
+
+def test_default_design_loads_with_the_papers_figures(design):
+    assert design.a.shape == design.u.shape == design.b0.shape == design.c_platform.shape == (6, 3)
+    assert design.h.shape == (6,)
+    assert np.allclose(np.linalg.norm(design.u, axis=1), 1.0)
+    assert 0.2 <= design.moving_mass <= 0.3                      # paper sec. 5: 200-300 g
+    assert design.motor.continuous_torque == 1.0                 # paper sec. 6
+    assert design.motor.encoder_counts == 4096                   # paper sec. 6
+    assert design.drive.peak_current * design.motor.torque_constant >= design.motor.peak_torque
+    assert not design.a.flags.writeable
+
+
+def _bad(raw, path, value):
+    d = copy.deepcopy(raw)
+    node = d
+    for k in path[:-1]:
+        node = node[k]
+    if value is KeyError:
+        del node[path[-1]]
+    else:
+        node[path[-1]] = value
+    return d
+
+
+@pytest.mark.parametrize("path, value, field", [
+    (("legs", 2, "u"), [1.0, 1.0, 0.0], "legs[2].u"),                    # non-unit axis
+    (("legs", 1, "h"), -0.1, "legs[1].h"),                               # negative length
+    (("legs", 3, "a"), [0.0, float("nan"), 0.0], "legs[3].a[1]"),        # NaN
+    (("legs", 0, "b0"), KeyError, "legs[0].b0"),                         # missing field
+    (("legs", 4, "h"), 0.3, "legs[4].h"),                                # inconsistent with b0 and home
+    (("motor", "torque_constant"), "fast", "motor.torque_constant"),    # not a number
+    (("motor", "peak_torque"), 0.5, "motor.peak_torque"),               # below continuous
+    (("working_mode",), [0, 0, 2, 0, 0, 0], "working_mode"),
+    (("limits", "theta_deg"), [10.0, 20.0], "limits.theta_deg"),
+    (("platform", "inertia"), [[1, 0, 0], [0, -1, 0], [0, 0, 1]], "platform.inertia"),
+    (("home", "position"), [0.0, 0.0], "home.position"),
+    (("links", "distal", "mass"), 0.0, "links.distal.mass"),
+])
+def test_malformed_design_names_the_field(raw, path, value, field):
+    with pytest.raises(u.DesignError) as e:
+        design_from_dict(_bad(raw, path, value))
+    assert e.value.field == field
+    assert field in str(e.value)
+
+
+def test_wrong_working_mode_is_caught(raw):
+    d = _bad(raw, ("working_mode",), [1 - m for m in raw["working_mode"]])
+    with pytest.raises(u.DesignError) as e:
+        design_from_dict(d)
+    assert e.value.field == "working_mode" and "use branch" in str(e.value)
+
+
+def test_unreadable_files(tmp_path):
+    with pytest.raises(u.DesignError):
+        u.load_design(tmp_path / "missing.yaml")
+    p = tmp_path / "bad.yaml"
+    p.write_text("legs: [1, 2\n")
+    with pytest.raises(u.DesignError):
+        u.load_design(p)
+    p.write_text("- just a list\n")
+    with pytest.raises(u.DesignError):
+        u.load_design(p)
+
+
+def test_replace_revalidates(design):
+    with pytest.raises(u.DesignError):
+        design.replace(h=design.h * 1.1)
+    assert math.isclose(design.replace(name="copy").h[0], design.h[0])

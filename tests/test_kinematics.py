@@ -1,0 +1,357 @@
+"""Analytic kinematics against independent truth: round trips, the constraint
+equations themselves, finite differences, the paper's printed formulas."""
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import urs6_pin as u
+from urs6_pin import kinematics as kin
+from urs6_pin.statics import joint_torques, platform_wrench
+
+from conftest import random_pose
+
+
+def leg_lengths(design, pose, theta):
+    c = u.platform_points(design, pose)
+    b = u.proximal_points(design, theta)
+    return np.linalg.norm(c - b, axis=-1)
+
+
+def constraint(design, pose, theta):
+    """Phi_i = |c_i - b_i|^2 - h_i^2: the truth every kinematic quantity derives from."""
+    c = u.platform_points(design, pose)
+    b = u.proximal_points(design, theta)
+    return ((c - b) ** 2).sum(-1) - design.h ** 2
+
+
+def displaced(pose, twist, eps):
+    """Pose moved by eps * twist, twist = [pdot, omega] in the base frame."""
+    return pin.SE3(pin.exp3(eps * twist[3:]) @ pose.rotation, pose.translation + eps * twist[:3])
+
+
+# ------------------------------------------------------------------ IKP
+def test_home_is_theta_zero(design):
+    assert np.abs(u.inverse_kinematics(design, design.home)).max() < 1e-9
+
+
+def test_ikp_dkp_round_trip_10000_target_poses(design, target, rng):
+    R, p = target.sample(design, 10_000, rng, boundary_fraction=0.2)
+    theta = u.inverse_kinematics_batch(design, R, p)
+    assert np.abs(leg_lengths(design, pin.SE3(R[0], p[0]), theta[0]) - design.h).max() < 1e-12
+    worst_p = worst_r = 0.0
+    for i in range(len(R)):
+        M = u.forward_kinematics(design, theta[i])      # cold start: continuation from home
+        worst_p = max(worst_p, np.abs(M.translation - p[i]).max())
+        worst_r = max(worst_r, np.linalg.norm(pin.log3(R[i].T @ M.rotation)))
+    assert worst_p < 1e-10 and worst_r < 1e-10, (worst_p, worst_r)
+
+
+def test_batch_equals_single(design, target, rng):
+    R, p = target.sample(design, 200, rng)
+    batch = u.inverse_kinematics_batch(design, R, p, chunk=37)
+    single = np.array([u.inverse_kinematics(design, pin.SE3(R[i], p[i])) for i in range(200)])
+    assert np.abs(batch - single).max() < 1e-13
+
+
+def test_all_64_solutions_satisfy_the_leg_constraints(design, rng):
+    for _ in range(20):
+        pose = random_pose(design, rng)
+        sols = u.inverse_kinematics_all(design, pose)
+        assert sols.shape == (64, 6)
+        for row in sols:
+            assert np.abs(leg_lengths(design, pose, row) - design.h).max() < 1e-12
+        # the two roots of each leg differ (the pose is not on a leg's workspace boundary)
+        assert (np.abs(sols[0] - sols[63]) > 1e-6).all()
+        # row k has leg i on branch (k >> i) & 1, and branch=k selects it
+        k = int(rng.integers(64))
+        assert np.allclose(u.inverse_kinematics(design, pose, branch=k), sols[k])
+        assert np.allclose(u.inverse_kinematics(design, pose, branch=kin.branch_bits(k)), sols[k])
+
+
+def test_branch_0_is_the_papers_eq_10_root(design, rng):
+    pose = random_pose(design, rng)
+    c = u.platform_points(design, pose)[None]
+    K, L, M = [x[0] for x in kin.ikp_coefficients(design, c)]
+    # eq. 10 with the discriminant of eq. 9 (the printed M^2 + K^2 - L^2 is an erratum)
+    t10 = 2 * np.arctan((-M + np.sqrt(M * M - K * K + L * L)) / (K - L))
+    t11 = 2 * np.arctan((-M - np.sqrt(M * M - K * K + L * L)) / (K - L))
+    wrap = lambda x: np.angle(np.exp(1j * x))  # noqa: E731
+    assert np.abs(wrap(u.inverse_kinematics(design, pose, branch=0) - t10)).max() < 1e-9
+    assert np.abs(wrap(u.inverse_kinematics(design, pose, branch=63) - t11)).max() < 1e-9
+    # branch 0 has K_ii > 0, branch 1 K_ii < 0
+    K0, _ = u.jacobians(design, pose, u.inverse_kinematics(design, pose, branch=0))
+    K1, _ = u.jacobians(design, pose, u.inverse_kinematics(design, pose, branch=63))
+    assert (np.diag(K0) > 0).all() and (np.diag(K1) < 0).all()
+
+
+def test_ikp_roots_handle_k_equal_l(rng):
+    """Eqs. 10-11 divide by K - L (K = L when theta = pi is a root); the atan2
+    form must give both roots of eq. 3 there, and everywhere else."""
+    M = rng.normal(size=(1, 6))
+    L = rng.normal(size=(1, 6))
+    K = L.copy()
+    K[0, 3:] = rng.normal(size=3) * 0.5          # half the legs generic
+    disc = L * L + M * M - K * K
+    assert (disc > 0).all()
+    th = kin.leg_branch_angles(K, L, M, disc)[0]
+    assert np.abs(K + L * np.cos(th) + M * np.sin(th)).max() < 1e-12
+    assert np.allclose(np.abs(th[:, :3]).max(0), np.pi)        # theta = pi is one root where K = L
+    assert (np.abs(th) <= np.pi).all()
+
+
+def test_reachability_names_the_failing_legs(design):
+    far = pin.SE3(design.home.rotation, design.home.translation + [0.4, 0, 0])
+    with pytest.raises(u.UnreachablePose) as e:
+        u.inverse_kinematics(design, far)
+    r = u.reachability(design, far)
+    assert set(e.value.legs) == set(np.flatnonzero(~r.reachable)) and len(e.value.legs) > 0
+    assert (r.discriminant[list(e.value.legs)] < 0).all()
+    assert "leg" in str(e.value) and "discriminant" in str(e.value)
+    R = np.stack([design.home.rotation, far.rotation])
+    P = np.stack([design.home.translation, far.translation])
+    with pytest.raises(u.UnreachablePose):
+        u.inverse_kinematics_batch(design, R, P)
+    th, ok = u.inverse_kinematics_batch(design, R, P, return_mask=True)
+    assert ok.tolist() == [True, False] and np.isfinite(th).all()
+
+
+# ------------------------------------------------------------------ DKP
+def test_dkp_warm_start_and_proper_rotation(design, rng):
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    guess = pin.SE3(pin.exp3(np.full(3, 2e-4)) @ pose.rotation, pose.translation + 1e-4)
+    M = u.forward_kinematics(design, theta, guess=guess)
+    assert np.abs(M.homogeneous - pose.homogeneous).max() < 1e-12
+    R = M.rotation
+    assert np.abs(R.T @ R - np.eye(3)).max() < 1e-15 and np.linalg.det(R) > 0
+    solver = u.DKPSolver(design)
+    solver.solve(theta, guess)
+    assert solver.iterations <= 3
+    # the 12 equations of eq. 13 hold at the solution
+    s = np.concatenate([M.translation, M.rotation.T.ravel()])
+    assert np.abs(kin.dkp_residual(design, s, u.proximal_points(design, theta))).max() < 1e-14
+
+
+def test_dkp_jacobian_is_the_derivative_of_eq_13(design, rng):
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    b = u.proximal_points(design, theta)
+    s = np.concatenate([pose.translation + 0.003, (pose.rotation + 0.01 * rng.normal(size=(3, 3))).T.ravel()])
+    solver = u.DKPSolver(design)
+    solver.newton(s.reshape(4, 3).copy(), b, max_iter=1)     # one iteration fills solver._J at s
+    Jfd = np.empty((12, 12))
+    for j in range(12):
+        e = np.zeros(12)
+        e[j] = 1e-6
+        Jfd[:, j] = (kin.dkp_residual(design, s + e, b) - kin.dkp_residual(design, s - e, b)) / 2e-6
+    assert np.abs(solver._J - Jfd).max() < 1e-8
+
+
+def test_dkp_raises_on_unreachable_theta(design):
+    with pytest.raises(u.NoConvergence) as e:
+        u.forward_kinematics(design, np.full(6, 3.0))
+    assert e.value.iterations >= 0 and "continuation" in str(e.value)
+
+
+def test_dkp_iteration_cap_raises(design, rng):
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    far = pin.SE3(pin.exp3(np.array([0.5, 0.0, 0.0])) @ pose.rotation, pose.translation + 0.03)
+    with pytest.raises(u.NoConvergence) as e:
+        u.DKPSolver(design, max_iter=2).solve(theta, far)
+    assert e.value.iterations == 2 and e.value.residual > 1e-6
+    nan_guess = pin.SE3(pose.rotation, np.full(3, np.nan))
+    with pytest.raises(u.NoConvergence):
+        u.forward_kinematics(design, theta, guess=nan_guess)
+
+
+def test_assembly_modes(design, rng):
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    modes = u.assembly_modes(design, theta, n_starts=300, seed=1)
+    assert len(modes) >= 2
+    # the working-mode pose is among them, and every mode solves the DKP equations
+    assert min(np.abs(m.homogeneous - pose.homogeneous).max() for m in modes) < 1e-9
+    b = u.proximal_points(design, theta)
+    for m in modes:
+        s = np.concatenate([m.translation, m.rotation.T.ravel()])
+        assert np.abs(kin.dkp_residual(design, s, b)).max() < 1e-10
+    for i in range(len(modes)):
+        for j in range(i):
+            assert np.abs(modes[i].homogeneous - modes[j].homogeneous).max() > 1e-6
+
+
+# ------------------------------------------------------------ Jacobians
+def test_k_and_j_are_derivatives_of_the_constraints(design, rng):
+    for _ in range(10):
+        pose = random_pose(design, rng)
+        theta = u.inverse_kinematics(design, pose)
+        K, J = u.jacobians(design, pose)
+        eps = 1e-6
+        # dPhi = 2 (J xdot - K thetadot)
+        Jfd = np.column_stack([(constraint(design, displaced(pose, e, eps), theta)
+                                - constraint(design, displaced(pose, e, -eps), theta)) / (4 * eps)
+                               for e in np.eye(6)])
+        Kfd = np.column_stack([-(constraint(design, pose, theta + eps * e)
+                                 - constraint(design, pose, theta - eps * e)) / (4 * eps) for e in np.eye(6)])
+        assert np.abs(J - Jfd).max() < 1e-9
+        assert np.abs(K - Kfd).max() < 1e-9
+        assert np.count_nonzero(K - np.diag(np.diag(K))) == 0
+
+
+class Trajectory:
+    """Smooth pose trajectory with exact twist and twist derivative:
+    R(t) = exp(alpha(t) n1) exp(beta(t) n2) R0, p(t) = p0 + A sin(w t + phi)."""
+
+    def __init__(self, design, rng):
+        self.R0 = random_pose(design, rng).rotation
+        self.p0 = design.home.translation + rng.uniform(-0.02, 0.02, 3)
+        self.A = rng.uniform(-0.02, 0.02, 3)
+        self.w = rng.uniform(1, 4, 3)
+        self.phi = rng.uniform(0, 6, 3)
+        self.n1, self.n2 = [v / np.linalg.norm(v) for v in rng.normal(size=(2, 3))]
+        self.a = rng.uniform(0.1, 0.3, 3)   # alpha = a0 sin(a1 t + a2)
+        self.bb = rng.uniform(0.1, 0.3, 3)
+
+    def _ang(self, c, t):
+        return c[0] * math.sin(c[1] * t + c[2]), c[0] * c[1] * math.cos(c[1] * t + c[2]), \
+            -c[0] * c[1] ** 2 * math.sin(c[1] * t + c[2])
+
+    def pose(self, t):
+        al, be = self._ang(self.a, t)[0], self._ang(self.bb, t)[0]
+        R = pin.exp3(al * self.n1) @ pin.exp3(be * self.n2) @ self.R0
+        return pin.SE3(R, self.p0 + self.A * np.sin(self.w * t + self.phi))
+
+    def twist(self, t):
+        al, ald, aldd = self._ang(self.a, t)
+        be, bed, bedd = self._ang(self.bb, t)
+        R1 = pin.exp3(al * self.n1)
+        m = R1 @ self.n2
+        om = ald * self.n1 + bed * m
+        omd = aldd * self.n1 + bedd * m + bed * ald * np.cross(self.n1, m)
+        pd = self.A * self.w * np.cos(self.w * t + self.phi)
+        pdd = -self.A * self.w ** 2 * np.sin(self.w * t + self.phi)
+        return np.concatenate([pd, om]), np.concatenate([pdd, omd])
+
+
+def test_trajectory_twist_is_the_pose_derivative(design, rng):
+    tr = Trajectory(design, rng)
+    t, e = 0.3, 1e-6
+    xd, xdd = tr.twist(t)
+    Mp, Mm = tr.pose(t + e), tr.pose(t - e)
+    assert np.abs((Mp.translation - Mm.translation) / (2 * e) - xd[:3]).max() < 1e-8
+    assert np.abs(pin.log3(Mp.rotation @ Mm.rotation.T) / (2 * e) - xd[3:]).max() < 1e-8
+    assert np.abs((tr.twist(t + e)[0] - tr.twist(t - e)[0]) / (2 * e) - xdd).max() < 1e-7
+
+
+def test_kdot_jdot_and_eq_34_against_finite_differences(design, rng):
+    for _ in range(5):
+        tr = Trajectory(design, rng)
+        for t in (0.0, 0.7, 1.9):
+            M = tr.pose(t)
+            xd, xdd = tr.twist(t)
+            e = 1e-5
+            Kp, Jp = u.jacobians(design, tr.pose(t + e))
+            Km, Jm = u.jacobians(design, tr.pose(t - e))
+            Kdot, Jdot = u.jacobian_derivatives(design, M, xd)
+            assert np.abs(Kdot - (Kp - Km) / (2 * e)).max() < 1e-7
+            assert np.abs(Jdot - (Jp - Jm) / (2 * e)).max() < 1e-7
+            # theta(t) from the IKP: first and second differences
+            th = [u.inverse_kinematics(design, tr.pose(t + k * 1e-4)) for k in (-1, 0, 1)]
+            thd, thdd = u.joint_accelerations(design, M, xd, xdd)
+            assert np.abs(thd - (th[2] - th[0]) / 2e-4).max() < 1e-6
+            assert np.abs(thdd - (th[2] - 2 * th[1] + th[0]) / 1e-8).max() < 1e-3 * max(1, np.abs(thdd).max())
+            assert np.allclose(u.joint_velocities(design, M, xd), thd, atol=1e-12)
+
+
+def test_virtual_power(design, rng):
+    for _ in range(20):
+        pose = random_pose(design, rng)
+        f = rng.normal(size=6)
+        xd = rng.normal(size=6)
+        c = joint_torques(design, pose, f)
+        thd = u.joint_velocities(design, pose, xd)
+        assert math.isclose(thd @ c, xd @ f, rel_tol=1e-10, abs_tol=1e-12)
+        assert np.allclose(platform_wrench(design, pose, c), f, atol=1e-10)
+
+
+def test_singularity_measures_at_home(design):
+    m = u.singularity_measures(design, design.home)
+    assert m.sigma_min > 0.1 and m.k_min > 0.2 and m.condition < 20
+    # sigma_min is a singular value of the scaled J
+    K, J = u.jacobians(design, design.home)
+    k = kin._kin(design)
+    Jn = J / design.h[:, None]
+    Jn[:, 3:] /= k.char_length
+    assert math.isclose(np.linalg.svd(Jn, compute_uv=False).min(), m.sigma_min, rel_tol=1e-12)
+
+
+def test_singular_leg_raises(design):
+    """Drive leg 0 to the edge of its workspace (discriminant 0): K_00 = 0."""
+    pose = design.home
+    d = np.array([1.0, 0, 0])
+    lo, hi = 0.0, 0.4
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        try:
+            u.inverse_kinematics(design, pin.SE3(pose.rotation, pose.translation + mid * d))
+            lo = mid
+        except u.UnreachablePose:
+            hi = mid
+    edge = pin.SE3(pose.rotation, pose.translation + lo * d)
+    with pytest.raises(u.SingularConfiguration):
+        u.joint_velocities(design, edge, np.ones(6))
+    with pytest.raises(u.SingularConfiguration):
+        platform_wrench(design, edge, np.ones(6))
+
+
+# ------------------------------------------------------------------ bad input
+@pytest.mark.parametrize("bad", [
+    np.full((4, 4), np.nan),
+    np.block([[np.eye(3) * 1.01, np.zeros((3, 1))], [np.zeros((1, 3)), np.ones((1, 1))]]),
+    np.block([[np.diag([1, 1, -1.0]), np.zeros((3, 1))], [np.zeros((1, 3)), np.ones((1, 1))]]),
+    np.eye(3),
+    np.zeros((4, 4)),
+])
+def test_bad_poses_raise(design, bad):
+    with pytest.raises(u.InvalidInput):
+        u.inverse_kinematics(design, bad)
+    with pytest.raises(u.InvalidInput):
+        u.jacobians(design, bad)
+
+
+def test_nan_in_se3_raises(design):
+    M = design.home.copy()
+    M.translation = np.array([0, np.nan, 0.1])
+    with pytest.raises(u.InvalidInput):
+        u.inverse_kinematics(design, M)
+    M = design.home.copy()
+    R = M.rotation.copy()
+    R[0, 0] = np.nan
+    M.rotation = R
+    with pytest.raises(u.InvalidInput):
+        u.inverse_kinematics(design, M)
+
+
+@pytest.mark.parametrize("theta", [np.zeros(5), np.zeros((6, 1)), [0, 0, 0, 0, 0, np.nan], [np.inf] * 6])
+def test_bad_theta_raises(design, theta):
+    with pytest.raises(u.InvalidInput):
+        u.forward_kinematics(design, theta)
+
+
+def test_bad_branch_and_twist_raise(design):
+    with pytest.raises(u.InvalidInput):
+        u.inverse_kinematics(design, design.home, branch=64)
+    with pytest.raises(u.InvalidInput):
+        u.inverse_kinematics(design, design.home, branch=[0, 1, 2, 0, 0, 0])
+    with pytest.raises(u.InvalidInput):
+        u.joint_velocities(design, design.home, np.zeros(5))
+    with pytest.raises(u.InvalidInput):
+        u.inverse_kinematics_batch(design, np.zeros((3, 3, 3)), np.zeros((2, 3)))
+
+
+def test_exceptions_share_a_base_class():
+    for e in (u.UnreachablePose, u.NoConvergence, u.SingularConfiguration, u.InvalidInput, u.DesignError):
+        assert issubclass(e, u.Urs6Error)

@@ -1,0 +1,65 @@
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from urs6_pin import InvalidInput
+from urs6_pin.rotations import (quaternion_to_rotation, rotation_exp, rotation_log, rotation_to_quaternion,
+                                rotation_to_tilt_torsion, tilt_torsion_to_rotation, rotz, roty)
+
+
+def test_tilt_torsion_round_trip(rng):
+    n = 5000
+    az = rng.uniform(-math.pi, math.pi, n)
+    tilt = rng.uniform(1e-6, math.pi - 1e-3, n)
+    tor = rng.uniform(-math.pi + 1e-9, math.pi, n)
+    R = tilt_torsion_to_rotation(az, tilt, tor)
+    assert np.abs(np.einsum("nji,njk->nik", R, R) - np.eye(3)).max() < 1e-14
+    a2, t2, s2 = rotation_to_tilt_torsion(R)
+    assert np.abs(t2 - tilt).max() < 1e-9
+    assert np.abs(np.angle(np.exp(1j * (a2 - az)))).max() < 1e-9
+    assert np.abs(np.angle(np.exp(1j * (s2 - tor)))).max() < 1e-9
+    # and back to the same matrices
+    assert np.abs(tilt_torsion_to_rotation(a2, t2, s2) - R).max() < 1e-12
+
+
+def test_tilt_torsion_meaning():
+    # tilt is the angle of the platform z axis from the reference z axis, in the azimuth direction
+    R = tilt_torsion_to_rotation(0.3, 0.4, 0.0)
+    z = R[:, 2]
+    assert math.isclose(math.acos(z[2]), 0.4, abs_tol=1e-12)
+    assert math.isclose(math.atan2(z[1], z[0]), 0.3, abs_tol=1e-12)
+    # pure torsion is a rotation about z; zero tilt returns azimuth 0
+    a, t, s = rotation_to_tilt_torsion(rotz(0.7))
+    assert (float(a), float(t)) == (0.0, 0.0) and math.isclose(float(s), 0.7, abs_tol=1e-12)
+    # tilt = pi is handled
+    a, t, s = rotation_to_tilt_torsion(roty(math.pi) @ rotz(0.2))
+    assert np.allclose(tilt_torsion_to_rotation(a, t, s), roty(math.pi) @ rotz(0.2), atol=1e-12)
+
+
+def test_quaternion_and_log_exp(rng):
+    for _ in range(50):
+        R = pin.SE3.Random().rotation
+        q = rotation_to_quaternion(R)
+        assert q[3] >= 0 and math.isclose(np.linalg.norm(q), 1.0, rel_tol=1e-12)
+        assert np.abs(quaternion_to_rotation(q) - R).max() < 1e-12
+        w = rotation_log(R)
+        assert np.abs(rotation_exp(w) - R).max() < 1e-12
+        assert np.linalg.norm(w) <= math.pi + 1e-12
+    # quaternion order is [x, y, z, w]: a rotation of pi/2 about x
+    q = rotation_to_quaternion(np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0.0]]))
+    assert np.allclose(q, [math.sqrt(0.5), 0, 0, math.sqrt(0.5)])
+
+
+@pytest.mark.parametrize("bad", [np.full((3, 3), np.nan), np.eye(3) * 1.1, np.diag([1, 1, -1.0]), np.eye(4)])
+def test_bad_rotations_raise(bad):
+    with pytest.raises(InvalidInput):
+        rotation_to_quaternion(bad)
+
+
+def test_bad_quaternion_raises():
+    with pytest.raises(InvalidInput):
+        quaternion_to_rotation([0, 0, 0, 2.0])
+    with pytest.raises(InvalidInput):
+        quaternion_to_rotation([0, 0, 1.0])

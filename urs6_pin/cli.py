@@ -1,0 +1,114 @@
+"""The ``urs6`` command.
+
+    urs6 demo [--design FILE] [--plot FILE]   kinematics demo on a circle (main job for now)
+    urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF and closures from the design
+    urs6 check-design [FILE]                  validate a design file and report its figures
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+
+import numpy as np
+import pinocchio as pin
+
+from .design import Design, load_design, ROBOT_DESCRIPTION
+from .exceptions import Urs6Error
+
+
+def _design(path) -> Design:
+    return load_design(path) if path else Design.default()
+
+
+def cmd_demo(args) -> int:
+    """IKP along a circle in the target workspace, DKP back from the angles
+    warm-started from the previous tick, and the singularity margins."""
+    from . import kinematics as kin
+    d = _design(args.design)
+    print(f"design {d.name!r} from {d.source}; moving mass {d.moving_mass * 1e3:.0f} g")
+    n, T = 1000, 1.0          # 1 kHz for one second
+    t = np.arange(n) * (T / n)
+    home = d.home
+    radius = 0.05
+    p = home.translation + radius * np.column_stack([np.cos(2 * np.pi * t), np.sin(2 * np.pi * t), 0 * t])
+    tilt = np.radians(20.0) * np.sin(2 * np.pi * t)
+    R = np.array([home.rotation @ pin.exp3(np.array([tl, 0.0, 0.0])) for tl in tilt])
+    theta = kin.inverse_kinematics_batch(d, R, p)
+    pose = kin.forward_kinematics(d, theta[0])          # cold start from home
+    solver = kin.DKPSolver(d)
+    err, tick = 0.0, []
+    sig, kmin = [], []
+    for i in range(n):
+        t0 = time.perf_counter()
+        pose = solver.solve(theta[i], pose)
+        tick.append(time.perf_counter() - t0)
+        err = max(err, float(np.abs(pose.translation - p[i]).max()))
+        m = kin.singularity_measures(d, pose, theta[i])
+        sig.append(m.sigma_min)
+        kmin.append(m.k_min)
+    print(f"circle of radius {radius * 100:.0f} cm with +-20 deg tilt, {n} ticks at 1 kHz")
+    print(f"  motor range used: {np.degrees(theta.min()):.1f} .. {np.degrees(theta.max()):.1f} deg")
+    print(f"  DKP from encoders: worst position error {err:.2e} m, median {np.median(tick) * 1e6:.1f} us per tick")
+    print(f"  smallest sigma(J dimensionless) {min(sig):.3f}, smallest |K_ii|/(b h) {min(kmin):.3f}")
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+        ax[0].plot(t, np.degrees(theta))
+        ax[0].set_ylabel("theta_i (deg)")
+        ax[0].legend([f"leg {i + 1}" for i in range(6)], ncol=3, fontsize=8)
+        ax[1].plot(t, sig, label="sigma_min(J)")
+        ax[1].plot(t, kmin, label="min |K_ii|/(b h)")
+        ax[1].set_xlabel("t (s)")
+        ax[1].legend()
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=120)
+        print(f"  plot saved to {args.plot}")
+    return 0
+
+
+def cmd_urdf(args) -> int:
+    from .urdf import write_robot_description
+    d = _design(args.design)
+    out = args.out or ROBOT_DESCRIPTION
+    for f in write_robot_description(d, out):
+        print(f"wrote {f}")
+    return 0
+
+
+def cmd_check_design(args) -> int:
+    from .kinematics import singularity_measures
+    d = _design(args.file)
+    m = singularity_measures(d, d.home)
+    print(f"{d.source}: valid.  moving mass {d.moving_mass * 1e3:.0f} g; proximal {d.b_length.mean() * 1e3:.1f} mm,"
+          f" distal {d.h.mean() * 1e3:.1f} mm; at home sigma_min {m.sigma_min:.3f}, min |K_ii|/(b h) {m.k_min:.3f}")
+    return 0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="urs6", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("demo", help="kinematics demo on a circle")
+    p.add_argument("--design", help="design YAML (default: the shipped one)")
+    p.add_argument("--plot", help="save a plot (PNG) of joint angles and margins")
+    p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("urdf", help="regenerate robot_description/urs6.urdf and urs6_closures.yaml")
+    p.add_argument("--design")
+    p.add_argument("--out", help="output folder (default: robot_description/)")
+    p.set_defaults(func=cmd_urdf)
+    p = sub.add_parser("check-design", help="validate a design file")
+    p.add_argument("file", nargs="?")
+    p.set_defaults(func=cmd_check_design)
+    args = ap.parse_args(argv)
+    try:
+        return args.func(args)
+    except Urs6Error as e:
+        print(f"urs6: {type(e).__name__}: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,332 @@
+"""The robot's design data: geometry, working mode, limits, masses, motors.
+
+One human-editable YAML file (``robot_description/urs6.yaml``) is loaded into
+an immutable, validated :class:`Design`.  Arrays use the paper's names and are
+in metres and radians (see :mod:`urs6_pin.conventions`):
+
+``a`` (6, 3)          base points A_i, base frame
+``u`` (6, 3)          unit motor axes u_i, base frame
+``b0`` (6, 3)         points B_i at theta = 0, base frame
+``h`` (6,)            distal link lengths |C_i - B_i|
+``c_platform`` (6, 3) ball-joint centres C_i, platform frame (origin at P)
+``home``              ``pinocchio.SE3`` home pose; theta = 0 there
+``working_mode`` (6,) IKP branch of each leg (0 or 1, see kinematics)
+
+Any malformed or inconsistent entry raises :class:`DesignError` naming it.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+import yaml
+
+from .conventions import N_LEGS
+from .exceptions import DesignError
+
+__all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "load_design",
+           "default_design_path"]
+
+from robot_description import PATH as ROBOT_DESCRIPTION  # noqa: E402  (data package beside urs6_pin)
+
+
+def default_design_path() -> Path:
+    """Path of the shipped design file ``robot_description/urs6.yaml``."""
+    return ROBOT_DESCRIPTION / "urs6.yaml"
+
+
+# ----------------------------------------------------------------- parsing helpers
+def _get(d: dict, key: str, where: str):
+    if not isinstance(d, dict):
+        raise DesignError(where, f"expected a mapping, got {type(d).__name__}")
+    if key not in d:
+        raise DesignError(f"{where}.{key}" if where else key, "missing")
+    return d[key]
+
+
+def _number(x, where: str, *, positive=False, nonnegative=False) -> float:
+    if isinstance(x, str):
+        # PyYAML (YAML 1.1) reads 1e-4 (no dot) as a string: accept it as the number it means
+        try:
+            x = float(x)
+        except ValueError:
+            raise DesignError(where, f"expected a number, got {x!r}") from None
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        raise DesignError(where, f"expected a number, got {x!r}")
+    x = float(x)
+    if not math.isfinite(x):
+        raise DesignError(where, f"must be finite, got {x}")
+    if positive and not x > 0:
+        raise DesignError(where, f"must be > 0, got {x}")
+    if nonnegative and x < 0:
+        raise DesignError(where, f"must be >= 0, got {x}")
+    return x
+
+
+def _vector(x, where: str, n: int = 3) -> np.ndarray:
+    if not isinstance(x, (list, tuple)) or len(x) != n:
+        raise DesignError(where, f"expected a list of {n} numbers, got {x!r}")
+    return np.array([_number(v, f"{where}[{k}]") for k, v in enumerate(x)])
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a = np.array(a, dtype=float)
+    a.setflags(write=False)
+    return a
+
+
+# ------------------------------------------------------------------- data classes
+@dataclass(frozen=True)
+class LinkInertia:
+    """Mass properties of a slender link: mass (kg), centre of mass at
+    ``com_fraction`` of the way along the link, principal moments (kg m^2)
+    about the centre of mass, ``axial`` about the link axis and
+    ``transverse`` about any perpendicular axis."""
+    mass: float
+    com_fraction: float
+    axial: float
+    transverse: float
+
+
+@dataclass(frozen=True)
+class MotorData:
+    """One direct-drive motor (all six are alike)."""
+    continuous_torque: float   # Nm
+    peak_torque: float         # Nm
+    torque_constant: float     # Nm/A
+    rotor_inertia: float       # kg m^2
+    encoder_counts: int        # counts per turn
+    viscous_friction: float    # Nm s/rad
+    coulomb_friction: float    # Nm
+
+
+@dataclass(frozen=True)
+class DriveData:
+    """Current-mode servo drive limits (A)."""
+    continuous_current: float
+    peak_current: float
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Joint limits, rad.  ``theta`` is (6, 2) [lower, upper] of the actuated
+    joints; ``twist`` the range of the second U-joint dof (rotation of the
+    proximal link about A_i B_i); ``elbow`` the range of the interior angle
+    between proximal and distal link at B_i; ``ball_cone`` the half-angle of
+    the cone, about the ball joint's axis fixed to the platform, in which the
+    distal link must stay."""
+    theta: np.ndarray
+    twist: tuple[float, float]
+    elbow: tuple[float, float]
+    ball_cone: float
+
+
+@dataclass(frozen=True, eq=False)
+class Design:
+    """Validated, immutable design of a 6-URS robot.  Build it with
+    :func:`load_design` or :meth:`Design.default`."""
+    name: str
+    a: np.ndarray
+    u: np.ndarray
+    b0: np.ndarray
+    h: np.ndarray
+    c_platform: np.ndarray
+    home: pin.SE3
+    working_mode: np.ndarray
+    limits: Limits
+    yoke: LinkInertia
+    proximal: LinkInertia
+    distal: LinkInertia
+    platform_mass: float
+    platform_com: np.ndarray          # platform frame, m
+    platform_inertia: np.ndarray      # about the com, platform axes, kg m^2
+    motor: MotorData
+    drive: DriveData
+    source: str = "<memory>"
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    # derived quantities -----------------------------------------------------
+    @property
+    def b_length(self) -> np.ndarray:
+        """Proximal link lengths |B_i - A_i| (6,), m."""
+        return np.linalg.norm(self.b0 - self.a, axis=1)
+
+    @property
+    def ball_axis(self) -> np.ndarray:
+        """Ball-joint axes (6, 3), platform frame: the unit direction from
+        C_i to B_i at home, i.e. the socket is centred on the home distal link."""
+        R = self.home.rotation
+        c = self.c_platform @ R.T + self.home.translation
+        d = (self.b0 - c) @ R
+        return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+    @property
+    def moving_mass(self) -> float:
+        """Platform plus the six U-joint yokes, proximal and distal links, kg."""
+        return self.platform_mass + N_LEGS * (self.yoke.mass + self.proximal.mass + self.distal.mass)
+
+    @classmethod
+    def default(cls) -> "Design":
+        """The shipped design, ``robot_description/urs6.yaml``."""
+        return load_design(default_design_path())
+
+    def replace(self, **changes) -> "Design":
+        """A copy with some fields changed, validated again."""
+        d = replace(self, _cache={}, **changes)
+        _validate(d)
+        return d
+
+
+# -------------------------------------------------------------------- the loader
+def load_design(path) -> Design:
+    """Load and validate a design YAML file; see ``robot_description/urs6.yaml``
+    for the format.  Raises :class:`DesignError` naming the bad field."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise DesignError("<file>", f"cannot read {path}: {e}") from e
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise DesignError("<file>", f"{path} is not valid YAML: {e}") from e
+    return design_from_dict(data, source=str(path))
+
+
+def design_from_dict(data: Any, source: str = "<memory>") -> Design:
+    """Build a validated :class:`Design` from the parsed YAML mapping."""
+    if not isinstance(data, dict):
+        raise DesignError("<file>", "the top level must be a mapping")
+    name = str(data.get("name", "unnamed"))
+
+    legs = _get(data, "legs", "")
+    if not isinstance(legs, list) or len(legs) != N_LEGS:
+        raise DesignError("legs", f"expected a list of {N_LEGS} legs")
+    platform = _get(data, "platform", "")
+    ref = _vector(_get(platform, "reference_point", "platform"), "platform.reference_point")
+    a, u, b0, h, c = [], [], [], [], []
+    for i, leg in enumerate(legs):
+        w = f"legs[{i}]"
+        a.append(_vector(_get(leg, "a", w), f"{w}.a"))
+        ui = _vector(_get(leg, "u", w), f"{w}.u")
+        if abs(np.linalg.norm(ui) - 1.0) > 1e-6:
+            raise DesignError(f"{w}.u", f"must be a unit vector, norm is {np.linalg.norm(ui):.9g}")
+        u.append(ui / np.linalg.norm(ui))
+        b0.append(_vector(_get(leg, "b0", w), f"{w}.b0"))
+        h.append(_number(_get(leg, "h", w), f"{w}.h", positive=True))
+        c.append(_vector(_get(leg, "c", w), f"{w}.c") - ref)
+
+    home = _get(data, "home", "")
+    hp = _vector(_get(home, "position", "home"), "home.position")
+    rpy = np.radians(_vector(_get(home, "rpy_deg", "home"), "home.rpy_deg"))
+    home_pose = pin.SE3(pin.rpy.rpyToMatrix(*rpy), hp)
+
+    wm = _get(data, "working_mode", "")
+    if not isinstance(wm, list) or len(wm) != N_LEGS or any(m not in (0, 1) or isinstance(m, bool) for m in wm):
+        raise DesignError("working_mode", f"expected a list of {N_LEGS} branch indices, each 0 or 1, got {wm!r}")
+
+    lim = _get(data, "limits", "")
+    th = _get(lim, "theta_deg", "limits")
+    th = np.radians(_vector(th, "limits.theta_deg", 2))
+    tw = np.radians(_vector(_get(lim, "twist_deg", "limits"), "limits.twist_deg", 2))
+    el = np.radians(_vector(_get(lim, "elbow_deg", "limits"), "limits.elbow_deg", 2))
+    cone = math.radians(_number(_get(lim, "ball_cone_half_angle_deg", "limits"),
+                                "limits.ball_cone_half_angle_deg", positive=True))
+    limits = Limits(theta=_readonly(np.tile(th, (N_LEGS, 1))), twist=(tw[0], tw[1]),
+                    elbow=(el[0], el[1]), ball_cone=cone)
+
+    def link(key):
+        d = _get(_get(data, "links", ""), key, "links")
+        w = f"links.{key}"
+        return LinkInertia(
+            mass=_number(_get(d, "mass", w), f"{w}.mass", positive=True),
+            com_fraction=_number(_get(d, "com_fraction", w), f"{w}.com_fraction"),
+            axial=_number(_get(d, "inertia_axial", w), f"{w}.inertia_axial", positive=True),
+            transverse=_number(_get(d, "inertia_transverse", w), f"{w}.inertia_transverse", positive=True))
+
+    yoke, proximal, distal = link("yoke"), link("proximal"), link("distal")
+    for key, l in (("yoke", yoke), ("proximal", proximal), ("distal", distal)):
+        if not 0.0 <= l.com_fraction <= 1.0:
+            raise DesignError(f"links.{key}.com_fraction", f"must be in [0, 1], got {l.com_fraction}")
+
+    pm = _number(_get(platform, "mass", "platform"), "platform.mass", positive=True)
+    pcom = _vector(_get(platform, "com", "platform"), "platform.com") - ref
+    pin_ = _get(platform, "inertia", "platform")
+    if not isinstance(pin_, list) or len(pin_) != 3:
+        raise DesignError("platform.inertia", "expected a 3x3 matrix (list of 3 rows)")
+    pI = np.array([_vector(r, f"platform.inertia[{k}]") for k, r in enumerate(pin_)])
+
+    m = _get(data, "motor", "")
+    motor = MotorData(
+        continuous_torque=_number(_get(m, "continuous_torque", "motor"), "motor.continuous_torque", positive=True),
+        peak_torque=_number(_get(m, "peak_torque", "motor"), "motor.peak_torque", positive=True),
+        torque_constant=_number(_get(m, "torque_constant", "motor"), "motor.torque_constant", positive=True),
+        rotor_inertia=_number(_get(m, "rotor_inertia", "motor"), "motor.rotor_inertia", positive=True),
+        encoder_counts=int(_number(_get(m, "encoder_counts", "motor"), "motor.encoder_counts", positive=True)),
+        viscous_friction=_number(_get(m, "viscous_friction", "motor"), "motor.viscous_friction", nonnegative=True),
+        coulomb_friction=_number(_get(m, "coulomb_friction", "motor"), "motor.coulomb_friction", nonnegative=True))
+    dr = _get(data, "drive", "")
+    drive = DriveData(
+        continuous_current=_number(_get(dr, "continuous_current", "drive"), "drive.continuous_current", positive=True),
+        peak_current=_number(_get(dr, "peak_current", "drive"), "drive.peak_current", positive=True))
+
+    design = Design(name=name, a=_readonly(a), u=_readonly(u), b0=_readonly(b0), h=_readonly(h),
+                    c_platform=_readonly(c), home=home_pose, working_mode=np.array(wm, dtype=int),
+                    limits=limits, yoke=yoke, proximal=proximal, distal=distal, platform_mass=pm,
+                    platform_com=_readonly(pcom), platform_inertia=_readonly(pI), motor=motor,
+                    drive=drive, source=source)
+    design.working_mode.setflags(write=False)
+    _validate(design)
+    return design
+
+
+def _validate(d: Design) -> None:
+    """Consistency checks that span several fields."""
+    for i in range(N_LEGS):
+        if np.linalg.norm(d.b0[i] - d.a[i]) < 1e-4:
+            raise DesignError(f"legs[{i}].b0", "coincides with a (proximal link of zero length)")
+        # B_i must not lie on the motor axis, or the motor does not move it
+        r = d.b0[i] - d.a[i]
+        if np.linalg.norm(r - d.u[i] * (d.u[i] @ r)) < 1e-4:
+            raise DesignError(f"legs[{i}].b0", "lies on the motor axis u: the motor cannot move B_i")
+    R, p = d.home.rotation, d.home.translation
+    c_home = d.c_platform @ R.T + p
+    length = np.linalg.norm(c_home - d.b0, axis=1)
+    for i in range(N_LEGS):
+        if abs(length[i] - d.h[i]) > 1e-9 * max(1.0, d.h[i]):
+            raise DesignError(f"legs[{i}].h", f"is {d.h[i]:.12g} m but |C_i - b0_i| at the home pose is "
+                              f"{length[i]:.12g} m: b0 must be B_i at home (theta = 0)")
+    lo, hi = d.limits.theta[:, 0], d.limits.theta[:, 1]
+    if not (lo < 0).all() or not (hi > 0).all():
+        raise DesignError("limits.theta_deg", "the range must contain 0 (the home angle)")
+    if not d.limits.twist[0] < 0 < d.limits.twist[1]:
+        raise DesignError("limits.twist_deg", "the range must contain 0 (the home twist)")
+    e0, e1 = d.limits.elbow
+    if not 0 <= e0 < e1 <= math.pi:
+        raise DesignError("limits.elbow_deg", "must be an increasing pair within [0, 180]")
+    I = d.platform_inertia
+    if np.abs(I - I.T).max() > 1e-12 or np.linalg.eigvalsh(I).min() <= 0:
+        raise DesignError("platform.inertia", "must be symmetric positive definite")
+    if d.motor.peak_torque < d.motor.continuous_torque:
+        raise DesignError("motor.peak_torque", "must be >= motor.continuous_torque")
+    if d.drive.peak_current < d.drive.continuous_current:
+        raise DesignError("drive.peak_current", "must be >= drive.continuous_current")
+    # the home pose must be an interior point of the working mode, with theta = 0
+    from .kinematics import ikp_coefficients, leg_branch_angles  # import here: kinematics needs Design
+    K, L, M = ikp_coefficients(d, c_home[None])
+    disc = (L * L + M * M - K * K)[0]
+    scale = (2 * d.b_length * d.h) ** 2
+    for i in range(N_LEGS):
+        if disc[i] <= 1e-6 * scale[i]:
+            raise DesignError(f"legs[{i}]", "the home pose is on the boundary of the leg's workspace "
+                              "(discriminant ~ 0): proximal and distal links are aligned")
+    th = leg_branch_angles(K, L, M, disc[None])[0]   # (2, 6)
+    for i in range(N_LEGS):
+        if abs(th[d.working_mode[i], i]) > 1e-7:
+            raise DesignError("working_mode", f"leg {i}: branch {d.working_mode[i]} gives theta = "
+                              f"{th[d.working_mode[i], i]:.3g} rad at home, not 0; use branch "
+                              f"{1 - d.working_mode[i]}")

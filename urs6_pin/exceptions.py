@@ -1,0 +1,49 @@
+"""Exceptions raised by urs6_pin.  All derive from :class:`Urs6Error`."""
+
+
+class Urs6Error(Exception):
+    """Base class of every error this package raises on purpose."""
+
+
+class InvalidInput(Urs6Error, ValueError):
+    """An argument has the wrong shape, is not finite, or is not a valid pose
+    (e.g. a rotation that is not orthonormal)."""
+
+
+class DesignError(Urs6Error, ValueError):
+    """The design file or Design data is malformed or inconsistent.
+
+    ``field`` names the offending entry (e.g. ``"legs[2].u"``)."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        super().__init__(f"design field '{field}': {message}")
+
+
+class UnreachablePose(Urs6Error):
+    """The inverse kinematic problem has no real solution for some legs.
+
+    Attributes: ``legs`` (indices 0..5 of the failing legs) and
+    ``discriminant`` (the eq. 25 value L^2 + M^2 - K^2 of each leg, in m^4,
+    negative for the failing ones)."""
+
+    def __init__(self, message: str, legs=(), discriminant=None):
+        self.legs = tuple(int(i) for i in legs)
+        self.discriminant = discriminant
+        super().__init__(message)
+
+
+class NoConvergence(Urs6Error):
+    """An iterative solver (the DKP Newton) did not converge.
+
+    Attributes: ``iterations`` and ``residual`` (max abs of the equations)."""
+
+    def __init__(self, message: str, iterations: int = 0, residual: float = float("nan")):
+        self.iterations = iterations
+        self.residual = residual
+        super().__init__(message)
+
+
+class SingularConfiguration(Urs6Error):
+    """The configuration is (numerically) singular: a K_ii or det J is zero,
+    so the requested velocity or force mapping does not exist."""

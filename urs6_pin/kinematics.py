@@ -1,0 +1,657 @@
+"""Analytic kinematics of the 6-URS robot (paper sections 2-3, eqs. 1-36).
+
+Twist order ``[pdot, omega]`` and wrench order ``[force, moment]`` as stated in
+:mod:`urs6_pin.conventions`; so ``J`` here is the paper's eq. 24 with its two
+column blocks swapped.  Leg ``i`` is 0-based.
+
+Inverse kinematics
+    Each leg obeys eq. 3, ``K_i + L_i cos(theta_i) + M_i sin(theta_i) = 0``
+    (eqs. 4-6).  Writing ``L cos + M sin = R cos(theta - phi)`` with
+    ``phi = atan2(M, L)`` gives the two roots without the division by
+    ``K_i - L_i`` of eqs. 10-11::
+
+        theta = atan2(M, L) -+ atan2(sqrt(D), -K),   D = L^2 + M^2 - K^2
+
+    ``D`` is eq. 25's discriminant (divided by 4).  Erratum: eqs. 10-11 print
+    ``sqrt(M^2 + K^2 - L^2)``; the discriminant of eq. 9 is ``M^2 - K^2 + L^2``
+    as eq. 25 has it.  Branch 0 is eq. 10's root (``+sqrt`` in the numerator)
+    and has ``K_ii = +sqrt(D)/2 > 0``; branch 1 is eq. 11's root with
+    ``K_ii < 0``.  Branch index ``k`` of the 64 combinations sets leg ``i`` on
+    branch ``(k >> i) & 1``.
+
+Direct kinematics
+    The paper's Newton-Raphson on ``s = [p, q1, q2, q3]`` (eqs. 12-15) with the
+    analytic 12x12 Jacobian of eq. 13, followed by a projection of ``Q`` on
+    SO(3).  A cold start (no guess) follows a path in joint space from the home
+    pose (predictor-corrector continuation) so that it lands in the assembly
+    mode connected to home.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+import pinocchio as pin
+from scipy.linalg.lapack import dgesv
+
+from .conventions import N_LEGS
+from .design import Design
+from .exceptions import InvalidInput, NoConvergence, SingularConfiguration, UnreachablePose
+from .rotations import ORTHONORMAL_TOL
+
+__all__ = [
+    "as_pose", "platform_points", "proximal_points", "ikp_coefficients", "leg_branch_angles",
+    "inverse_kinematics", "inverse_kinematics_all", "inverse_kinematics_batch", "reachability",
+    "forward_kinematics", "assembly_modes", "DKPSolver", "dkp_residual",
+    "jacobians", "jacobian_derivatives", "joint_velocities", "joint_accelerations",
+    "singularity_measures", "SingularityMeasures", "Reachability", "branch_bits",
+]
+
+TWO_PI = 2.0 * math.pi
+_EYE3 = np.eye(3)
+
+
+# ------------------------------------------------------------------------ helpers
+class _Leg:
+    """Per-design constants of the kinematics, computed once and cached on the
+    design (``design._cache['kin']``)."""
+
+    def __init__(self, d: Design):
+        r = d.b0 - d.a                                   # b_i0 - a_i
+        self.a = d.a
+        self.u = d.u
+        self.w = (r * d.u).sum(1, keepdims=True) * d.u   # u u^T (b0 - a)
+        self.v = r - self.w                              # (I - u u^T)(b0 - a)
+        self.m = np.cross(d.u, r)                        # [u]x (b0 - a)
+        self.blen = np.linalg.norm(r, axis=1)
+        self.h = d.h
+        self.h2 = d.h ** 2
+        self.k0 = self.h2 - self.blen ** 2               # h^2 - b^2 of eq. 4
+        self.klm = 2.0 * np.stack([self.w, self.v, self.m])   # (3, 6, 3)
+        # the same as one (18, 18) map of ca.ravel(): rows k*6 + i, columns 3 i .. 3 i + 2
+        self.klm_flat = np.zeros((18, 18))
+        for kk in range(3):
+            for i in range(N_LEGS):
+                self.klm_flat[kk * 6 + i, 3 * i:3 * i + 3] = self.klm[kk, i]
+        self.base_b = self.a + self.w                    # b_i = base_b + cos v + sin m
+        self.cp = d.c_platform
+        self.r_aug = np.hstack([np.ones((N_LEGS, 1)), d.c_platform])  # (6, 4): c = r_aug @ [p; q1; q2; q3]
+        self.r_aug2 = 2.0 * self.r_aug
+        self.mode_sign = np.where(d.working_mode == 0, 1.0, -1.0)
+        self.char_length = float(np.linalg.norm(d.c_platform, axis=1).mean())
+        self.norm_k = self.blen * d.h                    # |K_ii| <= b_i h_i
+
+
+def _kin(design: Design) -> _Leg:
+    k = design._cache.get("kin")
+    if k is None:
+        k = design._cache["kin"] = _Leg(design)
+    return k
+
+
+def as_pose(pose) -> pin.SE3:
+    """Return ``pose`` as a validated ``pin.SE3``; accepts an SE3 or a 4x4
+    homogeneous matrix.  Raises :class:`InvalidInput` on NaN/inf, a
+    non-orthonormal rotation, a reflection or a wrong shape."""
+    if isinstance(pose, pin.SE3):
+        R, p = pose.rotation, pose.translation
+    else:
+        T = np.asarray(pose, dtype=float)
+        if T.shape != (4, 4):
+            raise InvalidInput(f"a pose must be a pinocchio.SE3 or a 4x4 matrix, got shape {T.shape}")
+        if not np.isfinite(T).all() or np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-12:
+            raise InvalidInput("4x4 pose must be finite with last row [0, 0, 0, 1]")
+        R, p = T[:3, :3], T[:3, 3]
+    _check_rp(R, p)
+    return pose if isinstance(pose, pin.SE3) else pin.SE3(R.copy(), p.copy())
+
+
+def _check_rp(R: np.ndarray, p: np.ndarray) -> None:
+    """Raise InvalidInput unless R is a finite proper rotation (to
+    ORTHONORMAL_TOL) and p finite.  Scalar Python: cheaper than numpy at 3x3."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = R.ravel().tolist()
+    err = max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
+              abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
+              abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22))
+    if not err < ORTHONORMAL_TOL:                  # also catches NaN (comparisons with NaN are False)
+        if not np.isfinite(R).all():
+            raise InvalidInput("pose rotation contains NaN or inf")
+        raise InvalidInput(f"pose rotation is not orthonormal (max |R^T R - I| = {err:.3g})")
+    if r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20) < 0:
+        raise InvalidInput("pose rotation is a reflection (det = -1)")
+    x, y, z = p.tolist()
+    if not math.isfinite(x + y + z):
+        raise InvalidInput("pose translation contains NaN or inf")
+
+
+def _theta6(theta, name="theta") -> np.ndarray:
+    th = np.asarray(theta, dtype=float)
+    if th.shape != (N_LEGS,):
+        raise InvalidInput(f"{name} must have shape (6,), got {th.shape}")
+    if not math.isfinite(th.sum()):
+        raise InvalidInput(f"{name} contains NaN or inf")
+    return th
+
+
+def _vec6(x, name) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    if x.shape != (6,):
+        raise InvalidInput(f"{name} must have shape (6,) ordered [linear, angular], got {x.shape}")
+    if not math.isfinite(x.sum()):
+        raise InvalidInput(f"{name} contains NaN or inf")
+    return x
+
+
+def branch_bits(branch) -> np.ndarray:
+    """Per-leg branch (6,) of 0/1 from an index 0..63 or a sequence of six 0/1."""
+    if isinstance(branch, (int, np.integer)) and not isinstance(branch, bool):
+        if not 0 <= branch < 64:
+            raise InvalidInput(f"branch index must be in 0..63, got {branch}")
+        return (int(branch) >> np.arange(N_LEGS)) & 1
+    b = np.asarray(branch)
+    if b.shape != (N_LEGS,) or not np.isin(b, (0, 1)).all():
+        raise InvalidInput(f"branch must be an index 0..63 or six 0/1 values, got {branch!r}")
+    return b.astype(int)
+
+
+# ------------------------------------------------------------- geometry of a pose
+def platform_points(design: Design, pose) -> np.ndarray:
+    """Ball-joint centres C_i (6, 3) in the base frame for a pose."""
+    pose = as_pose(pose)
+    return design.c_platform @ pose.rotation.T + pose.translation
+
+
+def proximal_points(design: Design, theta) -> np.ndarray:
+    """Elbow points B_i (6, 3) in the base frame for actuated angles theta
+    (rad); ``theta`` may also be (N, 6), giving (N, 6, 3)."""
+    k = _kin(design)
+    th = np.asarray(theta, dtype=float)[..., None]
+    b = np.cos(th) * k.v
+    b += np.sin(th) * k.m
+    b += k.base_b
+    return b
+
+
+def ikp_coefficients(design: Design, c: np.ndarray):
+    """K, L, M of eqs. 4-6, each (N, 6), for C points ``c`` (N, 6, 3) in the
+    base frame."""
+    k = _kin(design)
+    ca = c - k.a
+    klm = np.einsum("nij,kij->kni", ca, k.klm)
+    K = klm[0] + k.k0 - (ca * ca).sum(-1)
+    return K, klm[1], klm[2]
+
+
+def _root(K, L, M, s_sqrt_disc):
+    """theta = atan2(M, L) - s atan2(sqrt(D), -K) as one atan2 of its sine and
+    cosine (times L^2 + M^2): in (-pi, pi] with no wrapping and no division."""
+    return np.arctan2(-M * K - L * s_sqrt_disc, M * s_sqrt_disc - L * K)
+
+
+def leg_branch_angles(K, L, M, disc):
+    """Both IKP roots (N, 2, 6) in (-pi, pi] from eq. 3's coefficients and the
+    discriminant ``disc = L^2 + M^2 - K^2`` (which must be >= 0)."""
+    sq = np.sqrt(np.maximum(disc, 0.0))
+    return np.stack([_root(K, L, M, sq), _root(K, L, M, -sq)], axis=-2)
+
+
+class Reachability(NamedTuple):
+    """Eq. 25 diagnostics for one pose: ``discriminant`` (6,) in m^4 (the
+    paper's Delta_i / 4), ``reachable`` (6,) bool and ``margin`` (6,) the
+    discriminant normalised by (2 b_i h_i)^2, i.e. sin^2 of the angle by which
+    the leg is away from being stretched or folded (1 is best, < 0 unreachable)."""
+    discriminant: np.ndarray
+    reachable: np.ndarray
+    margin: np.ndarray
+
+
+def reachability(design: Design, pose) -> Reachability:
+    """Which legs can reach a pose, and by how much (eq. 25)."""
+    c = platform_points(design, pose)[None]
+    K, L, M = ikp_coefficients(design, c)
+    disc = (L * L + M * M - K * K)[0]
+    k = _kin(design)
+    return Reachability(disc, disc >= 0, disc / (2 * k.norm_k) ** 2)
+
+
+def _unreachable(disc, k, where=""):
+    bad = np.flatnonzero(disc < 0)
+    margin = disc / (2 * k.norm_k) ** 2
+    detail = ", ".join(f"leg {i}: discriminant {disc[i]:.3g} m^4 (normalised {margin[i]:.3g})" for i in bad)
+    return UnreachablePose(f"pose{where} is out of reach of {len(bad)} leg(s): {detail}", bad, disc)
+
+
+def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
+    """Actuated angles theta (6,), rad, that place the platform at ``pose``.
+
+    ``branch``: None for the design's working mode, an index 0..63, or six
+    0/1 values (see the module docstring).  Raises :class:`UnreachablePose`
+    naming the legs whose discriminant (eq. 25) is negative, and
+    :class:`InvalidInput` for a bad pose.
+    """
+    if isinstance(pose, pin.SE3):
+        R, p = pose.rotation, pose.translation
+    else:
+        pose = as_pose(pose)
+        R, p = pose.rotation, pose.translation
+    _check_rp(R, p)
+    k = _kin(design)
+    ca = k.cp @ R.T
+    ca += p - k.a
+    klm = k.klm_flat @ ca.ravel()                     # [2 w.ca, 2 v.ca, 2 m.ca], (18,)
+    K = klm[:6] + k.k0
+    K -= np.einsum("ij,ij->i", ca, ca)
+    L, M = klm[6:12], klm[12:]
+    disc = L * L + M * M - K * K
+    if disc.min() < 0:
+        raise _unreachable(disc, k)
+    s = k.mode_sign if branch is None else 1.0 - 2.0 * branch_bits(branch)
+    return _root(K, L, M, s * np.sqrt(disc))
+
+
+def inverse_kinematics_all(design: Design, pose) -> np.ndarray:
+    """All 64 IKP solutions (64, 6); row k has leg i on branch (k >> i) & 1."""
+    pose = as_pose(pose)
+    c = platform_points(design, pose)[None]
+    K, L, M = ikp_coefficients(design, c)
+    disc = L * L + M * M - K * K
+    if disc.min() < 0:
+        raise _unreachable(disc[0], _kin(design))
+    both = leg_branch_angles(K, L, M, disc)[0]          # (2, 6)
+    bits = (np.arange(64)[:, None] >> np.arange(N_LEGS)) & 1
+    return both[bits, np.arange(N_LEGS)]
+
+
+def inverse_kinematics_batch(design: Design, rotations, positions, branch=None, *,
+                             return_mask: bool = False, chunk: int = 16384):
+    """Vectorised IKP for N poses: ``rotations`` (N, 3, 3), ``positions`` (N, 3).
+
+    Returns theta (N, 6).  If any pose is unreachable, raises
+    :class:`UnreachablePose` (``legs`` of the first one), unless
+    ``return_mask=True``: then returns ``(theta, reachable)`` where
+    ``reachable`` (N,) is True for poses all six legs reach and the rows of
+    theta for the others are set to 0 (do not use them).  Rotations are not
+    checked for orthonormality here (the caller builds them); non-finite
+    inputs raise :class:`InvalidInput`.
+    """
+    R = np.asarray(rotations, dtype=float)
+    P = np.asarray(positions, dtype=float)
+    if R.ndim != 3 or R.shape[1:] != (3, 3) or P.shape != (R.shape[0], 3):
+        raise InvalidInput(f"expected rotations (N, 3, 3) and positions (N, 3), got {R.shape} and {P.shape}")
+    if not (np.isfinite(R).all() and np.isfinite(P).all()):
+        raise InvalidInput("rotations or positions contain NaN or inf")
+    k = _kin(design)
+    sign = k.mode_sign if branch is None else 1.0 - 2.0 * branch_bits(branch)
+    n = R.shape[0]
+    theta = np.empty((n, N_LEGS))
+    ok = np.empty(n, dtype=bool)
+    # c_i - a_i = R c_i^P + p - a_i, computed as one GEMM per chunk
+    cpT = k.cp.T
+    for s in range(0, n, chunk):
+        e = min(n, s + chunk)
+        m = e - s
+        ca = (R[s:e].reshape(3 * m, 3) @ cpT).reshape(m, 3, N_LEGS).transpose(0, 2, 1)
+        ca = ca + (P[s:e, None, :] - k.a)
+        K = np.einsum("nij,ij->ni", ca, k.klm[0])
+        K += k.k0
+        K -= np.einsum("nij,nij->ni", ca, ca)
+        L = np.einsum("nij,ij->ni", ca, k.klm[1])
+        M = np.einsum("nij,ij->ni", ca, k.klm[2])
+        disc = L * L + M * M - K * K
+        good = disc >= 0
+        ok[s:e] = good.all(1)
+        np.maximum(disc, 0.0, out=disc)
+        np.sqrt(disc, out=disc)
+        disc *= sign
+        theta[s:e] = _root(K, L, M, disc)
+    if not ok.all():
+        if not return_mask:
+            i = int(np.flatnonzero(~ok)[0])
+            pose_i = pin.SE3(R[i], P[i])
+            try:
+                inverse_kinematics(design, pose_i, branch)
+            except UnreachablePose as err:
+                raise UnreachablePose(f"{(~ok).sum()} of {n} poses unreachable; first is #{i}: {err}",
+                                      err.legs, err.discriminant) from None
+        theta[~ok] = 0.0
+    return (theta, ok) if return_mask else theta
+
+
+# ------------------------------------------------------------------ Jacobians
+def _legs_state(design: Design, pose, theta):
+    pose = as_pose(pose)
+    R, p = pose.rotation, pose.translation
+    th = inverse_kinematics(design, pose) if theta is None else _theta6(theta)
+    c = design.c_platform @ R.T + p
+    b = proximal_points(design, th)
+    return p, c, b, th
+
+
+def _kj(k: _Leg, p, c, b):
+    d = c - b
+    cp = c - p
+    ba = b - k.a
+    ca = c - k.a
+    Kd = (np.cross(ba, ca) * k.u).sum(1)
+    J = np.hstack([d, np.cross(cp, d)])
+    return Kd, J
+
+
+def jacobians(design: Design, pose, theta=None):
+    """K (6, 6, diagonal) and J (6, 6) of eqs. 22-24 with ``K theta_dot = J xdot``
+    and ``xdot = [pdot, omega]`` (base frame).  Row i of J is
+    ``[(c_i - b_i)^T, ((c_i - p) x (c_i - b_i))^T]``; ``K_ii = ((b_i - a_i) x
+    (c_i - a_i)) . u_i``.  ``theta`` defaults to the working-mode IKP; pass it
+    to evaluate another branch (it must be consistent with the pose)."""
+    k = _kin(design)
+    p, c, b, _ = _legs_state(design, pose, theta)
+    Kd, J = _kj(k, p, c, b)
+    return np.diag(Kd), J
+
+
+def jacobian_derivatives(design: Design, pose, twist, theta=None, theta_dot=None):
+    """Time derivatives (Kdot, Jdot) along a motion with twist ``[pdot, omega]``
+    (eqs. 35-36 with eq. 19 corrected: bdot_i = thetadot_i u_i x (b_i - a_i)).
+    ``theta_dot`` defaults to ``K^-1 J twist``."""
+    k = _kin(design)
+    p, c, b, th = _legs_state(design, pose, theta)
+    xd = _vec6(twist, "twist")
+    pd, w = xd[:3], xd[3:]
+    Kd, J = _kj(k, p, c, b)
+    if theta_dot is None:
+        _check_k(Kd, k)
+        thd = (J @ xd) / Kd
+    else:
+        thd = _theta6(theta_dot, "theta_dot")
+    ba, ca, cp, d = b - k.a, c - k.a, c - p, c - b
+    bd = thd[:, None] * np.cross(k.u, ba)
+    cd = pd + np.cross(w, cp)
+    Kdot = (np.cross(bd, ca) + np.cross(ba, cd)) * k.u
+    dd = cd - bd
+    Jdot = np.hstack([dd, np.cross(cd - pd, d) + np.cross(cp, dd)])
+    return np.diag(Kdot.sum(1)), Jdot
+
+
+SINGULAR_TOL = 1e-7   # |K_ii| / (b_i h_i), and sigma_min of the dimensionless J, below which we refuse
+
+
+def _check_k(Kd, k: _Leg):
+    nk = np.abs(Kd) / k.norm_k
+    if nk.min() < SINGULAR_TOL:
+        i = int(np.argmin(nk))
+        raise SingularConfiguration(f"leg {i} is at a serial singularity (K_{i}{i} = {Kd[i]:.3g}): "
+                                    "its motor cannot move the distal link")
+
+
+def joint_velocities(design: Design, pose, twist, theta=None) -> np.ndarray:
+    """theta_dot = K^-1 J xdot (the paper's eq. 33), rad/s."""
+    k = _kin(design)
+    p, c, b, _ = _legs_state(design, pose, theta)
+    Kd, J = _kj(k, p, c, b)
+    _check_k(Kd, k)
+    return (J @ _vec6(twist, "twist")) / Kd
+
+
+def joint_accelerations(design: Design, pose, twist, twist_dot, theta=None):
+    """(theta_dot, theta_ddot) from eq. 34:
+    ``theta_ddot = K^-1 (J xddot + Jdot xdot - Kdot theta_dot)`` with
+    ``xddot = [pddot, omegadot]`` (rad/s, rad/s^2)."""
+    k = _kin(design)
+    p, c, b, th = _legs_state(design, pose, theta)
+    xd = _vec6(twist, "twist")
+    xdd = _vec6(twist_dot, "twist_dot")
+    Kd, J = _kj(k, p, c, b)
+    _check_k(Kd, k)
+    thd = (J @ xd) / Kd
+    Kdot, Jdot = jacobian_derivatives(design, pose, xd, th, thd)
+    thdd = (J @ xdd + Jdot @ xd - np.diag(Kdot) * thd) / Kd
+    return thd, thdd
+
+
+class SingularityMeasures(NamedTuple):
+    """Distances to singularity at one pose.
+
+    ``det_J``: det of J (units m^9; its sign is what the paper maps).
+    ``sigma_min``: smallest singular value of the dimensionless J (rows divided
+    by h_i, angular columns by the characteristic length = mean |c_i^P|).
+    ``k_min``: smallest |K_ii| / (b_i h_i), in [0, 1] (0: serial singularity).
+    ``condition``: condition number of the dimensionless J.
+    """
+    det_J: float
+    sigma_min: float
+    k_min: float
+    condition: float
+
+
+def singularity_measures(design: Design, pose, theta=None) -> SingularityMeasures:
+    """Singularity measures of a pose (see :class:`SingularityMeasures`)."""
+    k = _kin(design)
+    p, c, b, _ = _legs_state(design, pose, theta)
+    Kd, J = _kj(k, p, c, b)
+    Jn = J / k.h[:, None]
+    Jn[:, 3:] /= k.char_length
+    s = np.linalg.svd(Jn, compute_uv=False)
+    return SingularityMeasures(float(np.linalg.det(J)), float(s[-1]),
+                               float((np.abs(Kd) / k.norm_k).min()),
+                               float(s[0] / s[-1]) if s[-1] > 0 else math.inf)
+
+
+# ------------------------------------------------------------ direct kinematics
+def dkp_residual(design: Design, s: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Eq. 13: the 12 DKP equations at ``s = [p, q1, q2, q3]`` (columns of Q)
+    for elbow points ``b`` (6, 3).  Reference implementation for tests."""
+    k = _kin(design)
+    X = np.asarray(s, dtype=float).reshape(4, 3)
+    d = k.r_aug @ X - b
+    q1, q2, q3 = X[1], X[2], X[3]
+    Q = X[1:].T
+    return np.concatenate([(d * d).sum(1) - k.h2,
+                           [q1 @ q2, q1 @ q3, q2 @ q3, q1 @ q1 - 1, q2 @ q2 - 1, np.linalg.det(Q) - 1]])
+
+
+class DKPSolver:
+    """The paper's 12-unknown Newton-Raphson (eqs. 12-15) with preallocated
+    buffers, for one design.  Reuse one instance in a control loop.
+
+    ``tol`` is on the leg-length error |c_i - b_i| - h_i (m) and on the
+    orthonormality equations; ``max_iter`` caps the iterations of one solve.
+    """
+
+    def __init__(self, design: Design, tol: float = 1e-12, max_iter: int = 25, step_tol: float = 1e-8):
+        self.design = design
+        self.k = _kin(design)
+        self.tol = tol
+        self.step_tol = step_tol
+        self.max_iter = max_iter
+        self._J = np.zeros((12, 12), order="F")
+        self._top = np.empty((6, 4, 3))
+        self._f = np.empty(12)
+        self._inv_ftol = (1.0 / (tol * 2.0 * self.k.h)).tolist()   # |f_i| = ||d|^2 - h^2| ~ 2 h err
+        self.iterations = 0
+        self.residual = math.inf
+
+    # -- one Newton solve from s (modified in place) --------------------------
+    def newton(self, X: np.ndarray, b: np.ndarray, max_iter: int | None = None) -> bool:
+        """Newton iterations on X (4, 3) = [p; q1; q2; q3] in place; True if converged.
+
+        Converged means every leg-length error |c_i - b_i| - h_i below ``tol``
+        (m) and every orthonormality equation below ``tol``; or a last step
+        smaller than ``step_tol``, after which (quadratic convergence) the
+        error is orders of magnitude below ``tol``."""
+        k = self.k
+        J, f, top = self._J, self._f, self._top
+        tol, step_tol = self.tol, self.step_tol
+        inv_ftol = self._inv_ftol
+        r_aug, r_aug2, h2 = k.r_aug, k.r_aug2, k.h2
+        max_iter = self.max_iter if max_iter is None else max_iter
+        for it in range(max_iter + 1):
+            d = r_aug @ X
+            d -= b
+            f6 = np.einsum("ij,ij->i", d, d)
+            f6 -= h2
+            l0, l1, l2, l3, l4, l5 = f6.tolist()
+            x1, x2, x3, y1, y2, y3, z1, z2, z3 = X[1:].ravel().tolist()   # q1 = x, q2 = y, q3 = z
+            c23 = (y2 * z3 - y3 * z2, y3 * z1 - y1 * z3, y1 * z2 - y2 * z1)   # q2 x q3
+            g = (x1 * y1 + x2 * y2 + x3 * y3, x1 * z1 + x2 * z2 + x3 * z3, y1 * z1 + y2 * z2 + y3 * z3,
+                 x1 * x1 + x2 * x2 + x3 * x3 - 1.0, y1 * y1 + y2 * y2 + y3 * y3 - 1.0,
+                 x1 * c23[0] + x2 * c23[1] + x3 * c23[2] - 1.0)
+            gmax = max(abs(g[0]), abs(g[1]), abs(g[2]), abs(g[3]), abs(g[4]), abs(g[5]))
+            lmax = max(abs(l0) * inv_ftol[0], abs(l1) * inv_ftol[1], abs(l2) * inv_ftol[2],
+                       abs(l3) * inv_ftol[3], abs(l4) * inv_ftol[4], abs(l5) * inv_ftol[5])
+            self.iterations = it
+            self.residual = max(lmax * tol, gmax)
+            if lmax < 1.0 and gmax < tol:
+                return True
+            if it == max_iter or not self.residual < 1e6:      # diverging, or NaN
+                return False
+            c31 = (z2 * x3 - z3 * x2, z3 * x1 - z1 * x3, z1 * x2 - z2 * x1)   # q3 x q1
+            c12 = (x2 * y3 - x3 * y2, x3 * y1 - x1 * y3, x1 * y2 - x2 * y1)   # q1 x q2
+            np.multiply(r_aug2[:, :, None], d[:, None, :], out=top)
+            J[:6] = top.reshape(6, 12)
+            J[6:, 3:] = ((y1, y2, y3, x1, x2, x3, 0, 0, 0),
+                         (z1, z2, z3, 0, 0, 0, x1, x2, x3),
+                         (0, 0, 0, z1, z2, z3, y1, y2, y3),
+                         (2 * x1, 2 * x2, 2 * x3, 0, 0, 0, 0, 0, 0),
+                         (0, 0, 0, 2 * y1, 2 * y2, 2 * y3, 0, 0, 0),
+                         (c23[0], c23[1], c23[2], c31[0], c31[1], c31[2], c12[0], c12[1], c12[2]))
+            f[:6] = f6
+            f[6:] = g
+            _, _, step, info = dgesv(J, f, overwrite_a=0, overwrite_b=1)
+            if info != 0:
+                self.residual = math.inf
+                return False
+            X -= step.reshape(4, 3)
+            if abs(step).max() < step_tol:
+                self.iterations = it + 1
+                return True
+        return False  # pragma: no cover
+
+    @staticmethod
+    def _to_pose(X: np.ndarray) -> pin.SE3:
+        """Pose of a converged s: Q (orthonormal to the solver tolerance) is
+        made an exact proper rotation through its unit quaternion."""
+        q = pin.Quaternion(X[1:].T)
+        q.normalize()
+        return pin.SE3(q.matrix(), X[0].copy())
+
+    @staticmethod
+    def _from_pose(pose: pin.SE3) -> np.ndarray:
+        X = np.empty((4, 3))
+        X[0] = pose.translation
+        X[1:] = pose.rotation.T
+        return X
+
+    def solve(self, theta, guess=None) -> pin.SE3:
+        """Platform pose for actuated angles ``theta`` (6,), rad.
+
+        With ``guess`` (a pose): Newton from it.  Without: continuation from
+        the home pose along the straight joint-space path from theta = 0, which
+        keeps the assembly mode connected to home.  Raises
+        :class:`NoConvergence` with the iteration count and residual.
+        """
+        th = _theta6(theta)
+        if guess is None:
+            return self._continuation(th)
+        if isinstance(guess, pin.SE3):         # only a seed: Newton copes with a poor one, NaN fails below
+            X = np.empty((4, 3))
+            X[0] = guess.translation
+            X[1:] = guess.rotation.T
+        else:
+            X = self._from_pose(as_pose(guess))
+        b = proximal_points(self.design, th)
+        if not self.newton(X, b):
+            raise NoConvergence(f"DKP Newton did not converge from the given guess in {self.iterations} "
+                                f"iterations (residual {self.residual:.3g}); theta may be unreachable "
+                                "or the guess in another assembly mode: retry without a guess",
+                                self.iterations, self.residual)
+        return self._to_pose(X)
+
+    def _continuation(self, th: np.ndarray) -> pin.SE3:
+        """Predictor-corrector from home (theta = 0) to ``th``."""
+        d = self.design
+        k = self.k
+        X = self._from_pose(d.home)
+        t, dt = 0.0, 1.0
+        total_iter = 0
+        while t < 1.0:
+            dt = min(dt, 1.0 - t)
+            t1 = t + dt
+            # predictor: first-order step along the tangent (K dtheta = J dx)
+            b = proximal_points(d, t * th)
+            c = k.r_aug @ X
+            p = X[0]
+            Kd, J = _kj(k, p, c, b)
+            try:
+                dx = np.linalg.solve(J, Kd * (dt * th))
+            except np.linalg.LinAlgError:
+                raise NoConvergence("DKP continuation met a singular J on the path from home", total_iter,
+                                    math.inf) from None
+            Xp = X.copy()
+            Xp[0] += dx[:3]
+            Xp[1:] = (pin.exp3(dx[3:]) @ X[1:].T).T
+            Xc = Xp.copy()
+            b1 = proximal_points(d, t1 * th)
+            ok = self.newton(Xc, b1, max_iter=6)
+            total_iter += self.iterations
+            if ok:
+                corr = np.abs(Xc - Xp).max()
+                pred = np.abs(dx).max()
+                ok = corr <= 0.3 * pred + 1e-9
+            if ok:
+                X, t = Xc, t1
+                dt = min(2.0 * dt, 1.0)
+            else:
+                dt *= 0.5
+                if dt < 1e-4:
+                    raise NoConvergence(f"DKP continuation from home stalled at {t:.4f} of the path "
+                                        f"(step {dt:.2g}): theta is out of the workspace or the path "
+                                        "crosses a singularity", total_iter, self.residual)
+        self.iterations = total_iter
+        return self._to_pose(X)
+
+
+def _solver(design: Design) -> DKPSolver:
+    s = design._cache.get("dkp")
+    if s is None:
+        s = design._cache["dkp"] = DKPSolver(design)
+    return s
+
+
+def forward_kinematics(design: Design, theta, guess=None) -> pin.SE3:
+    """Direct kinematics: the platform pose for actuated angles theta (rad).
+
+    ``guess``: a pose to start Newton from (e.g. the previous control tick's
+    pose); None for a cold start by continuation from home.  Raises
+    :class:`NoConvergence`.  See :class:`DKPSolver` for tolerances.
+    """
+    return _solver(design).solve(theta, guess)
+
+
+def assembly_modes(design: Design, theta, n_starts: int = 500, seed: int = 0,
+                   radius: float | None = None, dedupe_tol: float = 1e-6) -> list[pin.SE3]:
+    """Distinct DKP solutions (assembly modes) for ``theta``, found by Newton
+    from ``n_starts`` random poses (positions uniform in a ball of ``radius``
+    around home, default the reach h + b of the legs; orientations uniform).
+    Sorted by distance to the home pose."""
+    th = _theta6(theta)
+    k = _kin(design)
+    rng = np.random.default_rng(seed)
+    radius = float((k.h + k.blen).max()) if radius is None else radius
+    b = proximal_points(design, th)
+    solver = DKPSolver(design, max_iter=40)
+    found: list[np.ndarray] = []
+    home = design.home
+    for _ in range(n_starts):
+        v = rng.normal(size=3)
+        pos = home.translation + radius * rng.random() ** (1 / 3) * v / np.linalg.norm(v)
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        X = DKPSolver._from_pose(pin.SE3(pin.Quaternion(q[3], q[0], q[1], q[2]).toRotationMatrix(), pos))
+        if not solver.newton(X, b):
+            continue
+        if not any(np.abs(X - Y).max() < dedupe_tol for Y in found):
+            found.append(X.copy())
+    poses = [DKPSolver._to_pose(X) for X in found]
+    return sorted(poses, key=lambda M: np.linalg.norm(pin.log6(home.actInv(M)).vector))

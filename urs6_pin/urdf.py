@@ -1,0 +1,164 @@
+"""URDF and loop-closure file generated from a :class:`~urs6_pin.design.Design`.
+
+The URDF is the robot opened into a tree: the platform hangs from the base on a
+``floating`` joint, and each leg ``legN`` (N = 1..6) is a chain of three
+``revolute`` joints::
+
+    base --legN_motor (axis u_i, at A_i)--> legN_yoke
+         --legN_twist (axis A_i B_i)------> legN_proximal
+         --legN_elbow (at B_i, axis normal to the home leg plane)--> legN_distal
+         --legN_tip_fixed-----------------> legN_tip   (distal tip, |B_i tip| = h_i)
+    platform --legN_ball_fixed------------> legN_ball  (C_i on the platform)
+
+All joint angles are zero at the home pose, where every ``legN_tip`` frame
+coincides with its ``legN_ball`` frame.  The six spherical joints are the 3D
+point closures between those frame pairs, written to ``urs6_closures.yaml`` in
+the "extended URDF" convention of Pinocchio's parallel-robot tooling (Gepetto's
+``example-parallel-robots``): ``closed_loop`` (frame pairs), ``type`` ('3d') and
+``name_mot`` (actuated joints).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .conventions import N_LEGS
+from .design import Design, LinkInertia
+
+__all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names",
+           "elbow_joint_limits", "URDF_NAME", "CLOSURES_NAME"]
+
+URDF_NAME = "urs6.urdf"
+CLOSURES_NAME = "urs6_closures.yaml"
+MAX_JOINT_VELOCITY = 20.0   # rad/s, a URDF attribute only: the robot is slow by design
+
+
+def leg_names(i: int) -> dict:
+    """Joint and frame names of leg i (0-based)."""
+    n = f"leg{i + 1}"
+    return dict(motor=f"{n}_motor", twist=f"{n}_twist", elbow=f"{n}_elbow", yoke=f"{n}_yoke",
+                proximal=f"{n}_proximal", distal=f"{n}_distal", tip=f"{n}_tip", ball=f"{n}_ball")
+
+
+def _fmt(x) -> str:
+    return " ".join(f"{float(v):.17g}" if abs(v) > 1e-300 else "0" for v in np.ravel(x))
+
+
+def _rpy(R: np.ndarray) -> np.ndarray:
+    import pinocchio as pin
+    return pin.rpy.matrixToRpy(R)
+
+
+def _leg_frame(u: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Rotation whose z is u and x the crank direction r projected normal to u."""
+    x = r - u * (u @ r)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(u, x), u])
+
+
+def _slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
+    return link.transverse * (np.eye(3) - np.outer(n, n)) + link.axial * np.outer(n, n)
+
+
+def _inertial(mass: float, com: np.ndarray, I: np.ndarray) -> str:
+    return (f'    <inertial>\n      <origin xyz="{_fmt(com)}" rpy="0 0 0"/>\n      <mass value="{mass:.17g}"/>\n'
+            f'      <inertia ixx="{I[0, 0]:.17g}" ixy="{I[0, 1]:.17g}" ixz="{I[0, 2]:.17g}" '
+            f'iyy="{I[1, 1]:.17g}" iyz="{I[1, 2]:.17g}" izz="{I[2, 2]:.17g}"/>\n    </inertial>\n')
+
+
+def elbow_joint_limits(design: Design, i: int) -> tuple[float, float]:
+    """Limits (rad) of the elbow joint of leg i from the interior-angle range.
+
+    The elbow axis is normal to the plane of A_i B_i C_i at home, so a rotation
+    beta increases the exterior angle: interior = pi - (phi0 + beta)."""
+    c_home = design.home.act(design.c_platform[i])
+    r = design.b0[i] - design.a[i]
+    d = c_home - design.b0[i]
+    phi0 = math.acos(np.clip(r @ d / (np.linalg.norm(r) * np.linalg.norm(d)), -1, 1))
+    lo, hi = design.limits.elbow
+    return math.pi - hi - phi0, math.pi - lo - phi0
+
+
+def urdf_string(design: Design) -> str:
+    """The URDF text of a design (deterministic: same design, same bytes)."""
+    out = [f'<?xml version="1.0"?>\n<!-- Generated from {Path(design.source).name} by urs6_pin.urdf; '
+           f'do not edit: run `urs6 urdf` -->\n<robot name="urs6">\n']
+    out.append('  <link name="base"/>\n')
+    out.append('  <joint name="platform_free" type="floating">\n    <parent link="base"/>\n'
+               '    <child link="platform"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n  </joint>\n')
+    out.append('  <link name="platform">\n' + _inertial(design.platform_mass, design.platform_com,
+                                                       design.platform_inertia) + '  </link>\n')
+    R_home, p_home = design.home.rotation, design.home.translation
+    effort = design.motor.peak_torque
+    for i in range(N_LEGS):
+        n = leg_names(i)
+        a, u, b0 = design.a[i], design.u[i], design.b0[i]
+        c_home = R_home @ design.c_platform[i] + p_home
+        r = b0 - a
+        F = _leg_frame(u, r)
+        r_loc = F.T @ r
+        nr = r_loc / np.linalg.norm(r_loc)
+        d_loc = F.T @ (c_home - b0)
+        nd = d_loc / np.linalg.norm(d_loc)
+        e = np.cross(nr, nd)
+        e /= np.linalg.norm(e)
+        lo, hi = design.limits.theta[i]
+        tlo, thi = design.limits.twist
+        elo, ehi = elbow_joint_limits(design, i)
+        out.append(f'  <!-- leg {i + 1} -->\n')
+        out.append(f'  <joint name="{n["motor"]}" type="revolute">\n    <parent link="base"/>\n'
+                   f'    <child link="{n["yoke"]}"/>\n    <origin xyz="{_fmt(a)}" rpy="{_fmt(_rpy(F))}"/>\n'
+                   f'    <axis xyz="0 0 1"/>\n    <limit lower="{lo:.17g}" upper="{hi:.17g}" '
+                   f'effort="{effort:.17g}" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        Iy = design.yoke.transverse * np.eye(3)
+        out.append(f'  <link name="{n["yoke"]}">\n' + _inertial(design.yoke.mass, np.zeros(3), Iy) + '  </link>\n')
+        out.append(f'  <joint name="{n["twist"]}" type="revolute">\n    <parent link="{n["yoke"]}"/>\n'
+                   f'    <child link="{n["proximal"]}"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n'
+                   f'    <axis xyz="{_fmt(nr)}"/>\n    <limit lower="{tlo:.17g}" upper="{thi:.17g}" '
+                   f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        pr = design.proximal
+        out.append(f'  <link name="{n["proximal"]}">\n'
+                   + _inertial(pr.mass, pr.com_fraction * r_loc, _slender_inertia(pr, nr)) + '  </link>\n')
+        out.append(f'  <joint name="{n["elbow"]}" type="revolute">\n    <parent link="{n["proximal"]}"/>\n'
+                   f'    <child link="{n["distal"]}"/>\n    <origin xyz="{_fmt(r_loc)}" rpy="0 0 0"/>\n'
+                   f'    <axis xyz="{_fmt(e)}"/>\n    <limit lower="{elo:.17g}" upper="{ehi:.17g}" '
+                   f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        di = design.distal
+        out.append(f'  <link name="{n["distal"]}">\n'
+                   + _inertial(di.mass, di.com_fraction * d_loc, _slender_inertia(di, nd)) + '  </link>\n')
+        out.append(f'  <joint name="{n["tip"]}_fixed" type="fixed">\n    <parent link="{n["distal"]}"/>\n'
+                   f'    <child link="{n["tip"]}"/>\n    <origin xyz="{_fmt(d_loc)}" rpy="0 0 0"/>\n  </joint>\n'
+                   f'  <link name="{n["tip"]}"/>\n')
+        out.append(f'  <joint name="{n["ball"]}_fixed" type="fixed">\n    <parent link="platform"/>\n'
+                   f'    <child link="{n["ball"]}"/>\n    <origin xyz="{_fmt(design.c_platform[i])}" rpy="0 0 0"/>\n'
+                   f'  </joint>\n  <link name="{n["ball"]}"/>\n')
+    out.append('</robot>\n')
+    return "".join(out)
+
+
+def closures_dict(design: Design) -> dict:
+    """Loop closures in the extended-URDF YAML convention."""
+    names = [leg_names(i) for i in range(N_LEGS)]
+    return {"closed_loop": [[n["tip"], n["ball"]] for n in names],
+            "type": ["3d"] * N_LEGS,
+            "name_mot": [n["motor"] for n in names]}
+
+
+def closures_string(design: Design) -> str:
+    head = ("# Loop closures of urs6.urdf (the six spherical joints at C_i), generated by urs6_pin.urdf.\n"
+            "# closed_loop: frame pairs that coincide; type: 3d = point contact (ball joint);\n"
+            "# name_mot: actuated joints.\n")
+    return head + yaml.safe_dump(closures_dict(design), default_flow_style=None, sort_keys=False)
+
+
+def write_robot_description(design: Design, folder) -> tuple[Path, Path]:
+    """Write ``urs6.urdf`` and ``urs6_closures.yaml`` into ``folder``."""
+    folder = Path(folder)
+    u = folder / URDF_NAME
+    c = folder / CLOSURES_NAME
+    u.write_text(urdf_string(design))
+    c.write_text(closures_string(design))
+    return u, c
