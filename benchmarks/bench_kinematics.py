@@ -33,29 +33,24 @@ def median_us(fn, args_list):
     return statistics.median(ts) / 1e3
 
 
-def scipy_dkp(design, theta, guess: pin.SE3) -> pin.SE3:
-    """Baseline: scipy.optimize.root (MINPACK hybrj) on eq. 13 with its analytic Jacobian."""
+def scipy_dkp(design, theta, guess: pin.SE3, analytic_jacobian: bool = False) -> pin.SE3:
+    """Baseline: scipy.optimize.root (MINPACK hybrd/hybrj, its default method)
+    on eq. 13, from the same guess, with MINPACK's finite-difference Jacobian
+    (the plain call) or with our analytic 12x12 Jacobian."""
     b = u.proximal_points(design, theta)
     solver = u.DKPSolver(design)
 
     def fun(s):
-        f = kin.dkp_residual(design, s, b)
-        X = s.reshape(4, 3).copy()
-        solver.newton(X, b, max_iter=0)       # evaluates f only
-        return f
+        return kin.dkp_residual(design, s, b)
 
     def jac(s):
-        solver.newton(s.reshape(4, 3).copy(), b, max_iter=1)
-        return np.array(solver._J)
+        return solver.jacobian(s, b)
 
     s0 = np.concatenate([guess.translation, guess.rotation.T.ravel()])
-    r = root(fun, s0, jac=jac, method="hybr", options={"xtol": 1e-13})
+    r = root(fun, s0, jac=jac if analytic_jacobian else None, method="hybr", options={"xtol": 1e-13})
     if not r.success:
         raise RuntimeError(r.message)
-    return DKP_TO_POSE(r.x.reshape(4, 3))
-
-
-DKP_TO_POSE = u.DKPSolver._to_pose
+    return u.DKPSolver._to_pose(np.vstack([r.x[3:].reshape(3, 3), r.x[:3]]))
 
 
 def main():
@@ -106,12 +101,14 @@ def main():
         its.append(solver.iterations)
     n_base = min(len(warm), 1000)
     t_base = median_us(lambda th, g: scipy_dkp(d, th, g), warm[:n_base])
+    t_base_j = median_us(lambda th, g: scipy_dkp(d, th, g, True), warm[:n_base])
     err = max(np.abs(solver.solve(*warm[i]).homogeneous - traj[i + 1].homogeneous).max() for i in range(200))
     err_b = max(np.abs(scipy_dkp(d, *warm[i]).homogeneous - traj[i + 1].homogeneous).max() for i in range(200))
     print(f"warm DKP (12-unknown Newton, previous tick as guess, up to {speed:.2f} m/s): {t_dkp:.1f} us median, "
           f"{statistics.mean(its):.2f} iterations on average, max error {err:.1e}   target <= 40 us")
-    print(f"baseline scipy.optimize.root (hybr, analytic Jacobian) on eq. 13: {t_base:.1f} us median, max error "
+    print(f"baseline scipy.optimize.root(method='hybr') on eq. 13, same guess: {t_base:.1f} us median, max error "
           f"{err_b:.1e}; ratio {t_base / t_dkp:.1f}x   target >= 10x")
+    print(f"  (the same given our analytic 12x12 Jacobian: {t_base_j:.1f} us median; ratio {t_base_j / t_dkp:.1f}x)")
 
     # cold DKP from home: lands in the assembly mode of the pose that produced theta
     R, p = tw.sample(d, n_cold, rng, boundary_fraction=0.2)

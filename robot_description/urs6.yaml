@@ -8,7 +8,7 @@
 # so that the working mode covers the target workspace (12 cm sphere around
 # home, tilt <= 30 deg, torsion <= 60 deg) with margins on |K_ii|, on the
 # dimensionless J, the elbow angle, the ball-joint cone and the motor range:
-# base_radius=8.000000e-02, base_half_angle=6.821766e-01, axis_azimuth=1.333716e+00, axis_elevation=3.459278e-01, crank_length=1.000000e-01, crank_angle=-1.147608e+00, platform_radius=3.000000e-02, platform_half_angle=7.217665e-01, home_height=2.183082e-01
+# base_radius=1.038777e-01, base_half_angle=3.289838e-01, axis_azimuth=-3.698594e-01, axis_elevation=1.163770e-01, crank_length=1.514068e-01, crank_angle=-1.137945e+00, platform_radius=2.000000e-02, platform_half_angle=3.611238e-01, home_height=4.060708e-01
 name: urs6-default
 
 # One entry per leg (the paper's legs 1..6 are entries 0..5):
@@ -16,36 +16,36 @@ name: urs6-default
 #   b0  B_i at theta_i = 0, i.e. at home       h  distal link length |C_i - B_i|
 #   c   ball-joint centre C_i (platform body frame)
 legs:
-  - {a: [0.062096180853935, -0.050438718494381, 0.000000000000000], u: [0.849102250605380, -0.405039677838005, 0.339069649767955],
-     b0: [0.088784687742518, 0.037851276752287, 0.038634186149075], h: 0.199999999913444,
-     c: [0.022519192163224, -0.019821351727766, 0.000000000000000]}
-  - {a: [0.062096180853935, 0.050438718494381, 0.000000000000000], u: [-0.849102250605380, -0.405039677838005, -0.339069649767955],
-     b0: [0.088784687742518, -0.037851276752287, 0.038634186149075], h: 0.199999999913444,
-     c: [0.022519192163224, 0.019821351727766, 0.000000000000000]}
-  - {a: [0.012633121123498, 0.078996229344691, 0.000000000000000], u: [-0.073776474754312, 0.937863958353802, 0.339069649767955],
-     b0: [-0.077172511104415, 0.057964156675946, 0.038634186149075], h: 0.199999999913444,
-     c: [0.005906198051980, 0.029412868349938, 0.000000000000000]}
-  - {a: [-0.074729301977433, 0.028557510850310, 0.000000000000000], u: [0.775325775851067, -0.532824280515797, -0.339069649767955],
-     b0: [-0.011612176638103, 0.095815433428233, 0.038634186149075], h: 0.199999999913444,
-     c: [-0.028425390215204, 0.009591516622172, 0.000000000000000]}
-  - {a: [-0.074729301977433, -0.028557510850310, 0.000000000000000], u: [-0.775325775851068, -0.532824280515797, 0.339069649767955],
-     b0: [-0.011612176638103, -0.095815433428233, 0.038634186149075], h: 0.199999999913444,
-     c: [-0.028425390215204, -0.009591516622172, 0.000000000000000]}
-  - {a: [0.012633121123498, -0.078996229344691, 0.000000000000000], u: [0.073776474754313, 0.937863958353802, -0.339069649767955],
-     b0: [-0.077172511104415, -0.057964156675945, 0.038634186149075], h: 0.199999999913444,
-     c: [0.005906198051980, -0.029412868349938, 0.000000000000000]}
+  - {a: [0.098306837875778, -0.033560956881007, 0.000000000000000], u: [-0.040587791738061, 0.992406198466616, 0.116114462522402],
+     b0: [-0.038720080848178, -0.046545631783667, 0.063079582505784], h: 0.349999653113516,
+     c: [0.018710007260140, -0.007066514581143, 0.000000000000000]}
+  - {a: [0.098306837875778, 0.033560956881007, 0.000000000000000], u: [0.040587791738061, 0.992406198466616, -0.116114462522402],
+     b0: [-0.038720080848178, 0.046545631783667, 0.063079582505784], h: 0.349999653113516,
+     c: [0.018710007260140, 0.007066514581143, 0.000000000000000]}
+  - {a: [-0.020088777703622, 0.101916697406645, 0.000000000000000], u: [-0.839155082876201, -0.531353157961981, 0.116114462522402],
+     b0: [0.059669739983941, -0.010259757759276, 0.063079582505784], h: 0.349999653113516,
+     c: [-0.003235222486587, 0.019736598882844, 0.000000000000000]}
+  - {a: [-0.078218060172155, 0.068355740525638, 0.000000000000000], u: [-0.879742874614262, -0.461053040504635, -0.116114462522402],
+     b0: [-0.020949659135763, -0.056805389542943, 0.063079582505784], h: 0.349999653113516,
+     c: [-0.015474784773553, 0.012670084301701, 0.000000000000000]}
+  - {a: [-0.078218060172156, -0.068355740525638, 0.000000000000000], u: [0.879742874614262, -0.461053040504636, 0.116114462522402],
+     b0: [-0.020949659135763, 0.056805389542943, 0.063079582505784], h: 0.349999653113516,
+     c: [-0.015474784773553, -0.012670084301701, 0.000000000000000]}
+  - {a: [-0.020088777703622, -0.101916697406645, 0.000000000000000], u: [0.839155082876200, -0.531353157961982, -0.116114462522402],
+     b0: [0.059669739983941, 0.010259757759276, 0.063079582505784], h: 0.349999653113516,
+     c: [-0.003235222486587, -0.019736598882844, 0.000000000000000]}
 platform:
   # reference point P (the pose's origin) in the platform body frame: the
   # centre of the ball-joint circle.  The tool point is set by the controllers.
   reference_point: [0.0, 0.0, 0.0]
-  # pocketed aluminium plate with tool flange, estimate: 60 g, as a disc of
-  # radius 0.040 m (I_zz = m r^2 / 2, I_xx = I_yy = m r^2 / 4)
-  mass: 0.060
+  # pocketed aluminium plate with tool flange, estimate: 50 g, as a disc of
+  # radius 0.030 m (I_zz = m r^2 / 2, I_xx = I_yy = m r^2 / 4)
+  mass: 0.050
   com: [0.0, 0.0, 0.0]
-  inertia: [[2.400000e-05, 0.0, 0.0], [0.0, 2.400000e-05, 0.0], [0.0, 0.0, 4.800000e-05]]
+  inertia: [[1.125000e-05, 0.0, 0.0], [0.0, 1.125000e-05, 0.0], [0.0, 0.0, 2.250000e-05]]
 
 home:
-  position: [0.0, 0.0, 0.218308202]
+  position: [0.0, 0.0, 0.406070750707477]
   rpy_deg: [0.0, 0.0, 0.0]
 
 # IKP branch of each leg in the working mode (0: eq. 10 root, K_ii > 0;
@@ -55,7 +55,7 @@ working_mode: [0, 0, 0, 0, 0, 0]
 limits:
   # actuated joint range about home; the motors turn freely, the limit keeps the
   # proximal links clear of the base plate (our choice)
-  theta_deg: [-120.0, 120.0]
+  theta_deg: [-90.0, 90.0]
   # second dof of the U joint (proximal link about A_i B_i), typical of a
   # cross-pin universal joint (our choice)
   twist_deg: [-90.0, 90.0]
@@ -68,12 +68,12 @@ limits:
 links:
   # U-joint cross and pins at A_i (estimate: 4 g steel, about a point)
   yoke: {mass: 0.004, com_fraction: 0.0, inertia_axial: 2.0e-7, inertia_transverse: 2.0e-7}
-  # aluminium crank 10 x 6 mm, 0.100 m, plus bearing and clevis at B_i
-  # (estimate: 20 g; I_t = m L^2 / 12, I_a = m (w^2 + t^2) / 12)
-  proximal: {mass: 0.020, com_fraction: 0.5, inertia_axial: 2.3e-7, inertia_transverse: 1.666667e-05}
-  # carbon tube 8/6 mm, 0.200 m, with an aluminium clevis and a ball-joint
-  # housing at the ends (estimate: 12 g; half the mass in the ends)
-  distal: {mass: 0.012, com_fraction: 0.5, inertia_axial: 1.0e-7, inertia_transverse: 8.000000e-05}
+  # aluminium tube 10/8 mm, 0.151 m (12 g), plus bearing and clevis at B_i
+  # (6 g): estimate 18 g; I_t = m L^2 / 12, I_a = m r^2
+  proximal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 4.1e-7, inertia_transverse: 3.438602e-05}
+  # carbon tube 8/6 mm, 0.350 m (12 g), with an aluminium clevis and a
+  # ball-joint housing at the ends (6 g): estimate 18 g
+  distal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 1.5e-7, inertia_transverse: 3.062494e-04}
 
 motor:
   # Maxon EC 90 flat, 260 W, direct drive (paper sec. 6)

@@ -139,14 +139,13 @@ def test_dkp_jacobian_is_the_derivative_of_eq_13(design, rng):
     theta = u.inverse_kinematics(design, pose)
     b = u.proximal_points(design, theta)
     s = np.concatenate([pose.translation + 0.003, (pose.rotation + 0.01 * rng.normal(size=(3, 3))).T.ravel()])
-    solver = u.DKPSolver(design)
-    solver.newton(s.reshape(4, 3).copy(), b, max_iter=1)     # one iteration fills solver._J at s
+    J = u.DKPSolver(design).jacobian(s, b)
     Jfd = np.empty((12, 12))
     for j in range(12):
         e = np.zeros(12)
         e[j] = 1e-6
         Jfd[:, j] = (kin.dkp_residual(design, s + e, b) - kin.dkp_residual(design, s - e, b)) / 2e-6
-    assert np.abs(solver._J - Jfd).max() < 1e-8
+    assert np.abs(J - Jfd).max() < 1e-8
 
 
 def test_dkp_raises_on_unreachable_theta(design):
@@ -355,3 +354,52 @@ def test_bad_branch_and_twist_raise(design):
 def test_exceptions_share_a_base_class():
     for e in (u.UnreachablePose, u.NoConvergence, u.SingularConfiguration, u.InvalidInput, u.DesignError):
         assert issubclass(e, u.Urs6Error)
+
+
+def test_batch_jacobians_equal_single(design, target, rng):
+    R, p = target.sample(design, 50, rng)
+    Kd, J = kin.jacobians_batch(design, R, p)
+    m = kin.singularity_measures_batch(design, R, p)
+    for i in range(50):
+        K1, J1 = u.jacobians(design, pin.SE3(R[i], p[i]))
+        assert np.abs(np.diag(K1) - Kd[i]).max() < 1e-15 and np.abs(J1 - J[i]).max() < 1e-15
+        m1 = u.singularity_measures(design, pin.SE3(R[i], p[i]))
+        assert np.allclose([m1.det_J, m1.sigma_min, m1.k_min], [m.det_J[i], m.sigma_min[i], m.k_min[i]],
+                           rtol=1e-12, atol=0)
+
+
+def _sphere_points(radius, spacing):
+    g = np.arange(-radius, radius + 1e-12, spacing)
+    X, Y, Z = np.meshgrid(g, g, g, indexing="ij")
+    P = np.column_stack([X.ravel(), Y.ravel(), Z.ravel()])
+    P = P[np.linalg.norm(P, axis=1) <= radius]
+    v = np.random.default_rng(0).normal(size=(2000, 3))
+    return np.vstack([P, radius * v / np.linalg.norm(v, axis=1, keepdims=True)])
+
+
+def test_default_design_is_sound_over_the_12cm_sphere_at_home_orientation(design):
+    """Issue 2 item 3: every point of the 12 cm sphere reachable in the working
+    mode, det J with the sign it has at home and away from zero, no K_ii
+    changing sign (grid at 5 mm plus 2000 points on the sphere)."""
+    P = design.home.translation + _sphere_points(0.06, 0.005)
+    R = np.broadcast_to(design.home.rotation, (len(P), 3, 3))
+    theta, ok = u.inverse_kinematics_batch(design, R, P, return_mask=True)
+    assert ok.all(), f"{(~ok).sum()} unreachable points"
+    m = kin.singularity_measures_batch(design, R, P, theta)
+    home = u.singularity_measures(design, design.home)
+    assert (np.sign(m.det_J) == np.sign(home.det_J)).all()
+    assert m.sigma_min.min() > 0.1
+    Kd, _ = kin.jacobians_batch(design, R, P, theta)
+    Kh, _ = u.jacobians(design, design.home)
+    assert (np.sign(Kd) == np.sign(np.diag(Kh))).all()
+    assert m.k_min.min() > 0.3
+
+
+def test_default_design_covers_the_6d_target_workspace(design, target, rng):
+    """Tilt <= 30 deg and torsion <= 60 deg throughout the 12 cm sphere, no singularity."""
+    R, P = target.sample(design, 20_000, rng, boundary_fraction=0.5)
+    theta, ok = u.inverse_kinematics_batch(design, R, P, return_mask=True)
+    assert ok.all(), f"{(~ok).sum()} unreachable poses"
+    m = kin.singularity_measures_batch(design, R, P, theta)
+    assert (np.sign(m.det_J) == np.sign(u.singularity_measures(design, design.home).det_J)).all()
+    assert m.sigma_min.min() > 0.02 and m.k_min.min() > 0.15

@@ -16,7 +16,7 @@ from urs6_pin.geometry import SymmetricGeometry, symmetric_legs
 from urs6_pin.rotations import tilt_torsion_to_rotation
 
 
-def target_samples(n, rng, radius=0.06, tilt=np.radians(30), torsion=np.radians(60)):
+def target_samples(n, rng, radius=0.06, tilt=np.radians(30), torsion=np.radians(60), home_fraction=0.25):
     v = rng.normal(size=(n, 3)); v /= np.linalg.norm(v, axis=1, keepdims=True)
     r = radius * rng.random(n) ** (1 / 3)
     r[: n // 3] = radius                      # a third on the sphere surface
@@ -25,6 +25,7 @@ def target_samples(n, rng, radius=0.06, tilt=np.radians(30), torsion=np.radians(
     ti = tilt * np.sqrt(rng.random(n)); ti[: n // 2] = tilt
     to = rng.uniform(-torsion, torsion, n); to[: n // 4] = torsion * np.sign(to[: n // 4])
     R = tilt_torsion_to_rotation(az, ti, to)
+    R[n - int(home_fraction * n):] = np.eye(3)      # a quarter at the home orientation (force target)
     return R, P
 
 
@@ -64,7 +65,12 @@ def evaluate(g, R, P, full=False):
     dh = (b0 - c_home) / h[:, None]
     dl = np.einsum("njk,nij->nik", R, -d) / h[:, None]         # R^T (b - c)
     cone = np.degrees(np.arccos(np.clip((dl * dh).sum(-1), -1, 1)))
-    res = dict(kmin=kn.min(), sigmin=sig.min(), elbow_lo=elbow.min(), elbow_hi=elbow.max(),
+    Kd = (np.cross(b - a, ca) * u).sum(-1)
+    A = Kd[..., :, None] * np.linalg.inv(np.swapaxes(J, -1, -2))      # tau = K J^-T f
+    force = 1.0 / np.linalg.norm(A[..., :3], axis=-1).max(-1)           # N per Nm, worst direction
+    home_orient = np.abs(R - np.eye(3)).max(axis=(1, 2)) < 1e-12
+    res = dict(force_home=force[home_orient].min() if home_orient.any() else np.inf, force=force.min(),
+               kmin=kn.min(), sigmin=sig.min(), elbow_lo=elbow.min(), elbow_hi=elbow.max(),
                cone=cone.max(), theta=np.degrees(np.abs(th)).max(), h=h.mean(), Lc=Lc,
                zc_min=c[..., 2].min(), zb_min=b[..., 2].min())
     return res
@@ -78,13 +84,14 @@ def cost(x, R, P):
         return 10.0
     # margins, each ~1 when comfortable
     terms = [e["kmin"] / 0.35, e["sigmin"] / 0.25, (e["elbow_lo"] - 15) / 25, (165 - e["elbow_hi"]) / 25,
-             (55 - e["cone"]) / 20, (120 - e["theta"]) / 40, e["zb_min"] / 0.02 + 1.0]
+             (55 - e["cone"]) / 20, (120 - e["theta"]) / 40, e["zb_min"] / 0.02 + 1.0,
+             e["force_home"] / 12.0, e["force"] / 6.0]
     soft = -np.log(np.exp(-8 * np.array(terms)).sum()) / 8      # soft minimum
-    return -soft + 0.3 * max(0.0, e["h"] - 0.3) / 0.05
+    return -soft + 0.3 * max(0.0, e["h"] - 0.35) / 0.05
 
 
 BOUNDS = [(0.08, 0.22), (np.radians(5), np.radians(55)), (-np.pi, np.pi), (-1.2, 1.2),
-          (0.04, 0.16), (-np.pi, np.pi), (0.025, 0.08), (np.radians(5), np.radians(55)), (0.05, 0.35)]
+          (0.04, 0.20), (-np.pi, np.pi), (0.02, 0.08), (np.radians(5), np.radians(55)), (0.05, 0.45)]
 
 if __name__ == "__main__":
     seed = int(sys.argv[1]) if len(sys.argv) > 1 else 0

@@ -12,8 +12,12 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 from urs6_pin.geometry import SymmetricGeometry, symmetric_legs  # noqa: E402
 
-# result of `python tools/choose_geometry.py 0 200` (see its docstring)
-GEOMETRY = SymmetricGeometry()
+# result of `python tools/choose_geometry.py 5 300` (see its docstring)
+GEOMETRY = SymmetricGeometry(base_radius=0.1038776790263591, base_half_angle=0.32898381271526606,
+                             axis_azimuth=-0.3698593981417404, axis_elevation=0.11637697858541754,
+                             crank_length=0.15140677648775608, crank_angle=-1.1379453516397167,
+                             platform_radius=0.02, platform_half_angle=0.36112375467795743,
+                             home_height=0.4060707507074766)
 
 TEMPLATE = """\
 # urs6 design data: geometry, working mode, limits, masses, motors, drives.
@@ -39,9 +43,9 @@ platform:
   # reference point P (the pose's origin) in the platform body frame: the
   # centre of the ball-joint circle.  The tool point is set by the controllers.
   reference_point: [0.0, 0.0, 0.0]
-  # pocketed aluminium plate with tool flange, estimate: 60 g, as a disc of
+  # pocketed aluminium plate with tool flange, estimate: 50 g, as a disc of
   # radius {pr:.3f} m (I_zz = m r^2 / 2, I_xx = I_yy = m r^2 / 4)
-  mass: 0.060
+  mass: 0.050
   com: [0.0, 0.0, 0.0]
   inertia: [[{pIt:.6e}, 0.0, 0.0], [0.0, {pIt:.6e}, 0.0], [0.0, 0.0, {pIa:.6e}]]
 
@@ -56,7 +60,7 @@ working_mode: {mode}
 limits:
   # actuated joint range about home; the motors turn freely, the limit keeps the
   # proximal links clear of the base plate (our choice)
-  theta_deg: [-120.0, 120.0]
+  theta_deg: [-90.0, 90.0]
   # second dof of the U joint (proximal link about A_i B_i), typical of a
   # cross-pin universal joint (our choice)
   twist_deg: [-90.0, 90.0]
@@ -69,12 +73,12 @@ limits:
 links:
   # U-joint cross and pins at A_i (estimate: 4 g steel, about a point)
   yoke: {{mass: 0.004, com_fraction: 0.0, inertia_axial: 2.0e-7, inertia_transverse: 2.0e-7}}
-  # aluminium crank 10 x 6 mm, {bl:.3f} m, plus bearing and clevis at B_i
-  # (estimate: 20 g; I_t = m L^2 / 12, I_a = m (w^2 + t^2) / 12)
-  proximal: {{mass: 0.020, com_fraction: 0.5, inertia_axial: 2.3e-7, inertia_transverse: {prIt:.6e}}}
-  # carbon tube 8/6 mm, {hl:.3f} m, with an aluminium clevis and a ball-joint
-  # housing at the ends (estimate: 12 g; half the mass in the ends)
-  distal: {{mass: 0.012, com_fraction: 0.5, inertia_axial: 1.0e-7, inertia_transverse: {diIt:.6e}}}
+  # aluminium tube 10/8 mm, {bl:.3f} m (12 g), plus bearing and clevis at B_i
+  # (6 g): estimate 18 g; I_t = m L^2 / 12, I_a = m r^2
+  proximal: {{mass: 0.018, com_fraction: 0.5, inertia_axial: 4.1e-7, inertia_transverse: {prIt:.6e}}}
+  # carbon tube 8/6 mm, {hl:.3f} m (12 g), with an aluminium clevis and a
+  # ball-joint housing at the ends (6 g): estimate 18 g
+  distal: {{mass: 0.018, com_fraction: 0.5, inertia_axial: 1.5e-7, inertia_transverse: {diIt:.6e}}}
 
 motor:
   # Maxon EC 90 flat, 260 W, direct drive (paper sec. 6)
@@ -105,9 +109,9 @@ def main(g: SymmetricGeometry = GEOMETRY, path: Path = ROOT / "robot_description
     params = ", ".join(f"{k}={v:.6e}" for k, v in g.as_dict().items())
     pr = g.platform_radius + 0.01
     bl, hl = g.crank_length, float(h.mean())
-    text = TEMPLATE.format(params=params, legs=legs, pr=pr, pIt=0.06 * pr ** 2 / 4, pIa=0.06 * pr ** 2 / 2,
-                           zh=g.home_height, mode=mode, bl=bl, prIt=0.020 * bl ** 2 / 12, hl=hl,
-                           diIt=0.006 * hl ** 2 / 12 + 0.006 * (hl / 2) ** 2)
+    text = TEMPLATE.format(params=params, legs=legs, pr=pr, pIt=0.05 * pr ** 2 / 4, pIa=0.05 * pr ** 2 / 2,
+                           zh=g.home_height, mode=mode, bl=bl, prIt=0.018 * bl ** 2 / 12, hl=hl,
+                           diIt=0.012 * hl ** 2 / 12 + 0.006 * (hl / 2) ** 2)
     path.write_text(text)
     from urs6_pin.design import load_design
     from urs6_pin.urdf import write_robot_description

@@ -47,6 +47,7 @@ __all__ = [
     "forward_kinematics", "assembly_modes", "DKPSolver", "dkp_residual",
     "jacobians", "jacobian_derivatives", "joint_velocities", "joint_accelerations",
     "singularity_measures", "SingularityMeasures", "Reachability", "branch_bits",
+    "jacobians_batch", "singularity_measures_batch",
 ]
 
 TWO_PI = 2.0 * math.pi
@@ -77,7 +78,9 @@ class _Leg:
                 self.klm_flat[kk * 6 + i, 3 * i:3 * i + 3] = self.klm[kk, i]
         self.base_b = self.a + self.w                    # b_i = base_b + cos v + sin m
         self.cp = d.c_platform
-        self.r_aug = np.hstack([np.ones((N_LEGS, 1)), d.c_platform])  # (6, 4): c = r_aug @ [p; q1; q2; q3]
+        # (6, 4): c = r_aug @ X with the DKP's internal X = [q1; q2; q3; p] (rows), i.e.
+        # X = pose.homogeneous[:3].T; the public s keeps the paper's order [p, q1, q2, q3]
+        self.r_aug = np.hstack([d.c_platform, np.ones((N_LEGS, 1))])
         self.r_aug2 = 2.0 * self.r_aug
         self.mode_sign = np.where(d.working_mode == 0, 1.0, -1.0)
         self.char_length = float(np.linalg.norm(d.c_platform, axis=1).mean())
@@ -130,7 +133,7 @@ def _theta6(theta, name="theta") -> np.ndarray:
     th = np.asarray(theta, dtype=float)
     if th.shape != (N_LEGS,):
         raise InvalidInput(f"{name} must have shape (6,), got {th.shape}")
-    if not math.isfinite(th.sum()):
+    if not math.isfinite(th @ th):
         raise InvalidInput(f"{name} contains NaN or inf")
     return th
 
@@ -233,10 +236,10 @@ def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
     """
     if isinstance(pose, pin.SE3):
         R, p = pose.rotation, pose.translation
+        _check_rp(R, p)
     else:
-        pose = as_pose(pose)
+        pose = as_pose(pose)                           # validates
         R, p = pose.rotation, pose.translation
-    _check_rp(R, p)
     k = _kin(design)
     ca = k.cp @ R.T
     ca += p - k.a
@@ -438,15 +441,43 @@ def singularity_measures(design: Design, pose, theta=None) -> SingularityMeasure
                                float(s[0] / s[-1]) if s[-1] > 0 else math.inf)
 
 
+def jacobians_batch(design: Design, rotations, positions, theta=None):
+    """K diagonals (N, 6) and J (N, 6, 6) for N poses (working-mode IKP unless
+    ``theta`` (N, 6) is given).  Raises :class:`UnreachablePose` like
+    :func:`inverse_kinematics_batch`."""
+    k = _kin(design)
+    R = np.asarray(rotations, dtype=float)
+    P = np.asarray(positions, dtype=float)
+    th = inverse_kinematics_batch(design, R, P) if theta is None else np.asarray(theta, dtype=float)
+    c = np.einsum("njk,ik->nij", R, k.cp) + P[:, None, :]
+    b = proximal_points(design, th)
+    d = c - b
+    Kd = (np.cross(b - k.a, c - k.a) * k.u).sum(-1)
+    J = np.concatenate([d, np.cross(c - P[:, None, :], d)], axis=-1)
+    return Kd, J
+
+
+def singularity_measures_batch(design: Design, rotations, positions, theta=None) -> SingularityMeasures:
+    """:class:`SingularityMeasures` of N poses, each field an (N,) array."""
+    k = _kin(design)
+    Kd, J = jacobians_batch(design, rotations, positions, theta)
+    Jn = J / k.h[:, None]
+    Jn[..., 3:] /= k.char_length
+    s = np.linalg.svd(Jn, compute_uv=False)
+    with np.errstate(divide="ignore"):
+        cond = np.where(s[:, -1] > 0, s[:, 0] / np.where(s[:, -1] > 0, s[:, -1], 1.0), np.inf)
+    return SingularityMeasures(np.linalg.det(J), s[:, -1], (np.abs(Kd) / k.norm_k).min(-1), cond)
+
+
 # ------------------------------------------------------------ direct kinematics
 def dkp_residual(design: Design, s: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Eq. 13: the 12 DKP equations at ``s = [p, q1, q2, q3]`` (columns of Q)
     for elbow points ``b`` (6, 3).  Reference implementation for tests."""
     k = _kin(design)
-    X = np.asarray(s, dtype=float).reshape(4, 3)
-    d = k.r_aug @ X - b
-    q1, q2, q3 = X[1], X[2], X[3]
-    Q = X[1:].T
+    s = np.asarray(s, dtype=float)
+    p, q1, q2, q3 = s[:3], s[3:6], s[6:9], s[9:12]
+    d = k.cp[:, :1] * q1 + k.cp[:, 1:2] * q2 + k.cp[:, 2:] * q3 + p - b
+    Q = np.column_stack([q1, q2, q3])
     return np.concatenate([(d * d).sum(1) - k.h2,
                            [q1 @ q2, q1 @ q3, q2 @ q3, q1 @ q1 - 1, q2 @ q2 - 1, np.linalg.det(Q) - 1]])
 
@@ -459,15 +490,30 @@ class DKPSolver:
     orthonormality equations; ``max_iter`` caps the iterations of one solve.
     """
 
-    def __init__(self, design: Design, tol: float = 1e-12, max_iter: int = 25, step_tol: float = 1e-8):
+    def __init__(self, design: Design, tol: float = 1e-12, max_iter: int = 25, step_tol: float = 1e-7):
         self.design = design
         self.k = _kin(design)
         self.tol = tol
         self.step_tol = step_tol
         self.max_iter = max_iter
-        self._J = np.zeros((12, 12), order="F")
-        self._top = np.empty((6, 4, 3))
-        self._f = np.empty(12)
+        self._J = np.zeros((12, 12))                         # C order: the top rows are written in place
+        self._top = self._J[:6].reshape(6, 4, 3)             # a view of J's six leg rows
+        self._r_aug2_3d = self.k.r_aug2[:, :, None]
+        # the 5 orthonormality rows of eq. 13's Jacobian are linear in q = [q1, q2, q3]:
+        # J[6 + r, 3 a + j] = sum_v T[9 r + 3 a + j, v] q_v
+        T = np.zeros((5, 9, 9))
+        for r, pairs in enumerate([((0, 1), (1, 0)), ((0, 2), (2, 0)), ((1, 2), (2, 1)), ((0, 0, 2.0),), ((1, 1, 2.0),)]):
+            for pr in pairs:
+                blk, src, w = pr[0], pr[1], (pr[2] if len(pr) > 2 else 1.0)   # d/d q_blk of (q_blk . q_src)
+                for j in range(3):
+                    T[r, 3 * blk + j, 3 * src + j] = w
+        self._T_orth = T.reshape(45, 9)
+        # b_i = base_b_i + cos(theta_i) v_i + sin(theta_i) m_i as one (18, 12) map of the
+        # interleaved [cos th_0, sin th_0, cos th_1, ...] = exp(1j theta).view(float)
+        self._W = np.zeros((18, 12))
+        for i in range(N_LEGS):
+            self._W[3 * i:3 * i + 3, 2 * i] = self.k.v[i]
+            self._W[3 * i:3 * i + 3, 2 * i + 1] = self.k.m[i]
         self._inv_ftol = (1.0 / (tol * 2.0 * self.k.h)).tolist()   # |f_i| = ||d|^2 - h^2| ~ 2 h err
         self.iterations = 0
         self.residual = math.inf
@@ -478,21 +524,23 @@ class DKPSolver:
 
         Converged means every leg-length error |c_i - b_i| - h_i below ``tol``
         (m) and every orthonormality equation below ``tol``; or a last step
-        smaller than ``step_tol``, after which (quadratic convergence) the
-        error is orders of magnitude below ``tol``."""
+        of norm below ``step_tol`` taken from a residual below 1e-6, after
+        which (quadratic convergence, error ~ 10 step^2) the error is two
+        orders of magnitude below ``tol``."""
         k = self.k
-        J, f, top = self._J, self._f, self._top
-        tol, step_tol = self.tol, self.step_tol
+        J, top = self._J, self._top
+        tol, step_tol2 = self.tol, self.step_tol ** 2
         inv_ftol = self._inv_ftol
-        r_aug, r_aug2, h2 = k.r_aug, k.r_aug2, k.h2
+        r_aug, r_aug2, h2, T_orth = k.r_aug, self._r_aug2_3d, k.h2, self._T_orth
         max_iter = self.max_iter if max_iter is None else max_iter
+        Xf = X.reshape(12)                                     # a view: X is C-contiguous
         for it in range(max_iter + 1):
             d = r_aug @ X
             d -= b
-            f6 = np.einsum("ij,ij->i", d, d)
+            f6 = np.vecdot(d, d)
             f6 -= h2
-            l0, l1, l2, l3, l4, l5 = f6.tolist()
-            x1, x2, x3, y1, y2, y3, z1, z2, z3 = X[1:].ravel().tolist()   # q1 = x, q2 = y, q3 = z
+            l0, l1, l2, l3, l4, l5 = fl = f6.tolist()
+            x1, x2, x3, y1, y2, y3, z1, z2, z3, _, _, _ = X.ravel().tolist()   # q1 = x, q2 = y, q3 = z
             c23 = (y2 * z3 - y3 * z2, y3 * z1 - y1 * z3, y1 * z2 - y2 * z1)   # q2 x q3
             g = (x1 * y1 + x2 * y2 + x3 * y3, x1 * z1 + x2 * z2 + x3 * z3, y1 * z1 + y2 * z2 + y3 * z3,
                  x1 * x1 + x2 * x2 + x3 * x3 - 1.0, y1 * y1 + y2 * y2 + y3 * y3 - 1.0,
@@ -508,40 +556,38 @@ class DKPSolver:
                 return False
             c31 = (z2 * x3 - z3 * x2, z3 * x1 - z1 * x3, z1 * x2 - z2 * x1)   # q3 x q1
             c12 = (x2 * y3 - x3 * y2, x3 * y1 - x1 * y3, x1 * y2 - x2 * y1)   # q1 x q2
-            np.multiply(r_aug2[:, :, None], d[:, None, :], out=top)
-            J[:6] = top.reshape(6, 12)
-            J[6:, 3:] = ((y1, y2, y3, x1, x2, x3, 0, 0, 0),
-                         (z1, z2, z3, 0, 0, 0, x1, x2, x3),
-                         (0, 0, 0, z1, z2, z3, y1, y2, y3),
-                         (2 * x1, 2 * x2, 2 * x3, 0, 0, 0, 0, 0, 0),
-                         (0, 0, 0, 2 * y1, 2 * y2, 2 * y3, 0, 0, 0),
-                         (c23[0], c23[1], c23[2], c31[0], c31[1], c31[2], c12[0], c12[1], c12[2]))
-            f[:6] = f6
-            f[6:] = g
-            _, _, step, info = dgesv(J, f, overwrite_a=0, overwrite_b=1)
+            np.multiply(r_aug2, d[:, None, :], out=top)           # rows 0-5: 2 r_aug[i, k] d_i
+            J[6:11, :9] = (T_orth @ Xf[:9]).reshape(5, 9)     # rows of q1.q2, q1.q3, q2.q3, |q1|^2, |q2|^2
+            J[11, :9] = (c23[0], c23[1], c23[2], c31[0], c31[1], c31[2], c12[0], c12[1], c12[2])   # det Q
+            _, _, step, info = dgesv(J, fl + list(g), overwrite_a=0, overwrite_b=1)
             if info != 0:
                 self.residual = math.inf
                 return False
-            X -= step.reshape(4, 3)
-            if abs(step).max() < step_tol:
+            Xf -= step
+            if step @ step < step_tol2 and self.residual < 1e-6:
                 self.iterations = it + 1
                 return True
         return False  # pragma: no cover
+
+    def jacobian(self, s: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """The 12x12 Jacobian d f / d s of eq. 13 that the Newton step uses, at
+        ``s = [p, q1, q2, q3]`` (paper order) for elbow points ``b``."""
+        s = np.asarray(s, dtype=float)
+        X = np.vstack([s[3:].reshape(3, 3), s[:3]])
+        self.newton(X, b, max_iter=1)                  # the first iteration builds J at s
+        return np.roll(np.asarray(self._J), 3, axis=1)  # columns [q1 q2 q3 p] -> [p q1 q2 q3]
 
     @staticmethod
     def _to_pose(X: np.ndarray) -> pin.SE3:
         """Pose of a converged s: Q (orthonormal to the solver tolerance) is
         made an exact proper rotation through its unit quaternion."""
-        q = pin.Quaternion(X[1:].T)
+        q = pin.Quaternion(X[:3].T)
         q.normalize()
-        return pin.SE3(q.matrix(), X[0].copy())
+        return pin.SE3(q.matrix(), X[3].copy())
 
     @staticmethod
     def _from_pose(pose: pin.SE3) -> np.ndarray:
-        X = np.empty((4, 3))
-        X[0] = pose.translation
-        X[1:] = pose.rotation.T
-        return X
+        return pose.homogeneous[:3].T.copy()
 
     def solve(self, theta, guess=None) -> pin.SE3:
         """Platform pose for actuated angles ``theta`` (6,), rad.
@@ -555,12 +601,11 @@ class DKPSolver:
         if guess is None:
             return self._continuation(th)
         if isinstance(guess, pin.SE3):         # only a seed: Newton copes with a poor one, NaN fails below
-            X = np.empty((4, 3))
-            X[0] = guess.translation
-            X[1:] = guess.rotation.T
+            X = guess.homogeneous[:3].T.copy()
         else:
             X = self._from_pose(as_pose(guess))
-        b = proximal_points(self.design, th)
+        b = (self._W @ np.exp(1j * th).view(np.float64)).reshape(6, 3)
+        b += self.k.base_b
         if not self.newton(X, b):
             raise NoConvergence(f"DKP Newton did not converge from the given guess in {self.iterations} "
                                 f"iterations (residual {self.residual:.3g}); theta may be unreachable "
@@ -581,7 +626,7 @@ class DKPSolver:
             # predictor: first-order step along the tangent (K dtheta = J dx)
             b = proximal_points(d, t * th)
             c = k.r_aug @ X
-            p = X[0]
+            p = X[3]
             Kd, J = _kj(k, p, c, b)
             try:
                 dx = np.linalg.solve(J, Kd * (dt * th))
@@ -589,8 +634,8 @@ class DKPSolver:
                 raise NoConvergence("DKP continuation met a singular J on the path from home", total_iter,
                                     math.inf) from None
             Xp = X.copy()
-            Xp[0] += dx[:3]
-            Xp[1:] = (pin.exp3(dx[3:]) @ X[1:].T).T
+            Xp[3] += dx[:3]
+            Xp[:3] = (pin.exp3(dx[3:]) @ X[:3].T).T
             Xc = Xp.copy()
             b1 = proximal_points(d, t1 * th)
             ok = self.newton(Xc, b1, max_iter=6)
