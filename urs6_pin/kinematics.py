@@ -664,14 +664,20 @@ def _solver(design: Design) -> DKPSolver:
     return s
 
 
-def forward_kinematics(design: Design, theta, guess=None) -> pin.SE3:
+def forward_kinematics(design: Design, theta, guess=None, *, tol: float | None = None,
+                       max_iter: int | None = None) -> pin.SE3:
     """Direct kinematics: the platform pose for actuated angles theta (rad).
 
     ``guess``: a pose to start Newton from (e.g. the previous control tick's
-    pose); None for a cold start by continuation from home.  Raises
-    :class:`NoConvergence`.  See :class:`DKPSolver` for tolerances.
+    pose); None for a cold start by continuation from home.  ``tol`` (m, on
+    the leg lengths; default 1e-12) and ``max_iter`` (default 25) as in
+    :class:`DKPSolver`; in a loop, keep one ``DKPSolver`` instead.  Raises
+    :class:`NoConvergence`.
     """
-    return _solver(design).solve(theta, guess)
+    if tol is None and max_iter is None:
+        return _solver(design).solve(theta, guess)
+    return DKPSolver(design, tol=1e-12 if tol is None else tol,
+                     max_iter=25 if max_iter is None else max_iter).solve(theta, guess)
 
 
 def assembly_modes(design: Design, theta, n_starts: int = 500, seed: int = 0,
