@@ -89,3 +89,16 @@ drive:
   # Advanced Motion Controls DZEANTU-020B080 (paper sec. 6): 20 A peak, 10 A continuous
   continuous_current: 10.0
   peak_current: 20.0
+
+# Simple shapes for collision checks (urs6_pin.collision), m.
+collision_shapes:
+  proximal_radius: 0.006        # 10 mm tube plus clearance
+  distal_radius: 0.005          # 8 mm tube plus clearance
+  motor_radius: 0.045           # Maxon EC 90 flat: 90 mm diameter (paper sec. 6)
+  motor_length: 0.035           # EC 90 flat with encoder, approximate
+  base_plate_radius: 0.154       # covers the motors
+  base_plate_thickness: 0.008
+  platform_radius: 0.030          # the plate of `platform` above
+  platform_thickness: 0.006
+  tool_radius: 0.005            # a 10 mm peg (the peg-in-hole scenario)
+  tool_length: 0.05

@@ -94,6 +94,19 @@ drive:
   # Advanced Motion Controls DZEANTU-020B080 (paper sec. 6): 20 A peak, 10 A continuous
   continuous_current: 10.0
   peak_current: 20.0
+
+# Simple shapes for collision checks (urs6_pin.collision), m.
+collision_shapes:
+  proximal_radius: 0.006        # 10 mm tube plus clearance
+  distal_radius: 0.005          # 8 mm tube plus clearance
+  motor_radius: 0.045           # Maxon EC 90 flat: 90 mm diameter (paper sec. 6)
+  motor_length: 0.035           # EC 90 flat with encoder, approximate
+  base_plate_radius: {bpr:.3f}       # covers the motors
+  base_plate_thickness: 0.008
+  platform_radius: {pr:.3f}          # the plate of `platform` above
+  platform_thickness: 0.006
+  tool_radius: 0.005            # a 10 mm peg (the peg-in-hole scenario)
+  tool_length: 0.05
 """
 
 
@@ -109,7 +122,7 @@ def main(g: SymmetricGeometry = GEOMETRY, path: Path = ROOT / "robot_description
     params = ", ".join(f"{k}={v:.6e}" for k, v in g.as_dict().items())
     pr = g.platform_radius + 0.01
     bl, hl = g.crank_length, float(h.mean())
-    text = TEMPLATE.format(params=params, legs=legs, pr=pr, pIt=0.05 * pr ** 2 / 4, pIa=0.05 * pr ** 2 / 2,
+    text = TEMPLATE.format(params=params, bpr=g.base_radius + 0.05, legs=legs, pr=pr, pIt=0.05 * pr ** 2 / 4, pIa=0.05 * pr ** 2 / 2,
                            zh=g.home_height, mode=mode, bl=bl, prIt=0.018 * bl ** 2 / 12, hl=hl,
                            diIt=0.012 * hl ** 2 / 12 + 0.006 * (hl / 2) ** 2)
     path.write_text(text)

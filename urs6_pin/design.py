@@ -28,7 +28,7 @@ import yaml
 from .conventions import N_LEGS
 from .exceptions import DesignError
 
-__all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "load_design",
+__all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "CollisionShapes", "load_design",
            "default_design_path"]
 
 from robot_description import PATH as ROBOT_DESCRIPTION  # noqa: E402  (data package beside urs6_pin)
@@ -125,6 +125,25 @@ class Limits:
     ball_cone: float
 
 
+@dataclass(frozen=True)
+class CollisionShapes:
+    """Sizes (m) of the simple shapes that stand for the parts in collision
+    checks: links are capsules of the given radii, motors cylinders with their
+    axis along u_i centred on A_i, the base plate and the platform discs of
+    the given radius and thickness (their top / bottom face at z = 0 of their
+    frame), the tool a cylinder along the platform z axis from P."""
+    proximal_radius: float
+    distal_radius: float
+    motor_radius: float
+    motor_length: float
+    base_plate_radius: float
+    base_plate_thickness: float
+    platform_radius: float
+    platform_thickness: float
+    tool_radius: float
+    tool_length: float
+
+
 @dataclass(frozen=True, eq=False)
 class Design:
     """Validated, immutable design of a 6-URS robot.  Build it with
@@ -146,6 +165,7 @@ class Design:
     platform_inertia: np.ndarray      # about the com, platform axes, kg m^2
     motor: MotorData
     drive: DriveData
+    shapes: CollisionShapes
     source: str = "<memory>"
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
@@ -274,11 +294,15 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         continuous_current=_number(_get(dr, "continuous_current", "drive"), "drive.continuous_current", positive=True),
         peak_current=_number(_get(dr, "peak_current", "drive"), "drive.peak_current", positive=True))
 
+    cs = _get(data, "collision_shapes", "")
+    shapes = CollisionShapes(**{f.name: _number(_get(cs, f.name, "collision_shapes"), f"collision_shapes.{f.name}",
+                                                positive=True) for f in fields(CollisionShapes)})
+
     design = Design(name=name, a=_readonly(a), u=_readonly(u), b0=_readonly(b0), h=_readonly(h),
                     c_platform=_readonly(c), home=home_pose, working_mode=np.array(wm, dtype=int),
                     limits=limits, yoke=yoke, proximal=proximal, distal=distal, platform_mass=pm,
                     platform_com=_readonly(pcom), platform_inertia=_readonly(pI), motor=motor,
-                    drive=drive, source=source)
+                    drive=drive, shapes=shapes, source=source)
     design.working_mode.setflags(write=False)
     _validate(design)
     return design

@@ -28,7 +28,7 @@ import yaml
 from .conventions import N_LEGS
 from .design import Design, LinkInertia
 
-__all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names",
+__all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names", "leg_joint_geometry",
            "elbow_joint_limits", "URDF_NAME", "CLOSURES_NAME"]
 
 URDF_NAME = "urs6.urdf"
@@ -57,6 +57,25 @@ def _leg_frame(u: np.ndarray, r: np.ndarray) -> np.ndarray:
     x = r - u * (u @ r)
     x /= np.linalg.norm(x)
     return np.column_stack([x, np.cross(u, x), u])
+
+
+def leg_joint_geometry(design: Design, i: int):
+    """Joint frames of leg i as the URDF has them (all zero at home):
+
+    ``F`` rotation of the motor joint frame at A_i in the base frame (z = u_i);
+    in that frame: ``r_loc`` = B_i - A_i at home, ``nr`` its unit vector (the
+    twist axis), ``d_loc`` = C_i - B_i at home, ``nd`` its unit vector, and
+    ``e`` = nr x nd normalised (the elbow axis)."""
+    c_home = design.home.act(design.c_platform[i])
+    r = design.b0[i] - design.a[i]
+    F = _leg_frame(design.u[i], r)
+    r_loc = F.T @ r
+    nr = r_loc / np.linalg.norm(r_loc)
+    d_loc = F.T @ (c_home - design.b0[i])
+    nd = d_loc / np.linalg.norm(d_loc)
+    e = np.cross(nr, nd)
+    e /= np.linalg.norm(e)
+    return F, r_loc, nr, d_loc, nd, e
 
 
 def _slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
@@ -91,20 +110,11 @@ def urdf_string(design: Design) -> str:
                '    <child link="platform"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n  </joint>\n')
     out.append('  <link name="platform">\n' + _inertial(design.platform_mass, design.platform_com,
                                                        design.platform_inertia) + '  </link>\n')
-    R_home, p_home = design.home.rotation, design.home.translation
     effort = design.motor.peak_torque
     for i in range(N_LEGS):
         n = leg_names(i)
-        a, u, b0 = design.a[i], design.u[i], design.b0[i]
-        c_home = R_home @ design.c_platform[i] + p_home
-        r = b0 - a
-        F = _leg_frame(u, r)
-        r_loc = F.T @ r
-        nr = r_loc / np.linalg.norm(r_loc)
-        d_loc = F.T @ (c_home - b0)
-        nd = d_loc / np.linalg.norm(d_loc)
-        e = np.cross(nr, nd)
-        e /= np.linalg.norm(e)
+        a = design.a[i]
+        F, r_loc, nr, d_loc, nd, e = leg_joint_geometry(design, i)
         lo, hi = design.limits.theta[i]
         tlo, thi = design.limits.twist
         elo, ehi = elbow_joint_limits(design, i)
