@@ -1,0 +1,72 @@
+"""The Pinocchio closed-loop model against the analytic kinematics."""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import urs6_pin as u
+from urs6_pin.closed_loop import ClosedLoopModel
+
+
+@pytest.fixture(scope="module")
+def clm(design):
+    return ClosedLoopModel(design)
+
+
+def test_index_maps_are_looked_up_by_name(clm):
+    m = clm.model
+    assert (m.nq, m.nv) == (25, 24)
+    for i, (jq, jv) in enumerate(zip(clm.motor_q, clm.motor_v)):
+        jid = m.getJointId(f"leg{i + 1}_motor")
+        assert (m.joints[jid].idx_q, m.joints[jid].idx_v) == (jq, jv)
+    jid = m.getJointId("platform_free")
+    assert clm.platform_q.start == m.joints[jid].idx_q and m.joints[jid].nq == 7
+    assert np.allclose(m.armature[clm.motor_v], clm.design.motor.rotor_inertia)
+    assert np.count_nonzero(m.armature) == 6
+
+
+def test_configurations_close_every_loop(clm, design, target, rng):
+    lim = clm.model
+    for pose in target.sample_poses(design, 200, rng, boundary_fraction=0.3):
+        q = clm.q_from_pose(pose)
+        assert np.abs(clm.constraint_residual(q)).max() < 1e-10
+        assert np.allclose(q[clm.motor_q], u.inverse_kinematics(design, pose))
+        assert (q >= lim.lowerPositionLimit - 1e-12).all() and (q <= lim.upperPositionLimit + 1e-12).all()
+    pose = target.sample_poses(design, 1, rng)[0]
+    q1 = clm.q_from_theta(u.inverse_kinematics(design, pose))
+    assert np.abs(q1 - clm.q_from_pose(pose)).max() < 1e-10
+
+
+def test_constraint_jacobian_and_drift_against_finite_differences(clm, design, target, rng):
+    pose = target.sample_poses(design, 1, rng)[0]
+    q = clm.q_from_pose(pose)
+    Jc = clm.constraint_jacobian(q)
+    v = rng.normal(size=clm.model.nv)
+    e = 1e-6
+    c = lambda t: clm.constraint_residual(pin.integrate(clm.model, q, t * v))  # noqa: E731
+    assert np.abs(Jc @ v - (c(e) - c(-e)) / (2 * e)).max() < 1e-8
+    e = 1e-4
+    gamma = clm.constraint_drift(q, v)          # second derivative along q(t) = q (+) t v, i.e. a = 0
+    assert np.abs(gamma - (c(e) - 2 * c(0) + c(-e)) / e ** 2).max() < 1e-5 * max(1, np.abs(gamma).max())
+
+
+def test_velocity_map_equals_the_analytic_k_inverse_j(clm, design, target, rng):
+    for pose in target.sample_poses(design, 20, rng):
+        q = clm.q_from_pose(pose)
+        G = clm.velocity_map(q)
+        assert np.abs(clm.constraint_jacobian(q) @ G).max() < 1e-12
+        assert np.allclose(G[clm.motor_v], np.eye(6), atol=1e-14)
+        K, J = u.jacobians(design, pose)
+        twist_per_thetadot = np.linalg.solve(J, K)           # xdot = J^-1 K thetadot
+        Gff = G[clm.platform_v]
+        R = pose.rotation
+        assert np.abs(np.vstack([R @ Gff[:3], R @ Gff[3:]]) - twist_per_thetadot).max() < 1e-10
+        tw = rng.normal(size=6)
+        v = clm.v_from_twist(q, tw)
+        assert np.allclose(clm.twist_from_platform_v(pose, v[clm.platform_v]), tw, atol=1e-12)
+
+
+def test_bad_gravity_raises(design):
+    with pytest.raises(u.InvalidInput):
+        ClosedLoopModel(design, gravity=(0, 0))
+    with pytest.raises(u.InvalidInput):
+        ClosedLoopModel(design, gravity=(0, 0, np.nan))

@@ -1,0 +1,116 @@
+"""Motor-space dynamics against independent truth: Pinocchio's constrained
+forward dynamics, the potential energy, the analytic statics."""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import urs6_pin as u
+from urs6_pin.dynamics import MotorDynamics
+from urs6_pin.statics import joint_torques
+
+
+@pytest.fixture(scope="module")
+def dyn(design):
+    return MotorDynamics(design)
+
+
+def random_motion(rng):
+    return np.concatenate([rng.normal(0, 0.1, 3), rng.normal(0, 1.0, 3)]), \
+        np.concatenate([rng.normal(0, 1.0, 3), rng.normal(0, 10.0, 3)])
+
+
+def test_inverse_then_forward_dynamics_reproduces_the_acceleration(dyn, design, target, rng):
+    clm = dyn.clm
+    m, d = clm.model, pin.Data(clm.model)
+    pin.initConstraintDynamics(m, d, clm.constraint_models, clm.constraint_datas)
+    try:
+        for gravity in ([0, 0, -9.81], [3.0, -4.0, -8.0]):
+            clm.set_gravity(gravity)
+            for pose in target.sample_poses(design, 10, rng):
+                tw, twd = random_motion(rng)
+                q, v, a = dyn.tree_state(pose, tw, twd)
+                res = dyn.inverse_dynamics(pose, tw, twd, friction=False)
+                tau = np.zeros(m.nv)
+                tau[clm.motor_v] = res.torques
+                ddq = pin.constraintDynamics(m, d, q, v, tau, clm.constraint_models, clm.constraint_datas)
+                assert np.abs(ddq - a).max() < 1e-9 * max(1.0, np.abs(a).max())
+                # Pinocchio's constraint forces (LOCAL: tip frame axes) are the closure forces
+                pin.framesForwardKinematics(m, d, q)
+                lam = np.array([d.oMf[f].rotation @ d.lambda_c[3 * i:3 * i + 3]
+                                for i, f in enumerate(clm.tip_frames)])
+                assert np.abs(lam - res.closure_forces).max() < 1e-8 * max(1.0, np.abs(lam).max())
+    finally:
+        clm.set_gravity([0, 0, -9.80665])
+
+
+def test_mass_matrix_and_bias_split(dyn, design, target, rng):
+    for pose in target.sample_poses(design, 5, rng):
+        tw, twd = random_motion(rng)
+        q, v, a = dyn.tree_state(pose, tw, twd)
+        M = dyn.mass_matrix(q)
+        assert np.allclose(M, M.T, atol=1e-15) and np.linalg.eigvalsh(M).min() > 0
+        # rotor inertia is in it: M >= armature
+        assert (np.diag(M) > design.motor.rotor_inertia).all()
+        thd, thdd = v[dyn.clm.motor_v], a[dyn.clm.motor_v]
+        tau = dyn.inverse_dynamics(pose, tw, twd, friction=False).torques
+        assert np.abs(M @ thdd + dyn.bias_torques(q, thd) - tau).max() < 1e-12
+        # kinetic energy of the loop = 1/2 thd^T M thd
+        assert np.isclose(dyn.kinetic_energy(q, v), 0.5 * thd @ M @ thd, rtol=1e-12)
+
+
+@pytest.mark.parametrize("gravity", [(0, 0, -9.80665), (6.0, 0.0, -7.0), (0.0, -9.80665, 0.0)])
+def test_gravity_torques_are_the_derivative_of_the_potential_energy(dyn, design, target, rng, gravity):
+    clm = dyn.clm
+    pose = target.sample_poses(design, 1, rng)[0]
+    theta = u.inverse_kinematics(design, pose)
+    clm.set_gravity(gravity)
+    try:
+        g = dyn.gravity_torques(clm.q_from_pose(pose, theta))
+        e = 1e-6
+        dV = np.array([(dyn.potential_energy(clm.q_from_theta(theta + e * k, pose))
+                        - dyn.potential_energy(clm.q_from_theta(theta - e * k, pose))) / (2 * e) for k in np.eye(6)])
+    finally:
+        clm.set_gravity((0, 0, -9.80665))
+    # g is what the motors apply to hold still: the torque of gravity on them, -dV/dtheta, is -g
+    assert np.abs(g - dV).max() < 1e-7
+    assert np.abs(g).max() > 1e-3
+
+
+def test_gravity_argument_leaves_the_model_gravity_alone(dyn, design):
+    q = dyn.clm.q_from_pose(design.home)
+    g1 = dyn.gravity_torques(q, gravity=(0, 0, -2 * 9.80665))
+    assert np.allclose(dyn.clm.gravity, (0, 0, -9.80665))
+    assert np.allclose(g1, 2 * dyn.gravity_torques(q))
+
+
+def test_external_wrench_matches_the_analytic_statics(dyn, design, target, rng):
+    dyn.clm.set_gravity((0, 0, 0))
+    try:
+        for pose in target.sample_poses(design, 10, rng):
+            w = rng.normal(size=6)
+            tau = dyn.inverse_dynamics(pose, external_wrench=w, friction=False).torques
+            # the platform pushes back with -w: eq. 30
+            assert np.abs(tau - joint_torques(design, pose, -w)).max() < 1e-10
+    finally:
+        dyn.clm.set_gravity((0, 0, -9.80665))
+
+
+def test_friction_is_added_at_the_motors(dyn, design, rng):
+    tw, twd = random_motion(rng)
+    pose = design.home
+    with_f = dyn.inverse_dynamics(pose, tw, twd).torques
+    without = dyn.inverse_dynamics(pose, tw, twd, friction=False).torques
+    thd = u.joint_velocities(design, pose, tw)
+    m = design.motor
+    assert np.allclose(with_f - without, m.viscous_friction * thd + m.coulomb_friction * np.sign(thd), atol=1e-14)
+
+
+def test_bad_inputs_raise(dyn, design):
+    with pytest.raises(u.InvalidInput):
+        dyn.inverse_dynamics(np.full((4, 4), np.nan))
+    with pytest.raises(u.InvalidInput):
+        dyn.inverse_dynamics(design.home, twist=np.zeros(5))
+    with pytest.raises(u.InvalidInput):
+        dyn.inverse_dynamics(design.home, external_wrench=[np.nan] * 6)
+    with pytest.raises(u.InvalidInput):
+        dyn.gravity_torques(dyn.clm.q_from_pose(design.home), gravity=(1, 2))
