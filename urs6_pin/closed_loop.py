@@ -67,20 +67,19 @@ class ClosedLoopModel:
         self.set_gravity(gravity)
         self.data = m.createData()
 
-        # Pinocchio's calls take StdVec containers; Python lists of the same objects
-        # are kept for iteration (iterating a StdVec is slow)
-        self.constraint_list = []
+        # Pinocchio's calls take StdVec containers, which hold copies of what is appended;
+        # the Python lists reference the StdVec's own elements (iterating a StdVec is slow)
+        self.constraint_models = pin.StdVec_RigidConstraintModel()
         for tip, ball in zip(self.tip_frames, self.ball_frames):
             ft, fb = m.frames[tip], m.frames[ball]
-            cm = pin.RigidConstraintModel(pin.ContactType.CONTACT_3D, m, ft.parentJoint, ft.placement,
-                                          fb.parentJoint, fb.placement, pin.ReferenceFrame.LOCAL)
-            self.constraint_list.append(cm)
-        self.constraint_data_list = [cm.createData() for cm in self.constraint_list]
-        self.constraint_models = pin.StdVec_RigidConstraintModel()
+            self.constraint_models.append(pin.RigidConstraintModel(
+                pin.ContactType.CONTACT_3D, m, ft.parentJoint, ft.placement, fb.parentJoint, fb.placement,
+                pin.ReferenceFrame.LOCAL))
         self.constraint_datas = pin.StdVec_RigidConstraintData()
-        for cm, cd in zip(self.constraint_list, self.constraint_data_list):
-            self.constraint_models.append(cm)
-            self.constraint_datas.append(cd)
+        for k in range(N_LEGS):
+            self.constraint_datas.append(self.constraint_models[k].createData())
+        self.constraint_list = [self.constraint_models[k] for k in range(N_LEGS)]
+        self.constraint_data_list = [self.constraint_datas[k] for k in range(N_LEGS)]
 
         # selection of the motor velocities: S v = theta_dot
         self.S = np.zeros((N_LEGS, m.nv))
@@ -94,6 +93,12 @@ class ClosedLoopModel:
         self._w = np.cross(self._nr, self._e)
         nd0 = np.array([g[4] for g in geo])
         self._phi0 = np.arctan2(np.linalg.norm(np.cross(self._nr, nd0), axis=1), (self._nr * nd0).sum(1))
+
+    def set_baumgarte(self, kp: float, kd: float) -> None:
+        """Baumgarte gains (1/s^2, 1/s) of the six closures in constraintDynamics."""
+        bp = pin.BaumgarteCorrectorParameters(float(kp), float(kd))
+        for cm in self.constraint_list:
+            cm.setBaumgarteCorrectorParameters(bp)
 
     # --------------------------------------------------------------- gravity
     def set_gravity(self, gravity) -> None:

@@ -1,0 +1,138 @@
+"""The simulator: conservation, closure drift, motors, drives, encoders, base motion."""
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import urs6_pin as u
+from urs6_pin.dynamics import MotorDynamics
+from urs6_pin.robot import Robot, counts_to_angles
+from urs6_pin.sim import BaseMotion, Simulator
+from urs6_pin.statics import joint_torques
+
+TWIST = np.array([0.05, 0.02, -0.03, 0.2, -0.1, 0.3])
+
+
+def test_energy_is_conserved_without_friction_and_torque(design):
+    """Zero gravity, motors unpowered, friction off, set moving: over 1 s at
+    1 kHz the kinetic energy (the total energy) stays within 0.1 %."""
+    sim = Simulator(design, dt=1e-3, friction=False, world_gravity=(0, 0, 0))
+    sim.reset(design.home, twist=TWIST)
+    dyn = MotorDynamics(design, sim.clm)
+    e0 = dyn.kinetic_energy(sim.q, sim.v)
+    worst = 0.0
+    for _ in range(1000):
+        sim.advance()
+        worst = max(worst, abs(dyn.kinetic_energy(sim.q, sim.v) - e0))
+    assert worst < 1e-3 * e0
+    assert np.abs(sim.platform_pose.translation - design.home.translation).max() > 0.01   # it did move
+
+
+def test_energy_with_gravity_over_a_short_fall(design):
+    """Gravity on, motors unpowered: kinetic + potential energy is constant
+    within 1 % of the energy exchanged over 0.1 s (at 10 kHz)."""
+    sim = Simulator(design, dt=1e-3, substeps=10, friction=False)
+    dyn = MotorDynamics(design, sim.clm)
+    energy = lambda: dyn.kinetic_energy(sim.q, sim.v) + dyn.potential_energy(sim.q)  # noqa: E731
+    e0 = energy()
+    for _ in range(100):
+        sim.advance()
+    exchanged = dyn.kinetic_energy(sim.q, sim.v)
+    assert exchanged > 1e-4
+    assert abs(energy() - e0) < 0.01 * exchanged
+
+
+def test_closure_drift_is_bounded(design):
+    """Baumgarte keeps the ball joints within 1e-5 m over 1 s of motion at
+    1 kHz; projection every 10 steps keeps them at round-off."""
+    sim = Simulator(design, dt=1e-3, world_gravity=(0, 0, 0))
+    sim.reset(design.home, twist=TWIST)
+    drift = 0.0
+    for _ in range(1000):
+        sim.advance()
+        drift = max(drift, sim.constraint_residual())
+    assert drift < 1e-5
+    sim = Simulator(design, dt=1e-3, world_gravity=(0, 0, 0), project_every=10)
+    sim.reset(design.home, twist=TWIST)
+    for _ in range(100):
+        sim.advance()
+    assert sim.constraint_residual() < 1e-10
+
+
+def test_encoders_quantise_and_noise_is_seeded(design):
+    sim = Simulator(design, world_gravity=(0, 0, 0))
+    assert isinstance(sim, Robot)
+    sim.reset(design.home, twist=TWIST)
+    sim.advance(0.05)
+    counts = sim.read_encoders()
+    assert counts.dtype == np.int64
+    step = 2 * math.pi / design.motor.encoder_counts
+    err = sim.theta - counts_to_angles(counts, sim.counts_per_turn)
+    assert ((err >= 0) & (err < step)).all() and np.abs(sim.theta).max() > 5 * step
+    a = Simulator(design, encoder_noise=2.0, seed=7)
+    b = Simulator(design, encoder_noise=2.0, seed=7)
+    c = Simulator(design, encoder_noise=2.0, seed=8)
+    ra = [a.read_encoders() for _ in range(20)]
+    assert all((x == y).all() for x, y in zip(ra, [b.read_encoders() for _ in range(20)]))
+    assert any((x != y).any() for x, y in zip(ra, [c.read_encoders() for _ in range(20)]))
+
+
+def test_drive_saturation_is_flagged_and_bad_currents_raise(design):
+    sim = Simulator(design)
+    i_max = design.drive.peak_current
+    sim.command_currents([0, 2 * i_max, -3 * i_max, 1.0, 0, 0])
+    assert sim.saturated.tolist() == [False, True, True, False, False, False]
+    assert np.allclose(sim.currents, [0, i_max, -i_max, 1.0, 0, 0])
+    sim.advance()
+    assert np.abs(sim.motor_torques).max() <= design.motor.peak_torque
+    assert sim.torque_limited[1] == (design.motor.torque_constant * i_max > design.motor.peak_torque)
+    with pytest.raises(u.InvalidInput):
+        sim.command_currents([np.nan] * 6)
+    with pytest.raises(u.InvalidInput):
+        sim.command_currents([0.0] * 5)
+
+
+def test_static_currents_hold_the_platform_against_a_push(design, target, rng):
+    """Currents from eq. 30 (plus gravity) hold the robot still while a person
+    pushes with a constant wrench."""
+    pose = target.sample_poses(design, 1, rng)[0]
+    sim = Simulator(design, initial_pose=pose, friction=False)
+    dyn = MotorDynamics(design, sim.clm)
+    push = np.array([2.0, -1.0, 1.5, 0.05, 0.02, -0.03])
+    sim.external_wrench = push
+    tau = dyn.gravity_torques(sim.q) + joint_torques(design, pose, -push)
+    sim.command_currents(tau / design.motor.torque_constant)
+    sim.advance(0.2)
+    assert np.abs(sim.platform_pose.translation - pose.translation).max() < 1e-6
+    # without the currents it moves
+    sim.reset(pose)
+    sim.external_wrench = push
+    sim.advance(0.2)
+    assert np.abs(sim.platform_pose.translation - pose.translation).max() > 1e-3
+
+
+def test_gravity_follows_the_moving_base(design):
+    tilt = lambda t: pin.SE3(pin.exp3(np.array([0.5 * t, 0.0, 0.0])), np.zeros(3))  # noqa: E731
+    sim = Simulator(design, base_motion=BaseMotion(tilt))
+    sim.advance(0.5)
+    R = pin.exp3(np.array([0.5 * (sim.time - sim.h), 0.0, 0.0]))     # gravity of the last step's start
+    assert np.allclose(sim.clm.gravity, R.T @ np.array([0, 0, -9.80665]), atol=1e-9)
+    # a base accelerating upwards at 2 m/s^2 weighs the robot more
+    lift = lambda t: pin.SE3(np.eye(3), np.array([0.0, 0.0, t * t]))  # noqa: E731
+    sim = Simulator(design, base_motion=BaseMotion(lift))
+    sim.advance(0.01)
+    assert np.allclose(sim.clm.gravity, [0, 0, -9.80665 - 2.0], atol=1e-6)
+
+
+def test_simulation_is_deterministic(design):
+    def run(seed):
+        sim = Simulator(design, encoder_noise=1.0, seed=seed)
+        out = []
+        for k in range(50):
+            sim.command_currents(0.5 * np.sin(0.1 * k + np.arange(6)))
+            sim.advance()
+            out.append(sim.read_encoders())
+        return np.array(out), sim.q
+    (c1, q1), (c2, q2) = run(3), run(3)
+    assert (c1 == c2).all() and (q1 == q2).all()
