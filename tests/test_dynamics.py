@@ -114,3 +114,16 @@ def test_bad_inputs_raise(dyn, design):
         dyn.inverse_dynamics(design.home, external_wrench=[np.nan] * 6)
     with pytest.raises(u.InvalidInput):
         dyn.gravity_torques(dyn.clm.q_from_pose(design.home), gravity=(1, 2))
+
+
+def test_figure_6_loads_equal_the_pinocchio_route(dyn, design):
+    from urs6_pin.statics import load_torques_along_vertical
+    z, tau = load_torques_along_vertical(design, load=3.0, span=0.06, n=5, directions={"-X": (-1, 0, 0)})
+    dyn.clm.set_gravity((0, 0, 0))
+    try:
+        for zi, t in zip(z, tau["-X"]):
+            pose = pin.SE3(design.home.rotation, design.home.translation + [0, 0, zi])
+            ref = dyn.inverse_dynamics(pose, external_wrench=[-3.0, 0, 0, 0, 0, 0], friction=False).torques
+            assert np.abs(t - ref).max() < 1e-10
+    finally:
+        dyn.clm.set_gravity((0, 0, -9.80665))

@@ -1,6 +1,7 @@
 """The ``urs6`` command.
 
     urs6 demo [--design FILE] [--plot FILE]   kinematics demo on a circle (main job for now)
+    urs6 loads [--load N] [--plot FILE]       the paper's figure 6: torques for a load on the effector
     urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF and closures from the design
     urs6 check-design [FILE]                  validate a design file and report its figures
 """
@@ -70,6 +71,43 @@ def cmd_demo(args) -> int:
     return 0
 
 
+def cmd_loads(args) -> int:
+    """The paper's figure 6 for our design: motor torques that hold a load on
+    the effector along a vertical displacement, and the gravity torques of the
+    moving parts themselves (Pinocchio model) along the same path."""
+    from .statics import load_torques_along_vertical, AXIS_DIRECTIONS
+    from .dynamics import MotorDynamics
+    d = _design(args.design)
+    z, tau = load_torques_along_vertical(d, args.load, args.span)
+    dyn = MotorDynamics(d)
+    print(f"{args.load:g} N on the effector at P, P moving {-args.span * 100:g} .. {args.span * 100:g} cm along z "
+          f"from home (paper, fig. 6: 3 N in -X, worst torque 'a little more than 0.1 Nm')")
+    print("  load dir   worst |tau| (Nm)   at z (cm)   leg   | own weight, gravity along dir: worst |tau| (Nm)")
+    g_worst = {}
+    for name, t in tau.items():
+        k = np.unravel_index(np.argmax(np.abs(t)), t.shape)
+        gvec = 9.80665 * np.array(AXIS_DIRECTIONS[name], dtype=float)
+        g = np.array([dyn.gravity_torques(dyn.clm.q_from_pose(pin.SE3(d.home.rotation, d.home.translation
+                                                                        + [0, 0, zi])), gvec) for zi in z])
+        g_worst[name] = np.abs(g).max()
+        print(f"  {name:>8}   {np.abs(t).max():16.4f}   {z[k[0]] * 100:9.1f}   {k[1] + 1:3d}   | {g_worst[name]:.4f}")
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.plot(z * 100, tau["-X"])
+        ax.set_xlabel("vertical displacement of P from home (cm)")
+        ax.set_ylabel("motor torque (Nm)")
+        ax.set_title(f"{args.load:g} N on the effector in -X (paper fig. 6)")
+        ax.legend([f"motor {i + 1}" for i in range(6)], ncol=3, fontsize=8)
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=120)
+        print(f"plot saved to {args.plot}")
+    return 0
+
+
 def cmd_urdf(args) -> int:
     from .urdf import write_robot_description
     d = _design(args.design)
@@ -95,6 +133,12 @@ def main(argv=None) -> int:
     p.add_argument("--design", help="design YAML (default: the shipped one)")
     p.add_argument("--plot", help="save a plot (PNG) of joint angles and margins")
     p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("loads", help="the paper's figure 6: torques for a load on the effector")
+    p.add_argument("--design")
+    p.add_argument("--load", type=float, default=3.0, help="N (default 3, the paper's)")
+    p.add_argument("--span", type=float, default=0.06, help="half range of the vertical displacement, m")
+    p.add_argument("--plot", help="save the -X curves (PNG)")
+    p.set_defaults(func=cmd_loads)
     p = sub.add_parser("urdf", help="regenerate robot_description/urs6.urdf and urs6_closures.yaml")
     p.add_argument("--design")
     p.add_argument("--out", help="output folder (default: robot_description/)")

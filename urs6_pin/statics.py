@@ -36,3 +36,26 @@ def platform_wrench(design: Design, pose, torques, theta=None) -> np.ndarray:
     Kd, J = _kj(k, p, c, b)
     _check_k(Kd, k)
     return J.T @ (_theta6(torques, "torques") / Kd)
+
+
+AXIS_DIRECTIONS = {"+X": (1, 0, 0), "-X": (-1, 0, 0), "+Y": (0, 1, 0), "-Y": (0, -1, 0),
+                   "+Z": (0, 0, 1), "-Z": (0, 0, -1)}
+
+
+def load_torques_along_vertical(design: Design, load: float = 3.0, span: float = 0.06, n: int = 121,
+                                directions=AXIS_DIRECTIONS):
+    """The paper's figure 6: motor torques (Nm) that hold a force of ``load``
+    newtons applied on the platform at P, along a vertical displacement of the
+    platform from home (z from -span to +span, home orientation), for each
+    force direction.
+
+    Returns ``z`` (n,) (m, relative to home) and a dict direction name ->
+    torques (n, 6).  The motors hold the load: the platform exerts ``-load``
+    on its environment, ``tau = K^T J^-T (-w)`` (eq. 30)."""
+    z = np.linspace(-span, span, n)
+    out = {}
+    for name, d in directions.items():
+        w = np.concatenate([load * np.asarray(d, dtype=float), np.zeros(3)])
+        out[name] = np.array([joint_torques(design, design.home.__class__(
+            design.home.rotation, design.home.translation + [0.0, 0.0, zi]), -w) for zi in z])
+    return z, out
