@@ -2,7 +2,7 @@
 
     urs6 demo [--design FILE] [--plot FILE]   kinematics demo on a circle (main job for now)
     urs6 loads [--load N] [--plot FILE]       the paper's figure 6: torques for a load on the effector
-    urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF and closures from the design
+    urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF, closures and MuJoCo twin from the design
     urs6 check-design [FILE]                  validate a design file and report its figures
 """
 from __future__ import annotations
@@ -114,6 +114,9 @@ def cmd_urdf(args) -> int:
     out = args.out or ROBOT_DESCRIPTION
     for f in write_robot_description(d, out):
         print(f"wrote {f}")
+    from pathlib import Path
+    from .mjcf import MJCF_NAME, write_mjcf
+    print(f"wrote {write_mjcf(d, Path(out) / MJCF_NAME)}")
     return 0
 
 
@@ -139,7 +142,7 @@ def main(argv=None) -> int:
     p.add_argument("--span", type=float, default=0.06, help="half range of the vertical displacement, m")
     p.add_argument("--plot", help="save the -X curves (PNG)")
     p.set_defaults(func=cmd_loads)
-    p = sub.add_parser("urdf", help="regenerate robot_description/urs6.urdf and urs6_closures.yaml")
+    p = sub.add_parser("urdf", help="regenerate robot_description/urs6.urdf, urs6_closures.yaml and urs6.xml")
     p.add_argument("--design")
     p.add_argument("--out", help="output folder (default: robot_description/)")
     p.set_defaults(func=cmd_urdf)
