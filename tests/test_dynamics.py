@@ -114,6 +114,14 @@ def test_bad_inputs_raise(dyn, design):
         dyn.inverse_dynamics(design.home, external_wrench=[np.nan] * 6)
     with pytest.raises(u.InvalidInput):
         dyn.gravity_torques(dyn.clm.q_from_pose(design.home), gravity=(1, 2))
+    q = dyn.clm.q_from_pose(design.home)
+    off = q.copy()
+    off[dyn.clm.motor_q[2]] += 0.01                 # one motor moved without the rest: a ball joint opens
+    for call in (lambda: dyn.gravity_torques(off), lambda: dyn.mass_matrix(off),
+                 lambda: dyn.inverse_dynamics_tree(off, np.zeros(24), np.zeros(24)),
+                 lambda: dyn.inverse_dynamics_tree(q, np.full(24, np.nan), np.zeros(24))):
+        with pytest.raises(u.InvalidInput):
+            call()
 
 
 def test_figure_6_loads_equal_the_pinocchio_route(dyn, design):

@@ -158,6 +158,18 @@ class ClosedLoopModel:
         return np.asarray(q)[self.motor_q].copy()
 
     # -------------------------------------------------------------- closures
+    def check_on_loop(self, q, tol: float = 1e-4) -> np.ndarray:
+        """Return q as an array if it is finite, of size nq and on the closed
+        loop (every ball-joint gap below ``tol`` m); raise InvalidInput otherwise."""
+        q = np.asarray(q, dtype=float)
+        if q.shape != (self.model.nq,) or not np.isfinite(q).all():
+            raise InvalidInput(f"q must be {self.model.nq} finite numbers, got shape {q.shape}")
+        gap = np.abs(self.constraint_residual(q)).max()
+        if not gap <= tol:
+            raise InvalidInput(f"q is off the closed loop: a ball joint is open by {gap:.3g} m "
+                               f"(> {tol:g} m); build q with q_from_pose or q_from_theta")
+        return q
+
     def constraint_residual(self, q) -> np.ndarray:
         """(18,) tip_i - ball_i in the base frame, m (zero on the closed loop)."""
         m, d = self.model, self.data

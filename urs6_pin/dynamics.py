@@ -98,6 +98,8 @@ class MotorDynamics:
     def inverse_dynamics_tree(self, q, v, a, external_wrench=None, friction: bool = True) -> InverseDynamicsResult:
         """Same from a tree state (q, v, a) on the loop."""
         m, d, clm = self.model, self.data, self.clm
+        q = clm.check_on_loop(q)
+        v, a = self._vector(v, "v"), self._vector(a, "a")
         tau_tree = pin.rnea(m, d, q, v, a).copy()
         if external_wrench is not None:
             tau_tree -= self._platform_jacobian(q).T @ _vec6(external_wrench, "external_wrench")
@@ -108,6 +110,12 @@ class MotorDynamics:
             tau = tau + self.friction_torques(v[clm.motor_v])
         return InverseDynamicsResult(tau, sol[N_LEGS:].reshape(N_LEGS, 3))
 
+    def _vector(self, x, name) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        if x.shape != (self.model.nv,) or not np.isfinite(x).all():
+            raise InvalidInput(f"{name} must be {self.model.nv} finite numbers, got shape {x.shape}")
+        return x
+
     def _platform_jacobian(self, q) -> np.ndarray:
         """(6, nv) LOCAL_WORLD_ALIGNED Jacobian of the platform frame at P."""
         m, d = self.model, self.data
@@ -117,6 +125,7 @@ class MotorDynamics:
     def mass_matrix(self, q) -> np.ndarray:
         """M(theta) (6, 6), kg m^2: G^T M_tree G, rotor inertia included."""
         m, d = self.model, self.data
+        q = self.clm.check_on_loop(q)
         M = pin.crba(m, d, q)
         M = np.triu(M) + np.triu(M, 1).T
         G = self.clm.velocity_map(q)
@@ -124,6 +133,7 @@ class MotorDynamics:
 
     def bias_torques(self, q, theta_dot) -> np.ndarray:
         """C(theta, theta_dot) theta_dot + g(theta) (6,), Nm (no friction)."""
+        q = self.clm.check_on_loop(q)
         v, A = self.closed_loop_velocity(q, np.asarray(theta_dot, dtype=float))
         gamma = self.clm.constraint_drift(q, v)
         a0 = np.linalg.solve(A, np.concatenate([-gamma, np.zeros(N_LEGS)]))
@@ -133,6 +143,7 @@ class MotorDynamics:
     def gravity_torques(self, q, gravity=None) -> np.ndarray:
         """g(theta) (6,), Nm: motor torques that hold the robot still against
         ``gravity`` (base frame, m/s^2; default the model's)."""
+        q = self.clm.check_on_loop(q)
         if gravity is not None:
             old = self.clm.gravity
             self.clm.set_gravity(gravity)
