@@ -1,0 +1,382 @@
+"""Fast dynamic feedforward of the position controller: inverse dynamics to the motors.
+
+:class:`Feedforward` returns the torques of the reference
+:meth:`urs6_pin.dynamics.MotorDynamics.inverse_dynamics` (tree state by linear
+solves on the constraint Jacobian, ``pin.rnea``, a 24x24 solve of
+``[S^T Jc^T] [tau; lambda] = tau_tree``, about 0.6 ms) an order of magnitude
+faster: the tree state in closed form, one ``pin.rnea`` and one 6x6 solve.
+
+Notation, leg ``i`` (base frame): ``A, B, C`` its motor, elbow and ball points,
+``u`` the motor axis, ``n`` the twist axis (``B - A = |B - A| n``), ``w, e0``
+the rest of the yoke-frame triad turned by theta (``e0`` is the elbow axis at
+zero twist, ``n x e0 = w``), ``e`` the elbow axis, ``d = C - B`` the distal link
+(``|d| = h``) and ``ub = u x (B - A)``.  Components of ``d``: ``tr, tw, te``
+along ``n, w, e0``; ``rho = hypot(tw, te) = h sin(elbow interior angle)``.
+
+Tree state (analytic)
+    theta by the IKP; twist and elbow angles in closed form (as
+    :meth:`ClosedLoopModel.passive_angles`).  The tip-velocity columns of the
+    three joints are ``a0 = u x (C - A)``, ``g = n x d = te w - tw e0 = rho e``
+    and ``k / rho`` with ``k = rho (e x d) = tr d - h^2 n``; ``d, g, k`` are
+    mutually orthogonal, so projecting ``Cdot = pdot + omega x (C - P)`` on
+    them gives the rates without a solve (``ddot = Cdot - thetadot ub``)::
+
+        thetadot = (Cdot . d) / K,     K = ub . d   (the K_ii of eq. 22)
+        psidot   = (ddot . g + thetadot u . k) / rho^2
+        betadot  = -(Cdot . n + thetadot u . g) / rho
+
+    The accelerations follow from ``d . dddot = -|ddot|^2`` (theta_ddot) and
+    from ``alpha_distal x d = dddot - omega_distal x ddot`` projected on ``g``
+    and ``k`` (twist and elbow).  Every cross product reduces to dot products of
+    ``d, Cdot, Cddot`` with ``d, n, w, e0, ub, u, Cdot`` (one batched Gram
+    product per call) and constants (``u . n``, ``u . w``, ``u . e0`` do not
+    change as the leg turns about ``u``); the per-leg scalar algebra is plain
+    Python, cheaper than numpy on 6-vectors.  The free-flyer velocity is
+    Pinocchio's LOCAL one: ``v = R^T pdot``, ``w = R^T omega``,
+    ``a = R^T pddot - w x v``, ``alpha = R^T omegadot``.
+
+Torques by virtual power (no 24x24 solve)
+    ``tau_tree = rnea(q, v, a)`` (the model's gravity, read at each call; rotor
+    inertia as armature).  On the loop ``v = G theta_dot`` with ``G = G_x J^-1 K``
+    (``G_x = dv/dxdot``, the rate formulas above; ``K theta_dot = J xdot``).
+    Multiplying the reference's ``[S^T Jc^T] [tau; lambda] = tau_tree - J_P^T
+    w_ext`` by ``G^T`` (``S G = I``, ``Jc G = 0``) eliminates the 18 closure
+    forces::
+
+        tau = G^T (tau_tree - J_P^T w_ext) = K J^-T (G_x^T tau_tree - w_ext)
+
+    Each tree joint rate is ``x_ij . Cdot_i`` (``x_i0 = d / K``, ``x_i1 = g / rho^2
+    - (a0 . g / rho^2) d / K``, ``x_i2 = -n / rho - (u . e) d / K``), so
+    ``G_x^T tau_tree`` is a sum of wrenches: in platform axes (``x_l = R^T x``,
+    ``c_i`` the ball centres in the platform frame), ``Q @ tau_tree`` with
+    column ``3 i + j`` of ``Q`` (6 x 24) the Pluecker coordinates ``[x_l; c_i x
+    x_l]`` and the free-flyer columns the identity (its LOCAL velocity is
+    ``blkdiag(R^T, R^T) xdot``).  The motor columns of ``Q`` are ``J_l^T K^-1``
+    (``J_l`` the ``J`` of eq. 24 in platform axes), so one 6x6 LAPACK solve
+
+        (J_l^T K^-1) (tau - friction) = Q tau_tree - [R^T force; R^T moment]
+
+    gives the torques.  (Equivalently, per leg the two passive-joint equations
+    fix the closure force up to the distal-link direction, ``lambda_i =
+    lambda_p,i + mu_i d_i``, and the six free-flyer rows give ``mu``: the same
+    6x6 system.)
+
+Use one :class:`Feedforward` per control loop: it owns preallocated buffers and
+its own ``pin.Data`` (not thread-safe).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+from scipy.linalg.lapack import dgesv
+
+from .closed_loop import ClosedLoopModel
+from .conventions import N_LEGS
+from .design import Design
+from .exceptions import InvalidInput, SingularConfiguration
+from .kinematics import SINGULAR_TOL, _check_rp, _kin, _unreachable, as_pose
+from .rotations import ORTHONORMAL_TOL
+
+__all__ = ["Feedforward"]
+
+# slots of the per-leg vector stack (8, 6, 3); its Gram product is rows [CDD, CD, D] x columns [CD .. U]
+_CDD, _CD, _D, _N, _W, _E0, _UB, _U = range(8)
+_NSLOT = 8
+_TURNING = (_D, _N, _W, _E0, _UB, _U)      # one matmul: X = P + cos(theta) Q + sin(theta) S (+ C for d)
+_sqrt, _atan2 = math.sqrt, math.atan2
+
+
+def _skew(x) -> np.ndarray:
+    return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]])
+
+
+class Feedforward:
+    """Inverse dynamics to the six motors, for the position controller's feedforward.
+
+    ``torques(pose, twist, twist_dot, external_wrench=None, friction=True)``
+    returns what ``MotorDynamics(design).inverse_dynamics(...).torques``
+    returns (to rounding).  Gravity is the one set on the
+    :class:`ClosedLoopModel` (``closed_loop.set_gravity``), read at each call.
+    """
+
+    def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None):
+        self.design = design
+        self.clm = clm = closed_loop or ClosedLoopModel(design)
+        self.model = clm.model
+        self.data = clm.model.createData()          # our own: calls on clm.data do not interfere
+        k = self._k = _kin(design)
+        n6 = N_LEGS
+        nq, nv = self.model.nq, self.model.nv
+        u = np.asarray(design.u, dtype=float)
+        a = np.asarray(design.a, dtype=float)
+        cp = np.asarray(design.c_platform, dtype=float)
+
+        # ---- IKP: [K + |p|^2, L, M] (18,) = _klm @ Z.ravel(), Z = [[C_i, 1] (6 rows), [R^T p, 0]],
+        # from K = 2 w.(C - A) + k0 - |C - A|^2 (kinematics.ikp_coefficients) with
+        # |C - A|^2 = |C|^2 - 2 A.C + |A|^2 and |C|^2 = |c_i|^2 + 2 c_i.(R^T p) + |p|^2
+        klm = np.zeros((3, n6, 7, 4))
+        for i in range(n6):
+            klm[0, i, i, :3] = 2.0 * (k.w[i] + a[i])
+            klm[0, i, i, 3] = k.k0[i] - 2.0 * k.w[i] @ a[i] - a[i] @ a[i] - cp[i] @ cp[i]
+            klm[0, i, 6, :3] = -2.0 * cp[i]
+            for r, x in ((1, k.v[i]), (2, k.m[i])):
+                klm[r, i, i, :3] = 2.0 * x
+                klm[r, i, i, 3] = -2.0 * x @ a[i]
+        self._klm = klm.reshape(3 * n6, 28)
+        # one input buffer U = [Z (28), cos theta (6), sin theta (6), M2 (24)] and views of it
+        self._U = np.zeros(64)
+        Z = self._U[:28].reshape(7, 4)
+        Z[:6, 3] = 1.0
+        self._Z = self._U[:28]
+        self._c_aug = Z[:6]                         # [C_i, 1]
+        self._c = Z[:6, :3]
+        self._rtp = Z[6, :3]
+        self._U_in = self._U[28:]                   # written once per call from a list
+        self._M2 = self._U[40:].reshape(2, 4, 3)
+        self._cp_aug = np.hstack([cp, np.ones((n6, 1))])
+        self._sign = k.mode_sign.tolist()
+
+        # ---- vectors that turn with the motor: X(theta) = P + cos(theta) Q + sin(theta) S
+        F = clm._F
+        n0 = np.einsum("nij,nj->ni", F, clm._nr)    # twist axis at theta = 0 (base frame)
+        w0 = np.einsum("nij,nj->ni", F, clm._w)     # n x e0
+        e0 = np.einsum("nij,nj->ni", F, clm._e)     # elbow axis at zero twist
+
+        def turning(x):
+            par = (x * u).sum(1, keepdims=True) * u
+            return par, x - par, np.cross(u, x)
+
+        zero = np.zeros((n6, 3))
+        pqs = {_D: (-a - k.w, -k.v, -k.m),           # d = C - B, B = A + w + cos v + sin m
+               _N: turning(n0), _W: turning(w0), _E0: turning(e0),
+               _UB: (zero, k.m, -k.v),              # u x (B - A) = cos m - sin v
+               _U: (u, zero, zero)}
+        # Wt @ U[:40]; U[3] = Z[0, 3] = 1 is the constant, U[4 i + c] = C_i[c], U[28 + i] = cos theta_i, ...
+        Wt = np.zeros((len(_TURNING), n6, 3, 40))
+        for s, slot in enumerate(_TURNING):
+            P, Q, S = pqs[slot]
+            for i in range(n6):
+                Wt[s, i, :, 3] = P[i]
+                Wt[s, i, :, 28 + i] = Q[i]
+                Wt[s, i, :, 34 + i] = S[i]
+                if slot == _D:
+                    Wt[s, i, :, 4 * i:4 * i + 3] = np.eye(3)
+        self._Wt = Wt.reshape(-1, 40)
+        self._U40 = self._U[:40]
+
+        self._vec = np.zeros((_NSLOT, n6, 3))
+        flat = self._vec.reshape(-1)
+        self._turn_out = flat[_TURNING[0] * 3 * n6:(_TURNING[-1] + 1) * 3 * n6]
+        self._cc_out = self._vec[_CDD:_CD + 1]
+        self._gram_rows = self._vec[_CDD:_D + 1].transpose(1, 0, 2)     # (6, 3, 3) views
+        self._gram_cols = self._vec[_CD:_U + 1].transpose(1, 2, 0)      # (6, 3, 7)
+        self._gram = np.zeros((n6, 3, _U - _CD + 1))
+        self._gram_flat = self._gram.reshape(n6, -1)
+        self._basis = self._vec[_D:_E0 + 1].transpose(1, 0, 2)          # (6, 4, 3): d, n, w, e0
+
+        # ---- per-leg constants, as Python floats for the scalar algebra
+        un = (n0 * u).sum(1)                        # u . n, u . w, u . e0: constant as the leg turns about u
+        uw = (w0 * u).sum(1)
+        ue = (e0 * u).sum(1)
+        bl = k.blen
+        self._legs = list(zip(*[x.tolist() for x in (
+            k.h2, 1.0 / k.h2, un, uw, ue, -bl * ue, bl * uw, bl, bl * un, bl * (1.0 - un * un),
+            bl ** 2 * (1.0 - un * un), k.h2 * un, clm._phi0, SINGULAR_TOL * k.norm_k)]))
+        self._viscous = float(design.motor.viscous_friction)
+        self._coulomb = float(design.motor.coulomb_friction)
+
+        # ---- Pluecker coordinates in platform axes: [x; c_i x x] = Gp3[i] @ x, summed over legs by Gp
+        self._Gp3 = np.array([np.vstack([np.eye(3), _skew(c)]) for c in cp])   # (6, 6, 3)
+        # wrench = Q @ tau_tree: Q[:, 3 i + j] the Pluecker coordinates of the rate of joint j of leg i
+        # as a function of C_i dot (platform axes); then the identity on the free-flyer's LOCAL torques
+        self._Q = np.zeros((6, 3 * n6 + 6))
+        self._Q[:, 3 * n6:] = np.eye(6)
+        self._Q_legs = self._Q[:, :3 * n6].reshape(6, n6, 3).transpose(1, 0, 2)   # (legs, 6, joints) view
+        self._A = self._Q[:, 0:3 * n6:3]            # motor columns: J_l^T K^-1 (view)
+
+        # ---- layout: canonical [leg i: motor, twist, elbow] * 6 + platform, for q and for v
+        jq = np.concatenate([np.column_stack([clm.motor_q, clm.twist_q, clm.elbow_q]).ravel(),
+                             np.arange(nq)[clm.platform_q]])
+        jv = np.concatenate([np.column_stack([clm.motor_v, clm.twist_v, clm.elbow_v]).ravel(),
+                             np.arange(nv)[clm.platform_v]])
+        if sorted(jq) != list(range(nq)) or sorted(jv) != list(range(nv)):
+            raise InvalidInput("unexpected joint layout of the Pinocchio model")  # pragma: no cover
+        self._identity = bool((jq == np.arange(nq)).all() and (jv == np.arange(nv)).all())
+        self._q_take = np.argsort(jq)               # q = q_canonical[_q_take]
+        self._v_take = np.argsort(jv)
+        self._v_from_tree = jv                      # tau_canonical = tau_tree[jv]
+        # the tree state buffer [q, v, a, motor friction] written once per call from a list
+        self._qva = np.zeros(nq + 2 * nv + n6)
+        self._q, self._v, self._a = self._qva[:nq], self._qva[nq:nq + nv], self._qva[nq + nv:nq + 2 * nv]
+        self._fric = self._qva[nq + 2 * nv:]
+        # d(joint rates)/d(C_dot) per leg on the basis [d, n, w, e0]: rows motor [1/K, 0, 0, 0],
+        # twist [., 0, ., .], elbow [., ., 0, 0]; the six non-zero entries per leg are scattered from a list
+        self._C4 = np.zeros((n6, 3, 4))
+        self._C4_idx = np.array([12 * i + j for i in range(n6) for j in (0, 4, 6, 7, 8, 9)])
+        self._C4_flat = self._C4.reshape(-1)
+
+    # ---------------------------------------------------------------- main call
+    def torques(self, pose, twist, twist_dot, external_wrench=None, friction: bool = True) -> np.ndarray:
+        """Motor torques (6,), Nm, that make the platform follow ``pose``
+        (``pin.SE3`` or 4x4), ``twist = [pdot, omega]`` and ``twist_dot =
+        [pddot, omegadot]`` (base frame; None for zero) under the model's
+        gravity and an optional ``external_wrench = [force, moment about P]``
+        (base frame) applied on the platform by its environment; motor friction
+        included unless ``friction=False``.  Raises :class:`InvalidInput`,
+        :class:`UnreachablePose` or :class:`SingularConfiguration` as the
+        reference does."""
+        if not isinstance(pose, pin.SE3):
+            pose = as_pose(pose)
+        H = pose.homogeneous
+        (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = H.tolist()
+        if not (max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
+                    abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
+                    abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22)) < ORTHONORMAL_TOL
+                and r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20) > 0
+                and math.isfinite(ox + oy + oz)):
+            _check_rp(pose.rotation, pose.translation)                   # raises the detailed InvalidInput
+        px, py, pz, wx, wy, wz = _vec6(twist, "twist")
+        ax, ay, az, bx, by, bz = _vec6(twist_dot, "twist_dot")
+        if external_wrench is not None:
+            fx, fy, fz, mx, my, mz = _vec6(external_wrench, "external_wrench")
+
+        # ---- IKP (working mode) as kinematics.inverse_kinematics; cos and sin of theta in closed form
+        np.matmul(self._cp_aug, H[:3].T, out=self._c)                     # C_i
+        self._rtp[:] = (r00 * ox + r10 * oy + r20 * oz, r01 * ox + r11 * oy + r21 * oz,
+                        r02 * ox + r12 * oy + r22 * oz)
+        klm = (self._klm @ self._Z).tolist()
+        pp = ox * ox + oy * oy + oz * oz
+        th = []
+        cs = []
+        sn = []
+        for K, L, M, sg in zip(klm[:6], klm[6:12], klm[12:], self._sign):
+            K -= pp
+            l2m2 = L * L + M * M
+            disc = l2m2 - K * K
+            if not disc >= 0.0:
+                kk = np.array(klm[:6]) - pp
+                raise _unreachable(np.array(klm[6:12]) ** 2 + np.array(klm[12:]) ** 2 - kk * kk, self._k)
+            sq = sg * _sqrt(disc)
+            X = M * sq - L * K                                            # cos(theta) (L^2 + M^2)
+            Y = -M * K - L * sq                                           # sin(theta) (L^2 + M^2)
+            th.append(_atan2(Y, X))
+            cs.append(X / l2m2)
+            sn.append(Y / l2m2)
+        cs += sn
+
+        # ---- the vector stack and its Gram product
+        # [C, 1] times M2 gives Cddot = pddot + Lambda (C - P) and Cdot = pdot + omega x (C - P),
+        # Lambda = [omegadot]x + [omega]x^2
+        xx, yy, zz, xy, xz, yz = wx * wx, wy * wy, wz * wz, wx * wy, wx * wz, wy * wz
+        l00, l01, l02 = -yy - zz, xy - bz, xz + by
+        l10, l11, l12 = xy + bz, -xx - zz, yz - bx
+        l20, l21, l22 = xz - by, yz + bx, -xx - yy
+        cs += (l00, l10, l20, l01, l11, l21, l02, l12, l22,
+               ax - (l00 * ox + l01 * oy + l02 * oz), ay - (l10 * ox + l11 * oy + l12 * oz),
+               az - (l20 * ox + l21 * oy + l22 * oz),
+               0.0, wz, -wy, -wz, 0.0, wx, wy, -wx, 0.0,
+               px - (wy * oz - wz * oy), py - (wz * ox - wx * oz), pz - (wx * oy - wy * ox))
+        self._U_in[:] = cs
+        np.matmul(self._Wt, self._U40, out=self._turn_out)
+        np.matmul(self._c_aug, self._M2, out=self._cc_out)
+        np.matmul(self._gram_rows, self._gram_cols, out=self._gram)
+        rows = self._gram_flat.tolist()
+
+        # ---- per leg, scalar algebra: joint rates and accelerations
+        qva = []
+        va = []
+        aa = []
+        coef = []
+        fric = []
+        visc, coul = self._viscous, self._coulomb
+        for (_, cdd_d, cdd_n, cdd_w, cdd_e, _, _,
+             cd_cd, cd_d, cd_n, cd_w, cd_e, cd_ub, _,
+             _, _, tr, tw, te, K, u_d), theta, (h2, ih2, un, uw, ue, ub_w, ub_e, bl, cw, bpn, ub2, h2un,
+                                                phi0, ktol) in zip(rows, th, self._legs):
+            if not abs(K) >= ktol:
+                i = len(fric)
+                raise SingularConfiguration(f"leg {i} is at a serial singularity (K_{i}{i} = {K:.3g}): "
+                                            "its motor cannot move the distal link")
+            rho2 = tw * tw + te * te
+            ir2 = 1.0 / rho2
+            rho = _sqrt(rho2)
+            ir = rho * ir2
+            iK = 1.0 / K
+            u_g = te * uw - tw * ue                  # u . g
+            u_k = tr * u_d - h2un                    # u . k
+            ub_g = te * ub_w - tw * ub_e             # ub . g
+            ab1 = (ub_g - u_k) * ir2                 # (u x (C - A)) . g / rho^2
+            # rates
+            thd = cd_d * iK
+            psd = (te * cd_w - tw * cd_e) * ir2 - thd * ab1
+            bed = -(cd_n + thd * u_g) * ir
+            # accelerations: theta_ddot from d . dddot = -|ddot|^2, then alpha_distal x d = dddot - omega_d x ddot
+            # on e = g / rho (z_e, x_e) and on e x d = k / rho (z_a, x_a)
+            thd2 = thd * thd
+            bp_d = bl * tr - cw * u_d                # (B - A)_perp . d
+            thdd = (cdd_d + cd_cd - 2.0 * thd * cd_ub + thd2 * (ub2 + bp_d)) * iK
+            wd_d = thd * u_d + psd * tr              # omega_distal . d
+            pt = psd * thd
+            z_e = (te * cdd_w - tw * cdd_e - thdd * ub_g - thd2 * cw * u_g - (thd * u_g + bed * rho) * wd_d) * ir
+            z_a = (tr * (cdd_d - thdd * K + thd2 * bp_d) - h2 * (cdd_n + thd2 * bpn)
+                   - (thd * u_k - psd * rho2) * wd_d) * ir
+            x_a = (thdd * u_k + pt * tr * u_g) * ir - bed * wd_d
+            x_e = (thdd * u_g + pt * (tr * un - u_d)) * ir
+            qva += (theta, _atan2(te, -tw), _atan2(rho, tr) - phi0)
+            va += (thd, psd, bed)
+            aa += (thdd, (z_e + x_a) * ir, z_a * ih2 - x_e)
+            fric.append(visc * thd + (coul if thd > 0.0 else -coul if thd < 0.0 else 0.0))
+            # d(thetadot, psidot, betadot)/d(C_dot) on the basis [d, n, w, e0]
+            coef += (iK, -ab1 * iK, te * ir2, -tw * ir2, -u_g * ir * iK, -ir)
+
+        # ---- the map v -> twist, transposed (tau_tree -> wrench), in platform axes: Q (6, 24)
+        self._C4_flat[self._C4_idx] = coef
+        X = self._C4 @ self._basis                                          # d(joint rates)/d(C_dot) per leg
+        np.matmul(self._Gp3, (X @ H[:3, :3]).transpose(0, 2, 1), out=self._Q_legs)  # their Pluecker coordinates
+
+        # ---- free flyer (LOCAL velocity) and rnea
+        vx, vy, vz = r00 * px + r10 * py + r20 * pz, r01 * px + r11 * py + r21 * pz, r02 * px + r12 * py + r22 * pz
+        lx, ly, lz = r00 * wx + r10 * wy + r20 * wz, r01 * wx + r11 * wy + r21 * wz, r02 * wx + r12 * wy + r22 * wz
+        qva += pin.SE3ToXYZQUAT(pose).tolist()
+        qva += va
+        qva += (vx, vy, vz, lx, ly, lz)
+        qva += aa
+        qva += (r00 * ax + r10 * ay + r20 * az - (ly * vz - lz * vy),
+                r01 * ax + r11 * ay + r21 * az - (lz * vx - lx * vz),
+                r02 * ax + r12 * ay + r22 * az - (lx * vy - ly * vx),
+                r00 * bx + r10 * by + r20 * bz, r01 * bx + r11 * by + r21 * bz, r02 * bx + r12 * by + r22 * bz)
+        qva += fric
+        self._qva[:] = qva
+        q, v, a = self._q, self._v, self._a
+        if self._identity:
+            tau_tree = pin.rnea(self.model, self.data, q, v, a)
+        else:                                                               # pragma: no cover
+            tau_tree = pin.rnea(self.model, self.data, q[self._q_take], v[self._v_take],
+                                a[self._v_take])[self._v_from_tree]
+
+        # ---- virtual power: tau = K J^-T (G_x^T tau_tree), i.e. (J_l^T K^-1) (tau - friction) = Q tau_tree
+        wrench = self._Q @ tau_tree
+        if external_wrench is not None:
+            wrench -= (r00 * fx + r10 * fy + r20 * fz, r01 * fx + r11 * fy + r21 * fz, r02 * fx + r12 * fy + r22 * fz,
+                       r00 * mx + r10 * my + r20 * mz, r01 * mx + r11 * my + r21 * mz, r02 * mx + r12 * my + r22 * mz)
+        _, _, tau, info = dgesv(self._A, wrench, overwrite_a=0, overwrite_b=1)   # A = J_l^T K^-1: Q's motor columns
+        if info != 0:
+            raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
+        if friction:
+            tau += self._fric
+        return tau
+
+
+def _vec6(x, name) -> list:
+    """Validated (6,) vector as a list of floats; None is zero."""
+    if x is None:
+        return [0.0] * 6
+    x = np.asarray(x, dtype=float)
+    if x.shape != (6,):
+        raise InvalidInput(f"{name} must have shape (6,) ordered [linear, angular], got {x.shape}")
+    lst = x.tolist()
+    if not math.isfinite(sum(lst)):
+        raise InvalidInput(f"{name} contains NaN or inf")
+    return lst
