@@ -7,8 +7,10 @@
 # 6-URS (urs6_pin.geometry.SymmetricGeometry) found by tools/choose_geometry.py
 # so that the working mode covers the target workspace (12 cm sphere around
 # home, tilt <= 30 deg, torsion <= 60 deg) with margins on |K_ii|, on the
-# dimensionless J, the elbow angle, the ball-joint cone and the motor range:
-# base_radius=1.038777e-01, base_half_angle=3.289838e-01, axis_azimuth=-3.698594e-01, axis_elevation=1.163770e-01, crank_length=1.514068e-01, crank_angle=-1.137945e+00, platform_radius=2.000000e-02, platform_half_angle=3.611238e-01, home_height=4.060708e-01
+# dimensionless J and the motor range, and the links of different legs stay
+# clear of each other and of the motors over the 12 cm sphere at the home
+# orientation (with the elbow and ball-joint limits also over a 10 cm sphere):
+# base_radius=1.090454e-01, base_half_angle=6.101582e-01, axis_azimuth=1.974434e+00, axis_elevation=2.887138e-01, crank_length=9.776193e-02, crank_angle=-1.111054e+00, platform_radius=2.029107e-02, platform_half_angle=4.475620e-01, home_height=3.608170e-01
 name: urs6-default
 
 # One entry per leg (the paper's legs 1..6 are entries 0..5):
@@ -16,24 +18,24 @@ name: urs6-default
 #   b0  B_i at theta_i = 0, i.e. at home       h  distal link length |C_i - B_i|
 #   c   ball-joint centre C_i (platform body frame)
 legs:
-  - {a: [0.098306837875778, -0.033560956881007, 0.000000000000000], u: [-0.040587791738061, 0.992406198466616, 0.116114462522402],
-     b0: [-0.038720080848178, -0.046545631783667, 0.063079582505784], h: 0.349999653113516,
-     c: [0.018710007260140, -0.007066514581143, 0.000000000000000]}
-  - {a: [0.098306837875778, 0.033560956881007, 0.000000000000000], u: [0.040587791738061, 0.992406198466616, -0.116114462522402],
-     b0: [-0.038720080848178, 0.046545631783667, 0.063079582505784], h: 0.349999653113516,
-     c: [0.018710007260140, 0.007066514581143, 0.000000000000000]}
-  - {a: [-0.020088777703622, 0.101916697406645, 0.000000000000000], u: [-0.839155082876201, -0.531353157961981, 0.116114462522402],
-     b0: [0.059669739983941, -0.010259757759276, 0.063079582505784], h: 0.349999653113516,
-     c: [-0.003235222486587, 0.019736598882844, 0.000000000000000]}
-  - {a: [-0.078218060172155, 0.068355740525638, 0.000000000000000], u: [-0.879742874614262, -0.461053040504635, -0.116114462522402],
-     b0: [-0.020949659135763, -0.056805389542943, 0.063079582505784], h: 0.349999653113516,
-     c: [-0.015474784773553, 0.012670084301701, 0.000000000000000]}
-  - {a: [-0.078218060172156, -0.068355740525638, 0.000000000000000], u: [0.879742874614262, -0.461053040504636, 0.116114462522402],
-     b0: [-0.020949659135763, 0.056805389542943, 0.063079582505784], h: 0.349999653113516,
-     c: [-0.015474784773553, -0.012670084301701, 0.000000000000000]}
-  - {a: [-0.020088777703622, -0.101916697406645, 0.000000000000000], u: [0.839155082876200, -0.531353157961982, -0.116114462522402],
-     b0: [0.059669739983941, 0.010259757759276, 0.063079582505784], h: 0.349999653113516,
-     c: [-0.003235222486587, -0.019736598882844, 0.000000000000000]}
+  - {a: [0.089368981519953, -0.062482715725858, 0.000000000000000], u: [0.506762424624617, -0.813711643705070, 0.284719521437103],
+     b0: [0.157207998793122, -0.005683953318339, 0.041583202239783], h: 0.348162792206688,
+     c: [0.018292498029693, -0.008781344917313, 0.000000000000000]}
+  - {a: [0.089368981519953, 0.062482715725858, 0.000000000000000], u: [-0.506762424624617, -0.813711643705070, -0.284719521437103],
+     b0: [0.157207998793122, 0.005683953318339, 0.041583202239783], h: 0.348162792206688,
+     c: [0.018292498029693, 0.008781344917313, 0.000000000000000]}
+  - {a: [0.009427128356058, 0.108637166169550, 0.000000000000000], u: [0.451313742491474, 0.845724955260850, 0.284719521437103],
+     b0: [-0.073681551428954, 0.138988097292126, 0.041583202239783], h: 0.348162792206688,
+     c: [-0.001541381237061, 0.020232440451048, 0.000000000000000]}
+  - {a: [-0.098796109876011, 0.046154450443692, 0.000000000000000], u: [0.958076167116091, -0.032013311555781, -0.284719521437103],
+     b0: [-0.083526447364167, 0.133304143973787, 0.041583202239783], h: 0.348162792206688,
+     c: [-0.016751116792633, 0.011451095533735, 0.000000000000000]}
+  - {a: [-0.098796109876011, -0.046154450443692, 0.000000000000000], u: [-0.958076167116091, -0.032013311555780, 0.284719521437103],
+     b0: [-0.083526447364168, -0.133304143973787, 0.041583202239783], h: 0.348162792206688,
+     c: [-0.016751116792633, -0.011451095533735, 0.000000000000000]}
+  - {a: [0.009427128356058, -0.108637166169550, 0.000000000000000], u: [-0.451313742491473, 0.845724955260850, -0.284719521437103],
+     b0: [-0.073681551428954, -0.138988097292126, 0.041583202239783], h: 0.348162792206688,
+     c: [-0.001541381237061, -0.020232440451048, 0.000000000000000]}
 platform:
   # reference point P (the pose's origin) in the platform body frame: the
   # centre of the ball-joint circle.  The tool point is set by the controllers.
@@ -42,10 +44,10 @@ platform:
   # radius 0.030 m (I_zz = m r^2 / 2, I_xx = I_yy = m r^2 / 4)
   mass: 0.050
   com: [0.0, 0.0, 0.0]
-  inertia: [[1.125000e-05, 0.0, 0.0], [0.0, 1.125000e-05, 0.0], [0.0, 0.0, 2.250000e-05]]
+  inertia: [[1.146936e-05, 0.0, 0.0], [0.0, 1.146936e-05, 0.0], [0.0, 0.0, 2.293872e-05]]
 
 home:
-  position: [0.0, 0.0, 0.406070750707477]
+  position: [0.0, 0.0, 0.360817003222834]
   rpy_deg: [0.0, 0.0, 0.0]
 
 # IKP branch of each leg in the working mode (0: eq. 10 root, K_ii > 0;
@@ -68,12 +70,12 @@ limits:
 links:
   # U-joint cross and pins at A_i (estimate: 4 g steel, about a point)
   yoke: {mass: 0.004, com_fraction: 0.0, inertia_axial: 2.0e-7, inertia_transverse: 2.0e-7}
-  # aluminium tube 10/8 mm, 0.151 m (12 g), plus bearing and clevis at B_i
+  # aluminium tube 10/8 mm, 0.098 m (12 g), plus bearing and clevis at B_i
   # (6 g): estimate 18 g; I_t = m L^2 / 12, I_a = m r^2
-  proximal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 4.1e-7, inertia_transverse: 3.438602e-05}
-  # carbon tube 8/6 mm, 0.350 m (12 g), with an aluminium clevis and a
+  proximal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 4.1e-7, inertia_transverse: 1.433609e-05}
+  # carbon tube 8/6 mm, 0.348 m (12 g), with an aluminium clevis and a
   # ball-joint housing at the ends (6 g): estimate 18 g
-  distal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 1.5e-7, inertia_transverse: 3.062494e-04}
+  distal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 1.5e-7, inertia_transverse: 3.030433e-04}
 
 motor:
   # Maxon EC 90 flat, 260 W, direct drive (paper sec. 6)
@@ -92,11 +94,11 @@ drive:
 
 # Simple shapes for collision checks (urs6_pin.collision), m.
 collision_shapes:
-  proximal_radius: 0.006        # 10 mm tube plus clearance
-  distal_radius: 0.005          # 8 mm tube plus clearance
+  proximal_radius: 0.005        # 10 mm tube
+  distal_radius: 0.004          # 8 mm tube
   motor_radius: 0.045           # Maxon EC 90 flat: 90 mm diameter (paper sec. 6)
   motor_length: 0.035           # EC 90 flat with encoder, approximate
-  base_plate_radius: 0.154       # covers the motors
+  base_plate_radius: 0.159       # covers the motors
   base_plate_thickness: 0.008
   platform_radius: 0.030          # the plate of `platform` above
   platform_thickness: 0.006

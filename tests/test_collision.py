@@ -163,31 +163,9 @@ def test_excluded_pairs_touch_at_home_and_are_not_reported(design, checker):
     assert static_interferences(design) == []           # the motors do not overlap each other
 
 
-def test_default_home_collides_only_where_the_legs_cross(design, checker):
-    """Finding, not a wish: in the default geometry each leg is the mirror image
-    of two others about the symmetry planes it crosses, so its proximal and
-    distal axes intersect those legs' axes (distance 0 by hand), and the
-    capsules overlap by their two radii.  Nothing else collides at home."""
-    c_home = design.c_platform @ design.home.rotation.T + design.home.translation
-    s = design.shapes
-    expected = {}
-    for i in range(6):
-        for j in range(i + 1, 6):
-            dp = segment_distance(design.a[i], design.b0[i], design.a[j], design.b0[j])
-            dd = segment_distance(design.b0[i], c_home[i], design.b0[j], c_home[j])
-            if dp < 2 * s.proximal_radius:
-                expected[frozenset((f"leg{i + 1}_proximal", f"leg{j + 1}_proximal"))] = dp - 2 * s.proximal_radius
-            if dd < 2 * s.distal_radius:
-                expected[frozenset((f"leg{i + 1}_distal", f"leg{j + 1}_distal"))] = dd - 2 * s.distal_radius
-    assert len(expected) == 12 and all(v < -0.0099 for v in expected.values())
-    q = home_q(checker, design)
-    got = {frozenset(p[:2]): p[2] for p in checker.colliding_pairs(q)}
-    assert set(got) == set(expected)
-    for k, v in expected.items():
-        assert got[k] == pytest.approx(v, abs=1e-9)
-    rep = checker.check(q)
-    assert rep.collides and rep.min_distance == pytest.approx(-2 * s.proximal_radius, abs=1e-4)
-    assert frozenset(rep.pair) in expected
+def test_default_home_is_clear(design, checker):
+    rep = checker.check(home_q(checker, design))
+    assert not rep.collides and rep.min_distance > 0, rep
 
 
 def test_capsule_distances_equal_segment_distances_on_the_closed_loop(design, checker, closed_loop, rng):
@@ -212,41 +190,71 @@ def test_capsule_distances_equal_segment_distances_on_the_closed_loop(design, ch
             assert d[k] == pytest.approx(truth, abs=1e-9)
 
 
+def _first_angle(design, predicate, leg=0):
+    """Smallest |theta| (1/4 deg steps, either sign) at which predicate(theta, B) holds for one leg."""
+    for deg in np.arange(0.25, 180.0, 0.25):
+        for sgn in (-1.0, 1.0):
+            theta = np.zeros(6)
+            theta[leg] = math.radians(sgn * deg)
+            B = u.proximal_points(design, theta)[leg]
+            if predicate(theta, B):
+                return theta
+    return None
+
+
 def test_motor_turned_down_drives_the_proximal_link_into_the_base_plate(design, checker):
-    """Leg 1's motor alone turned (the loop open): while B_1 is the lowest point
-    of the link and above the plate, the link-plate distance is z(B_1) - r - z_top.
-    The plate is reached at theta ~ -41 deg, inside the +-90 deg joint range."""
-    k = checker.pairs.index(("leg1_proximal", "base_plate"))
+    """One motor alone turned (the loop open) until B_i is under the plate's
+    top face, inside its rim: the link-plate pair collides (clear at home);
+    when B_i is just into the plate the depth is z(B_i) - r - z_top."""
     z_top = _lowest_motor_point(design)
     r = design.shapes.proximal_radius
-    for deg, collides in ((-30.0, False), (-40.0, False), (-42.0, True), (-50.0, True)):
-        theta = np.zeros(6)
-        theta[0] = math.radians(deg)
-        B = u.proximal_points(design, theta)[0]
-        assert np.hypot(*B[:2]) < design.shapes.base_plate_radius and B[2] < design.a[0, 2]
-        q = home_q(checker, design)
-        set_joint(checker, q, "leg1_motor", theta[0])
-        d = checker.distances(q)[k]
-        assert d == pytest.approx(B[2] - r - z_top, abs=1e-9)
-        assert (d < 0) == collides
-        assert (("leg1_proximal", "base_plate") in [p[:2] for p in checker.colliding_pairs(q)]) == collides
-
-
-def test_motor_turned_drives_the_proximal_link_into_a_neighbour_motor(design, checker):
-    """At theta_1 = -20 deg the link A_1 B_1 passes through motor 5's cylinder
-    (a point of its axis lies inside the cylinder, checked by hand)."""
-    theta = np.zeros(6)
-    theta[0] = math.radians(-20.0)
-    B = u.proximal_points(design, theta)[0]
-    pts = design.a[0] + np.linspace(0, 1, 2001)[:, None] * (B - design.a[0])
-    rel = pts - design.a[4]
-    axial = rel @ design.u[4]
-    radial = np.linalg.norm(rel - axial[:, None] * design.u[4], axis=1)
-    assert ((np.abs(axial) < design.shapes.motor_length / 2) & (radial < design.shapes.motor_radius)).any()
+    inner = design.shapes.base_plate_radius - 0.01
+    for leg in range(6):
+        theta = _first_angle(design, lambda th, B: B[2] - r < z_top + 0.002 and np.hypot(*B[:2]) < inner, leg)
+        if theta is not None:
+            break
+    assert theta is not None, "no motor angle brings a link to the plate"
+    name = f"leg{leg + 1}_proximal"
+    k = checker.pairs.index((name, "base_plate"))
     q = home_q(checker, design)
-    set_joint(checker, q, "leg1_motor", theta[0])
-    pairs = {p[:2]: p[2] for p in checker.colliding_pairs(q)}
-    assert pairs[("leg1_proximal", "motor5")] < -design.shapes.proximal_radius
+    assert checker.distances(q)[k] > 0                              # home: clear
+    set_joint(checker, q, f"leg{leg + 1}_motor", theta[leg])
+    B = u.proximal_points(design, theta)[leg]
+    d = checker.distances(q)[k]
+    assert d < 0 and (name, "base_plate") in [p[:2] for p in checker.colliding_pairs(q)]
+    if z_top - (B[2] - r) < design.shapes.base_plate_thickness / 2:  # B just into the plate: depth by hand
+        assert d == pytest.approx(B[2] - r - z_top, abs=1e-9)
+
+
+def test_motor_turned_drives_a_proximal_link_into_another_motor(design, checker):
+    """Turn one motor alone until its link A_i B_i passes through another
+    motor's cylinder (a point of the link axis inside it, checked by hand):
+    the checker reports that pair."""
+    s = design.shapes
+    found = None
+    for leg in range(6):
+        def inside(th, B, leg=leg):
+            pts = design.a[leg] + np.linspace(0, 1, 401)[:, None] * (B - design.a[leg])
+            for j in range(6):
+                if j == leg:
+                    continue
+                rel = pts - design.a[j]
+                axial = rel @ design.u[j]
+                radial = np.linalg.norm(rel - axial[:, None] * design.u[j], axis=1)
+                if ((np.abs(axial) < s.motor_length / 2) & (radial < s.motor_radius - s.proximal_radius)).any():
+                    inside.j = j
+                    return True
+            return False
+        theta = _first_angle(design, inside, leg)
+        if theta is not None:
+            found = (leg, inside.j, theta)
+            break
+    assert found is not None
+    leg, j, theta = found
+    q = home_q(checker, design)
+    set_joint(checker, q, f"leg{leg + 1}_motor", theta[leg])
+    pairs = {frozenset(p[:2]): p[2] for p in checker.colliding_pairs(q)}
+    assert pairs[frozenset((f"leg{leg + 1}_proximal", f"motor{j + 1}"))] < -s.proximal_radius
 
 
 def test_tool_pushed_through_the_base_plate(design, checker):
@@ -263,15 +271,16 @@ def test_tool_pushed_through_the_base_plate(design, checker):
     assert checker.check(q).collides
 
 
-def test_default_design_collides_over_the_target_workspace(design, checker, closed_loop, rng):
-    """Finding: the crossing legs of the default geometry overlap everywhere in
-    the target workspace (a proximal-proximal pair in every sample)."""
-    for pose in TargetWorkspace().sample_poses(design, 20, rng):
-        q = closed_loop.q_from_pose(pose)
-        assert np.abs(closed_loop.constraint_residual(q)).max() < 1e-9
-        rep = checker.check_pose(pose)
-        assert rep.collides and rep.min_distance < 0
-        assert any(a.endswith("proximal") and b.endswith("proximal") for a, b, _ in checker.colliding_pairs(q))
+def test_default_design_is_clear_over_the_sphere_at_home_orientation(design, checker):
+    """No interference anywhere in the 12 cm sphere at the home orientation
+    (grid at 2 cm plus 300 points on the sphere)."""
+    g = np.arange(-0.06, 0.0601, 0.02)
+    P = np.array([(x, y, z) for x in g for y in g for z in g if x * x + y * y + z * z <= 0.06 ** 2 + 1e-12])
+    v = np.random.default_rng(5).normal(size=(300, 3))
+    P = np.vstack([P, 0.06 * v / np.linalg.norm(v, axis=1, keepdims=True)])
+    worst = min(checker.check_pose(pin.SE3(design.home.rotation, design.home.translation + p)).min_distance
+                for p in P)
+    assert worst > 0
 
 
 def test_a_design_with_uncrossed_legs_is_clear_at_home_and_in_its_workspace(clear_design):

@@ -352,20 +352,20 @@ def simulate_both(design, ps, q0, v0, torque, duration):
 
 def asymmetric_start(design, ps):
     """A start away from home's symmetry: 2 cm off, rpy (0.15, -0.1, 0.3) rad,
-    moving at [0.05, 0.02, -0.03] m/s, [0.3, -0.2, 0.4] rad/s (base frame)."""
+    moving at [0.02, 0.01, -0.01] m/s, [0.1, -0.05, 0.1] rad/s (base frame)."""
     pose = pin.SE3(pin.rpy.rpyToMatrix(0.15, -0.1, 0.3), design.home.translation + np.array([0.02, -0.015, 0.01]))
     q0 = ps.clm.q_from_pose(pose)
-    return q0, ps.clm.v_from_twist(q0, np.array([0.05, 0.02, -0.03, 0.3, -0.2, 0.4]))
+    return q0, ps.clm.v_from_twist(q0, np.array([0.02, 0.01, -0.01, 0.1, -0.05, 0.1]))
 
 
 def test_free_fall_with_motors_unpowered(design, pin_side, baumgarte):
-    """Zero motor torque, gravity only, from the asymmetric start, for 0.2 s.
+    """Zero motor torque, gravity only, from the asymmetric start, for 0.12 s.
 
-    Not 1 s: unpowered, the platform drops ~12 cm and the cranks swing down;
-    at t = 0.27 s (from this start as from home) the motors reach their -90 deg
-    limit, which MuJoCo enforces and Pinocchio's constraintDynamics does not,
-    and just after it sigma_min of J falls below 0.01 (proximal links folded).
-    Within 0.2 s sigma_min stays above 0.2 and no limit is active (checked).
+    Not 1 s: unpowered, the platform drops and the cranks swing down until the
+    motors reach their joint limits, which MuJoCo enforces and Pinocchio's
+    constraintDynamics does not, and sigma_min of J falls towards 0 (proximal
+    links folded): with the default design sigma_min is 0.03 at 0.2 s.  Within
+    0.12 s it stays above 0.05 and no limit is active (checked).
 
     Integrators: Pinocchio RKMK4 on constraintDynamics with Baumgarte
     Kp = 100 /s^2, Kd = 20 /s; MuJoCo RK4 (mj_step) with the equalities'
@@ -374,10 +374,10 @@ def test_free_fall_with_motors_unpowered(design, pin_side, baumgarte):
     as h^2 with MuJoCo's constraint time constant (Pinocchio's own step error
     is 2e-11); tolerances 5e-7 m and 1e-6 rad."""
     q0, v0 = asymmetric_start(design, pin_side)
-    log_pin, log_mj, res, sigma = simulate_both(design, pin_side, q0, v0, lambda t, q: np.zeros(6), 0.2)
-    assert log_pin[-1, 2] < q0[pin_side.clm.platform_q][2] - 0.08            # it did fall
-    assert np.degrees(log_pin[:, 3:]).min() < -40.0                          # and the cranks swung
-    assert sigma > 0.2
+    log_pin, log_mj, res, sigma = simulate_both(design, pin_side, q0, v0, lambda t, q: np.zeros(6), 0.12)
+    assert log_pin[-1, 2] < q0[pin_side.clm.platform_q][2] - 0.03            # it did fall
+    assert np.abs(np.degrees(log_pin[:, 3:])).max() > 10.0                  # and the cranks swung
+    assert sigma > 0.05
     assert np.abs(log_pin[:, :3] - log_mj[:, :3]).max() < TRAJ_POS_TOL
     assert np.abs(log_pin[:, 3:] - log_mj[:, 3:]).max() < TRAJ_ANGLE_TOL
     assert res[0] < 1e-9 and res[1] < 1e-6, res

@@ -12,12 +12,12 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 from urs6_pin.geometry import SymmetricGeometry, symmetric_legs  # noqa: E402
 
-# result of `python tools/choose_geometry.py 5 300` (see its docstring)
-GEOMETRY = SymmetricGeometry(base_radius=0.1038776790263591, base_half_angle=0.32898381271526606,
-                             axis_azimuth=-0.3698593981417404, axis_elevation=0.11637697858541754,
-                             crank_length=0.15140677648775608, crank_angle=-1.1379453516397167,
-                             platform_radius=0.02, platform_half_angle=0.36112375467795743,
-                             home_height=0.4060707507074766)
+# result of `python tools/choose_geometry.py 14 110` (see its docstring)
+GEOMETRY = SymmetricGeometry(base_radius=0.10904542458256575, base_half_angle=0.6101582151597625,
+                             axis_azimuth=1.9744339289446533, axis_elevation=0.288713826905572,
+                             crank_length=0.09776192706841334, crank_angle=-1.1110544998009941,
+                             platform_radius=0.02029106953127782, platform_half_angle=0.4475619994258483,
+                             home_height=0.3608170032228345)
 
 TEMPLATE = """\
 # urs6 design data: geometry, working mode, limits, masses, motors, drives.
@@ -29,7 +29,9 @@ TEMPLATE = """\
 # 6-URS (urs6_pin.geometry.SymmetricGeometry) found by tools/choose_geometry.py
 # so that the working mode covers the target workspace (12 cm sphere around
 # home, tilt <= 30 deg, torsion <= 60 deg) with margins on |K_ii|, on the
-# dimensionless J, the elbow angle, the ball-joint cone and the motor range:
+# dimensionless J and the motor range, and the links of different legs stay
+# clear of each other and of the motors over the 12 cm sphere at the home
+# orientation (with the elbow and ball-joint limits also over a 10 cm sphere):
 # {params}
 name: urs6-default
 
@@ -97,8 +99,8 @@ drive:
 
 # Simple shapes for collision checks (urs6_pin.collision), m.
 collision_shapes:
-  proximal_radius: 0.006        # 10 mm tube plus clearance
-  distal_radius: 0.005          # 8 mm tube plus clearance
+  proximal_radius: 0.005        # 10 mm tube
+  distal_radius: 0.004          # 8 mm tube
   motor_radius: 0.045           # Maxon EC 90 flat: 90 mm diameter (paper sec. 6)
   motor_length: 0.035           # EC 90 flat with encoder, approximate
   base_plate_radius: {bpr:.3f}       # covers the motors

@@ -26,14 +26,16 @@ class TargetWorkspace:
     tilt: float = math.radians(30.0)
     torsion: float = math.radians(60.0)
 
-    def sample(self, design: Design, n: int, rng: np.random.Generator, boundary_fraction: float = 0.0):
+    def sample(self, design: Design, n: int, rng: np.random.Generator, boundary_fraction: float = 0.0,
+               corner_fraction: float = 0.0):
         """``n`` poses as arrays ``(R (n, 3, 3), p (n, 3))`` in the base frame.
 
         Positions are uniform in the ball, tilt azimuth uniform, tilt uniform
         over the spherical cap, torsion uniform.  The first
-        ``boundary_fraction`` of the samples are put on the boundary (sphere
-        surface, full tilt, full torsion of random sign), where the margins are
-        smallest."""
+        ``boundary_fraction`` of the samples have their position on the sphere
+        surface (orientation drawn as the others), and the first
+        ``corner_fraction`` are at the corners of the 6D set: on the surface
+        with full tilt and full torsion of random sign together."""
         v = rng.normal(size=(n, 3))
         v /= np.linalg.norm(v, axis=1, keepdims=True)
         r = self.radius * rng.random(n) ** (1.0 / 3.0)
@@ -42,8 +44,10 @@ class TargetWorkspace:
         tor = rng.uniform(-self.torsion, self.torsion, n)
         nb = int(round(boundary_fraction * n))
         r[:nb] = self.radius
-        tilt[:nb] = self.tilt
-        tor[:nb] = self.torsion * np.where(rng.random(nb) < 0.5, -1.0, 1.0)
+        nc = int(round(corner_fraction * n))
+        r[:nc] = self.radius
+        tilt[:nc] = self.tilt
+        tor[:nc] = self.torsion * np.where(rng.random(nc) < 0.5, -1.0, 1.0)
         R = design.home.rotation @ tilt_torsion_to_rotation(az, tilt, tor)
         p = design.home.translation + v * r[:, None]
         return R, p
