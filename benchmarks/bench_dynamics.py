@@ -16,18 +16,10 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
+from timing import median_us
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.sim import Simulator
 from urs6_pin.workspace import TargetWorkspace
-
-
-def median_us(fn, args_list):
-    ts = []
-    for a in args_list:
-        t0 = time.perf_counter_ns()
-        fn(*a)
-        ts.append(time.perf_counter_ns() - t0)
-    return statistics.median(ts) / 1e3
 
 
 def main():

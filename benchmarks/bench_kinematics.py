@@ -20,17 +20,9 @@ from scipy.optimize import root
 from tqdm import tqdm
 
 import urs6_pin as u
+from timing import median_us
 from urs6_pin import kinematics as kin
 from urs6_pin.workspace import TargetWorkspace
-
-
-def median_us(fn, args_list):
-    ts = []
-    for a in args_list:
-        t0 = time.perf_counter_ns()
-        fn(*a)
-        ts.append(time.perf_counter_ns() - t0)
-    return statistics.median(ts) / 1e3
 
 
 def scipy_dkp(design, theta, guess: pin.SE3, analytic_jacobian: bool = False) -> pin.SE3:
