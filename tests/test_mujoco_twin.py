@@ -281,7 +281,7 @@ TRAJ_POS_TOL = 5e-7          # m, platform position
 TRAJ_ANGLE_TOL = 1e-6        # rad, motor angles
 
 
-def rkmk4(ps, q, v, tau, h):
+def rkmk4(ps, q, v, tau, h, damping=0.0):
     """One Runge-Kutta-Munthe-Kaas step of 4th order on Pinocchio's
     configuration space: classical RK4 in the tangent space at q, with the
     free-flyer stage velocities pulled back through the SE(3) dexp^-1
@@ -294,15 +294,16 @@ def rkmk4(ps, q, v, tau, h):
         k[ff] = pin.Jlog6(pin.exp6(u[ff])) @ vel[ff]
         return k
 
-    a1 = constraint_dynamics(ps, q, v, tau)
+    mv = ps.clm.motor_v
+    a1 = constraint_dynamics(ps, q, v, tau - damping * v[mv])
     u2, v2 = 0.5 * h * v, v + 0.5 * h * a1
-    a2 = constraint_dynamics(ps, pin.integrate(pm, q, u2), v2, tau)
+    a2 = constraint_dynamics(ps, pin.integrate(pm, q, u2), v2, tau - damping * v2[mv])
     k2 = rate(u2, v2)
     u3, v3 = 0.5 * h * k2, v + 0.5 * h * a2
-    a3 = constraint_dynamics(ps, pin.integrate(pm, q, u3), v3, tau)
+    a3 = constraint_dynamics(ps, pin.integrate(pm, q, u3), v3, tau - damping * v3[mv])
     k3 = rate(u3, v3)
     u4, v4 = h * k3, v + h * a3
-    a4 = constraint_dynamics(ps, pin.integrate(pm, q, u4), v4, tau)
+    a4 = constraint_dynamics(ps, pin.integrate(pm, q, u4), v4, tau - damping * v4[mv])
     k4 = rate(u4, v4)
     return pin.integrate(pm, q, h / 6 * (v + 2 * k2 + 2 * k3 + k4)), v + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
 
@@ -318,13 +319,18 @@ def baumgarte(pin_side):
         cm.m_baumgarte_parameters.Kd = 0.0
 
 
-def simulate_both(design, ps, q0, v0, torque, duration):
+def simulate_both(design, ps, q0, v0, torque, duration, damping=0.0):
     """Run both engines from (q0, v0) for ``duration`` s at STEP with motor
     torques ``torque(t, q)`` (Nm, held over each step, evaluated on each
     engine's own state).  Returns the logs [p_P (3), theta (6)] (n, 9) of
     Pinocchio and MuJoCo, the last closure residuals (m) and the smallest
-    sigma_min seen (MuJoCo side)."""
-    tw = make_twin(design, ps.clm, timestep=STEP, integrator="RK4", eq_solref=(2 * STEP, 1.0))
+    sigma_min seen (MuJoCo side).  ``damping`` (Nm s/rad) adds the same
+    viscous torque at the motors on both sides (MJCF joint damping)."""
+    if damping:
+        m = design.motor
+        design = design.replace(motor=type(m)(**{**m.__dict__, "viscous_friction": damping, "coulomb_friction": 0.0}))
+    tw = make_twin(design, ps.clm, timestep=STEP, integrator="RK4", eq_solref=(2 * STEP, 1.0),
+                   friction=bool(damping))
     sm, d = tw.map, tw.d
     d.qpos[:], d.qvel[:] = sm.qpos_from_q(q0), sm.qvel_from_v(q0, v0)
     q, v = q0.copy(), v0.copy()
@@ -335,7 +341,7 @@ def simulate_both(design, ps, q0, v0, torque, duration):
     for k in range(n):
         t = k * STEP
         tau = torque(t, q)
-        q, v = rkmk4(ps, q, v, tau, STEP)
+        q, v = rkmk4(ps, q, v, tau, STEP, damping)
         log_pin[k] = np.concatenate([q[ps.clm.platform_q][:3], q[ps.clm.motor_q]])
         q_mj = sm.q_from_qpos(d.qpos)
         tau_mj = torque(t, q_mj)
@@ -356,6 +362,25 @@ def asymmetric_start(design, ps):
     pose = pin.SE3(pin.rpy.rpyToMatrix(0.15, -0.1, 0.3), design.home.translation + np.array([0.02, -0.015, 0.01]))
     q0 = ps.clm.q_from_pose(pose)
     return q0, ps.clm.v_from_twist(q0, np.array([0.02, 0.01, -0.01, 0.1, -0.05, 0.1]))
+
+
+def test_one_second_fall_with_braked_motors(design, pin_side, baumgarte):
+    """Zero motor torque for 1 s with the drives braking the motors (a viscous
+    1 Nm s/rad at each motor, the same on both sides; the most that explicit
+    RK4 at 1 ms takes with the rotor inertia): gravity alone pulls the robot
+    down slowly enough that no joint limit is reached within the second
+    (sigma_min of J goes down to about 0.02).  Same integrators as the free
+    fall; tolerances 2e-6 m and 4e-6 rad (4x the free fall's, see below)."""
+    q0, v0 = asymmetric_start(design, pin_side)
+    log_pin, log_mj, res, sigma = simulate_both(design, pin_side, q0, v0, lambda t, q: np.zeros(6), 1.0,
+                                                damping=1.0)
+    assert log_pin[-1, 2] < q0[pin_side.clm.platform_q][2] - 0.005           # it did sink
+    assert sigma > 0.01
+    # near sigma_min ~ 0.02 the engines' difference (MuJoCo's soft closures) is
+    # amplified: seen 6e-7 m on the platform; tolerances 4x the free fall's
+    assert np.abs(log_pin[:, :3] - log_mj[:, :3]).max() < 4 * TRAJ_POS_TOL
+    assert np.abs(log_pin[:, 3:] - log_mj[:, 3:]).max() < 4 * TRAJ_ANGLE_TOL
+    assert res[0] < 1e-9 and res[1] < 1e-6, res
 
 
 def test_free_fall_with_motors_unpowered(design, pin_side, baumgarte):
