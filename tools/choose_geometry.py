@@ -1,8 +1,12 @@
-"""Coarse search for the default geometry (issue 2): a three-fold symmetric
-6-URS whose working mode covers the target workspace (12 cm sphere around
-home, tilt <= 30 deg, torsion <= 60 deg) with margins on every leg (|K_ii|),
-on the parallel singularity (smallest singular value of the dimensionless J,
-sign of det J), on the elbow angle, the ball-joint cone and the motor range.
+"""Coarse search for the default geometry: a three-fold symmetric 6-URS whose
+working mode covers the target workspace (12 cm sphere around home, tilt <=
+30 deg, torsion <= 60 deg) with margins on every leg (|K_ii|), on the
+parallel singularity (smallest singular value of the dimensionless J, sign of
+det J) and the motor range; with the elbow and ball-joint cone limits over a
+10 cm sphere; and with no interference between links of different legs, links
+and motors, and motors (vectorised segment distances, conservative against
+the coal shapes of urs6_pin.collision) over the 12 cm sphere at the home
+orientation, a hard term.  See cost().
 
 Prints the best geometry; run:  python tools/choose_geometry.py [seed]
 The design synthesis of issue 4 replaces this with a proper tool.

@@ -60,8 +60,9 @@ home:
 working_mode: {mode}
 
 limits:
-  # actuated joint range about home; the motors turn freely, the limit keeps the
-  # proximal links clear of the base plate (our choice)
+  # actuated joint range about home (our choice; the target workspace uses
+  # less than +-62 deg; interference with the base plate is the collision
+  # checker's business, urs6_pin.collision)
   theta_deg: [-90.0, 90.0]
   # second dof of the U joint (proximal link about A_i B_i), typical of a
   # cross-pin universal joint (our choice)
