@@ -3,7 +3,6 @@ import math
 
 import numpy as np
 import pinocchio as pin
-import pytest
 
 from urs6_pin.collision import HoleBlock
 from urs6_pin.contact import CompliantContact

@@ -4,7 +4,6 @@ import pinocchio as pin
 import pytest
 import yaml
 
-from urs6_pin import inverse_kinematics
 from urs6_pin.design import ROBOT_DESCRIPTION
 from urs6_pin.urdf import closures_string, leg_names, urdf_string
 

@@ -29,7 +29,6 @@ Direct kinematics
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -50,7 +49,6 @@ __all__ = [
     "jacobians_batch", "singularity_measures_batch",
 ]
 
-TWO_PI = 2.0 * math.pi
 _EYE3 = np.eye(3)
 
 

@@ -38,7 +38,7 @@ from .closed_loop import ClosedLoopModel, STANDARD_GRAVITY
 from .design import Design
 from .exceptions import InvalidInput, Urs6Error
 from .kinematics import as_pose
-from .robot import Robot, angles_to_counts
+from .robot import Robot
 
 __all__ = ["Simulator", "BaseMotion", "SimulationDiverged"]
 

@@ -14,6 +14,8 @@ import numpy as np
 import pinocchio as pin
 
 from .design import Design
+from .force import force_capability_batch
+from .kinematics import inverse_kinematics_batch, proximal_points, singularity_measures, singularity_measures_batch
 from .rotations import tilt_torsion_to_rotation
 
 __all__ = ["TargetWorkspace", "WorkspaceClassification", "classify"]
@@ -89,9 +91,6 @@ def classify(design: Design, rotations, positions, *, sigma_threshold: float = 0
              k_threshold: float = 0.1, force_threshold: float | None = None) -> WorkspaceClassification:
     """Classify N poses (rotations (N, 3, 3), positions (N, 3), base frame),
     vectorised; interference is checked separately (urs6_pin.collision)."""
-    from .force import force_capability_batch
-    from .kinematics import inverse_kinematics_batch, proximal_points, singularity_measures_batch, singularity_measures
-
     R = np.asarray(rotations, dtype=float)
     P = np.asarray(positions, dtype=float)
     theta, reach = inverse_kinematics_batch(design, R, P, return_mask=True)
