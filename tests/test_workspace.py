@@ -18,7 +18,7 @@ def test_home_is_useful_and_far_is_out_of_reach(design):
     far = pin.SE3(design.home.rotation, design.home.translation + [0.5, 0, 0])
     c = _cls(design, [design.home, far], force_threshold=1.0)
     assert c.ok.tolist() == [True, False]
-    assert not c.reachable[1] and not c.regular[1] and c.sigma_min[1] == 0
+    assert not c.reachable[1] and not c.regular[1] and c.k_min[1] == 0 and c.det_sign[1] == 0
     assert c.force[0] > 1.0
 
 

@@ -167,6 +167,7 @@ class Design:
     drive: DriveData
     shapes: CollisionShapes
     source: str = "<memory>"
+    ball_axes: np.ndarray | None = None   # (6, 3) platform frame; None: the home distal directions
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     # derived quantities -----------------------------------------------------
@@ -177,8 +178,12 @@ class Design:
 
     @property
     def ball_axis(self) -> np.ndarray:
-        """Ball-joint axes (6, 3), platform frame: the unit direction from
-        C_i to B_i at home, i.e. the socket is centred on the home distal link."""
+        """Ball-joint socket axes (6, 3), unit, platform frame: the legs'
+        ``ball_axis`` entries of the design file when given (the synthesis
+        centres each socket on the distal directions the workspace needs),
+        else the direction from C_i to B_i at home."""
+        if self.ball_axes is not None:
+            return self.ball_axes
         R = self.home.rotation
         c = self.c_platform @ R.T + self.home.translation
         d = (self.b0 - c) @ R
@@ -228,7 +233,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         raise DesignError("legs", f"expected a list of {N_LEGS} legs")
     platform = _get(data, "platform", "")
     ref = _vector(_get(platform, "reference_point", "platform"), "platform.reference_point")
-    a, u, b0, h, c = [], [], [], [], []
+    a, u, b0, h, c, axes = [], [], [], [], [], []
     for i, leg in enumerate(legs):
         w = f"legs[{i}]"
         a.append(_vector(_get(leg, "a", w), f"{w}.a"))
@@ -239,6 +244,13 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         b0.append(_vector(_get(leg, "b0", w), f"{w}.b0"))
         h.append(_number(_get(leg, "h", w), f"{w}.h", positive=True))
         c.append(_vector(_get(leg, "c", w), f"{w}.c") - ref)
+        if isinstance(leg, dict) and "ball_axis" in leg:
+            ax = _vector(leg["ball_axis"], f"{w}.ball_axis")
+            if abs(np.linalg.norm(ax) - 1.0) > 1e-6:
+                raise DesignError(f"{w}.ball_axis", f"must be a unit vector, norm is {np.linalg.norm(ax):.9g}")
+            axes.append(ax / np.linalg.norm(ax))
+    if axes and len(axes) != N_LEGS:
+        raise DesignError("legs", "give ball_axis for every leg or for none")
 
     home = _get(data, "home", "")
     hp = _vector(_get(home, "position", "home"), "home.position")
@@ -302,7 +314,8 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
                     c_platform=_readonly(c), home=home_pose, working_mode=np.array(wm, dtype=int),
                     limits=limits, yoke=yoke, proximal=proximal, distal=distal, platform_mass=pm,
                     platform_com=_readonly(pcom), platform_inertia=_readonly(pI), motor=motor,
-                    drive=drive, shapes=shapes, source=source)
+                    drive=drive, shapes=shapes, source=source,
+                    ball_axes=_readonly(np.array(axes)) if axes else None)
     design.working_mode.setflags(write=False)
     _validate(design)
     return design
