@@ -3,6 +3,7 @@ import math
 
 import numpy as np
 import pinocchio as pin
+import pytest
 
 import urs6_pin as u
 from urs6_pin.workspace import classify
@@ -56,3 +57,172 @@ def test_cone_and_elbow_limits(design):
         assert cone == (ang.max() <= math.degrees(design.limits.ball_cone))
     assert c.cone_ok[0] and c.elbow_ok[0]                 # 10 deg tilt: inside every limit
     assert c.reachable[-1] and not c.cone_ok[-1]          # 60 deg tilt: beyond the cone
+
+
+# ------------------------------------------------------------------ fast paths against the reference functions
+from urs6_pin import workspace as ws  # noqa: E402
+from urs6_pin.force import force_capability_batch, force_ratio, force_ratio_batch  # noqa: E402
+from urs6_pin.geometry import SymmetricGeometry, build_design  # noqa: E402
+
+
+def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
+    """The block-wise fast path (one leg state, Cholesky sigma test, threads)
+    gives what kinematics and force compute pose by pose."""
+    R, P = ws.TargetWorkspace(0.08, math.radians(40), math.radians(90)).sample(design, 9000, rng,
+                                                                              corner_fraction=0.3)
+    c1 = ws.classify(design, R, P, force_threshold=3.0, workers=1)
+    c2 = ws.classify(design, R, P, force_threshold=3.0, workers=2)
+    assert all(np.array_equal(a, b) for a, b in zip(c1, c2))
+    reach = c1.reachable
+    assert 0.2 < reach.mean() < 0.99 and 0.05 < c1.ok.mean() < 0.95        # the set straddles every boundary
+    from urs6_pin.kinematics import singularity_measures_batch
+    m = singularity_measures_batch(design, R[reach], P[reach])
+    home_sign = np.sign(u.singularity_measures(design, design.home).det_J)
+    regular = (np.sign(m.det_J) == home_sign) & (m.sigma_min > 0.05) & (m.k_min > 0.1)
+    assert np.array_equal(c1.regular[reach], regular)
+    assert np.array_equal(c1.det_sign[reach], np.sign(m.det_J))
+    f, mo = force_capability_batch(design, R[reach], P[reach])
+    assert np.allclose(c1.force[reach], f, rtol=1e-9)
+    pm = ws.pose_measures(design, R, P)
+    assert np.array_equal(pm.reach_margin >= 0, reach)
+    assert np.allclose(pm.sigma_min[reach], m.sigma_min, rtol=1e-9) and np.allclose(pm.moment[reach], mo, rtol=1e-9)
+    theta = u.inverse_kinematics_batch(design, R[reach], P[reach])
+    assert np.allclose(pm.theta_max[reach], np.abs(theta).max(1), atol=1e-12)
+    assert np.array_equal(c1.theta_ok[reach], (np.abs(theta) <= design.limits.theta[:, 1]).all(1))
+    cone_ok = pm.cone <= design.limits.ball_cone
+    assert np.array_equal(c1.cone_ok[reach], cone_ok[reach])
+    d = np.array([0.3, -1.0, 0.2, 0.0, 0.01, 0.0])
+    fr = force_ratio_batch(design, R[reach][:50], P[reach][:50], d)
+    assert np.allclose(fr, [force_ratio(design, pin.SE3(r, p), d) for r, p in zip(R[reach][:50], P[reach][:50])])
+
+
+def test_a_constructed_singular_pose_is_not_regular(design):
+    """Along a family of reachable poses, det J changes sign; bisection puts a
+    pose on the singularity: sigma_min ~ 0, the force capability collapses,
+    and classify rejects it while its two neighbours are classified by sign."""
+    families = [lambda s: pin.SE3(design.home.rotation @ u.tilt_torsion_to_rotation(0.0, 0.0, s), design.home.translation),
+                lambda s: pin.SE3(design.home.rotation @ u.tilt_torsion_to_rotation(0.0, 0.0, math.radians(80)),
+                                  design.home.translation + [0, 0, s / 10])]
+    for fam in families:
+        s_grid = np.linspace(0.0, 2.0, 201)
+        poses = [fam(s) for s in s_grid]
+        c = _cls(design, poses)
+        if not c.reachable[0]:
+            continue
+        run = np.flatnonzero(~c.reachable)
+        last = run[0] if len(run) else len(s_grid)
+        flips = np.flatnonzero(c.det_sign[1:last] != c.det_sign[:last - 1])
+        if len(flips):
+            break
+    else:
+        pytest.fail("no sign change of det J found along the families")
+    lo, hi = s_grid[flips[0]], s_grid[flips[0] + 1]
+    sign_lo = c.det_sign[flips[0]]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if np.sign(u.singularity_measures(design, fam(mid)).det_J) == sign_lo:
+            lo = mid
+        else:
+            hi = mid
+    sing = fam(0.5 * (lo + hi))
+    m = u.singularity_measures(design, sing)
+    assert m.sigma_min < 1e-6
+    cs = _cls(design, [sing, fam(lo - 0.02), fam(hi + 0.02)])
+    assert cs.reachable.all() and not cs.regular[0]
+    assert cs.det_sign[1] == -cs.det_sign[2]
+    assert ws.pose_measures(design, sing.rotation[None], sing.translation[None]).force[0] < 1e-3
+
+
+@pytest.fixture(scope="module")
+def plate_crossing_design(design):
+    """A constructed interference: cranks pointing down through the base plate."""
+    g = SymmetricGeometry(base_radius=0.15, base_half_angle=math.radians(25), crank_length=0.08, crank_angle=-2.5,
+                          platform_radius=0.05, platform_half_angle=math.radians(40), home_height=0.3)
+    return build_design(g, design)
+
+
+def test_a_constructed_interference_is_found_by_coal_and_the_clearances(design, plate_crossing_design):
+    d = plate_crossing_design
+    H = d.home
+    assert ws.classify(d, H.rotation, H.translation[None]).ok[0]          # kinematically fine
+    assert not ws.interference_free(d, H.rotation, H.translation[None])[0]
+    assert ws.interference_free(design, design.home.rotation, design.home.translation[None])[0]
+    from urs6_pin.clearance import clearances
+    s = ws._state(d, H.rotation[None], H.translation[None])
+    b = d.a + s.bma
+    cl = clearances(d, b, b + s.d, H.translation[None], H.rotation[None])
+    # the base-plate clearance is exact for a capsule on a plane: the coal distance
+    from urs6_pin.collision import SelfCollisionChecker
+    rep = SelfCollisionChecker(d).check_pose(H)
+    assert rep.pair[1] == "base_plate" or rep.pair[0] == "base_plate"
+    assert math.isclose(cl["base_plate"][0], rep.min_distance, abs_tol=1e-9)
+
+
+def test_clearances_are_conservative_against_coal(design, rng):
+    """Capsules contain the coal shapes: the vectorised clearance never
+    exceeds coal's smallest distance, over poses of the 6D target."""
+    from urs6_pin.clearance import clearances
+    from urs6_pin.collision import SelfCollisionChecker
+    R, P = ws.TargetWorkspace(0.06, math.radians(30), math.radians(60)).sample(design, 150, rng,
+                                                                              corner_fraction=0.5)
+    keep = ws.classify(design, R, P).reachable
+    R, P = R[keep], P[keep]
+    s = ws._state(design, R, P)
+    b = design.a + s.bma
+    cl = clearances(design, b, b + s.d, P, R)
+    worst = np.minimum.reduce([cl[k] for k in ("links", "link_motor", "base_plate", "platform_tool")])
+    chk = SelfCollisionChecker(design)
+    coal_min = np.array([chk.check_pose(pin.SE3(r, p)).min_distance for r, p in zip(R, P)])
+    assert (worst <= coal_min + 1e-9).all()
+    assert np.corrcoef(worst, coal_min)[0, 1] > 0.5                       # and it follows it
+
+
+# ------------------------------------------------------------------ grids, regions, orientation workspace
+def test_ball_grid_and_plane_slice(design):
+    P, inside, shape = ws.ball_grid(design, 0.06, 0.002)
+    assert shape == (61, 61, 61) and len(P) == 61 ** 3
+    assert inside.sum() == 113081                       # lattice points in the ball of radius 30 steps
+    assert np.allclose(P[len(P) // 2], design.home.translation)
+    Q, U, V, plane = ws.plane_slice(design, "y", 0.1, 0.01)
+    assert U.shape == (21, 21) and plane == [0, 2] and np.allclose(Q[:, 1], design.home.translation[1])
+    with pytest.raises(u.InvalidInput):
+        ws.ball_grid(design, 0.06, 0.0)
+
+
+def test_useful_region_keeps_the_component_around_home():
+    ok = np.zeros((7, 7), bool)
+    ok[2:5, 2:5] = True          # around the centre
+    ok[0, :] = True              # a separate strip
+    reg = ws.useful_region(ok, ok.shape)
+    assert reg.sum() == 9 and not reg[0].any()
+    assert not ws.useful_region(ok, ok.shape, start=(6, 6)).any()
+
+
+def test_orientation_ranges_are_the_first_failures(design):
+    P = np.array([design.home.translation, design.home.translation + [0.03, 0.0, 0.03]])
+    step = math.radians(2)
+    rg = ws.orientation_ranges(design, P, step=step, n_azimuth=12)
+    for i in range(len(P)):
+        t = rg.tilt[i]
+        assert t > math.radians(10)
+        az = np.linspace(-math.pi, math.pi, 12, endpoint=False)
+        ok_at = lambda tilt: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
+            az, np.full(12, tilt), np.zeros(12)), np.tile(P[i], (12, 1))).ok
+        assert ok_at(t).all() and not ok_at(t + step).all()
+        for side, lim in ((1, rg.torsion_max[i]), (-1, rg.torsion_min[i])):
+            okt = lambda tor: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
+                0.0, 0.0, tor), P[i][None]).ok[0]
+            assert okt(lim) and (abs(lim) >= math.radians(120) - 1e-9 or not okt(lim + side * step))
+
+
+def test_largest_orientation_sphere_is_the_nearest_failure(design):
+    rot = ws.tilt_torsion_set(math.radians(30), math.radians(60), n_azimuth=6, n_tilt=1, n_torsion=3)
+    r, P, holds = ws.largest_orientation_sphere(design, rotations_rel=rot, max_radius=0.08, spacing=0.01)
+    dist = np.linalg.norm(P - design.home.translation, axis=1)
+    assert holds[dist < r].all()
+    if r < 0.08:
+        assert not holds[np.isclose(dist, r)].all()
+    # the same rotations checked one position at a time
+    for k in np.flatnonzero(np.isclose(dist, 0.02))[:3]:
+        ok = ws.classify(design, design.home.rotation @ rot, np.tile(P[k], (len(rot), 1))).ok
+        assert ok.all() == holds[k]

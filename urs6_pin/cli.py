@@ -4,6 +4,10 @@
     urs6 loads [--load N] [--plot FILE]       the paper's figure 6: torques for a load on the effector
     urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF, closures and MuJoCo twin from the design
     urs6 check-design [FILE]                  validate a design file and report its figures
+    urs6 workspace [--design FILE] [--out DIR] [--torsion DEG] [--no-coal]
+                                              workspace figures and the targets of the design
+    urs6 design [--seed N] [--evaluations N] [--workers N | --scheduler ADDR] [--free-legs REPORT]
+                [--out DIR] [--install]       design synthesis (CMA-ES), design file + report
 """
 from __future__ import annotations
 
@@ -128,6 +132,96 @@ def cmd_check_design(args) -> int:
     return 0
 
 
+def _print_verification(v) -> None:
+    t = v.settings["targets"]
+    print(f"  12 cm sphere at home orientation: {100 * v.home_useful_fraction:.2f} % of grid points useful "
+          f"(coal checked: {v.settings['coal']}, {v.interference_points} in interference), connected: {v.home_connected}")
+    if v.home_useful_fraction < 1:
+        print("    failing criteria (share of grid points): " +
+              ", ".join(f"{k} {100 * f:.2f} %" for k, f in v.home_failing.items() if f > 0))
+    print(f"  tilt +-{np.degrees(t['tilt']):.0f} deg and torsion +-{np.degrees(t['torsion']):.0f} deg hold throughout "
+          f"a sphere of {200 * v.orientation_radius:.1f} cm diameter (target {200 * t['orientation_radius']:.0f} cm, "
+          f"goal {200 * t['goal_radius']:.0f} cm)")
+    print(f"  guaranteed over the 12 cm sphere at home orientation: {v.min_force:.2f} N and {v.min_moment:.3f} Nm "
+          f"in every direction (target {t['force']:.0f} N)")
+    print("  targets: " + ", ".join(f"{k} {'met' if ok else 'NOT met'}" for k, ok in v.met.items()))
+
+
+def cmd_workspace(args) -> int:
+    """The paper's figures 3, 4, 6, 7, the orientation-workspace and force
+    maps, and the design's targets (synthesis.verify_design)."""
+    import math
+    from pathlib import Path
+    from .figures import all_figures
+    from .synthesis import verify_design
+    d = _design(args.design)
+    out = Path(args.out)
+    t0 = time.perf_counter()
+    paths = all_figures(d, out, math.radians(args.torsion))
+    print(f"{len(paths)} figures in {time.perf_counter() - t0:.1f} s:")
+    for p in paths.values():
+        print(f"  {p}")
+    print(f"targets of {d.source}:")
+    _print_verification(verify_design(d, coal=not args.no_coal, progress=True))
+    return 0
+
+
+def cmd_design(args) -> int:
+    """Design synthesis: CMA-ES over the geometry, candidates evaluated in a
+    local process pool or on a Dask cluster; writes design.yaml and a report,
+    checks the result with the full tools and draws its figures."""
+    import json
+    from pathlib import Path
+    from . import synthesis as syn
+    from .figures import all_figures
+    template = _design(args.template)
+    start, symmetric = None, True
+    if args.free_legs:
+        rep = json.loads(Path(args.free_legs).read_text())
+        if not rep["settings"]["symmetric"]:
+            start = np.array(rep["x"])
+        else:
+            from .geometry import SymmetricGeometry
+            start = SymmetricGeometry.from_vector(rep["x"]).legs().to_vector()
+        symmetric = False
+    problem = syn.Problem(template, symmetric=symmetric, seed=args.seed, n_samples=args.samples, start=start)
+    if args.scheduler:
+        ev = syn.DaskEvaluator(problem, args.scheduler)
+        where = f"Dask cluster at {args.scheduler}"
+    elif args.workers == 1:
+        ev, where = syn.SerialEvaluator(problem), "this process"
+    else:
+        ev = syn.ProcessEvaluator(problem, args.workers)
+        where = f"a pool of {ev.pool._max_workers} processes"
+    print(f"design synthesis, seed {args.seed}, {problem.dimension} parameters, up to {args.evaluations} "
+          f"evaluations on {where}")
+    t0 = time.perf_counter()
+    try:
+        res = syn.synthesise(problem, max_evaluations=args.evaluations, restarts=args.restarts, evaluator=ev)
+    finally:
+        ev.close()
+    print(f"  {res.evaluations} evaluations in {time.perf_counter() - t0:.0f} s, cost {res.metrics['cost']:.4f}")
+    design = problem.design(res.x, name=args.name)
+    print("checking the result with the full tools (grids, coal):")
+    ver = syn.verify_design(design, problem.targets, progress=True)
+    _print_verification(ver)
+    command = "urs6 design " + " ".join(args.argv)
+    paths = syn.write_outputs(res, problem, args.out, name=args.name, verification=ver, command=command)
+    all_figures(load_design(paths["design"]), Path(args.out) / "figures")
+    print(f"wrote {paths['design']}, {paths['md']}, {paths['json']} and figures/")
+    if args.install:
+        import shutil
+        target = ROBOT_DESCRIPTION / "urs6.yaml"
+        shutil.copy(paths["design"], target)
+        from .urdf import write_robot_description
+        from .mjcf import MJCF_NAME, write_mjcf
+        d = load_design(target)
+        write_robot_description(d, ROBOT_DESCRIPTION)
+        write_mjcf(d, ROBOT_DESCRIPTION / MJCF_NAME)
+        print(f"installed as {target} (URDF, closures and MJCF regenerated)")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="urs6", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -148,7 +242,27 @@ def main(argv=None) -> int:
     p = sub.add_parser("check-design", help="validate a design file")
     p.add_argument("file", nargs="?")
     p.set_defaults(func=cmd_check_design)
+    p = sub.add_parser("workspace", help="workspace, singularity and force figures; the design's targets")
+    p.add_argument("--design")
+    p.add_argument("--out", default="workspace-figures", help="output folder (default: workspace-figures/)")
+    p.add_argument("--torsion", type=float, default=80.0, help="torsion of figures 3, 4, 7, deg (paper: 80)")
+    p.add_argument("--no-coal", action="store_true", help="skip the coal interference check of the targets")
+    p.set_defaults(func=cmd_workspace)
+    p = sub.add_parser("design", help="design synthesis: optimise the geometry (CMA-ES)")
+    p.add_argument("--template", help="design whose masses, motors and limits are kept (default: shipped)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--evaluations", type=int, default=6000, help="budget of candidate evaluations")
+    p.add_argument("--restarts", type=int, default=3, help="IPOP restarts within the budget")
+    p.add_argument("--samples", type=int, default=2000, help="pose samples per candidate")
+    p.add_argument("--workers", type=int, default=None, help="local processes (default: CPUs; 1: no pool)")
+    p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786 (instead of the pool)")
+    p.add_argument("--free-legs", metavar="REPORT", help="free per-leg search started from a report.json")
+    p.add_argument("--name", default="urs6-synthesised")
+    p.add_argument("--out", default="synthesis", help="output folder (default: synthesis/)")
+    p.add_argument("--install", action="store_true", help="also install the result as the shipped design")
+    p.set_defaults(func=cmd_design)
     args = ap.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)[1:]
     try:
         return args.func(args)
     except Urs6Error as e:

@@ -25,7 +25,7 @@ from .design import Design
 from .exceptions import InvalidInput, SingularConfiguration
 from .kinematics import _vec6, jacobians, jacobians_batch
 
-__all__ = ["ForceCapability", "force_capability", "force_capability_batch", "force_ratio"]
+__all__ = ["ForceCapability", "force_capability", "force_capability_batch", "force_ratio", "force_ratio_batch"]
 
 
 class ForceCapability(NamedTuple):
@@ -77,3 +77,20 @@ def force_ratio(design: Design, pose, direction) -> float:
     K, J = jacobians(design, pose)
     tau = _torque_map(np.diag(K), J) @ (f / n)
     return float(1.0 / np.abs(tau).max())
+
+
+def force_ratio_batch(design: Design, rotations, positions, direction) -> np.ndarray:
+    """:func:`force_ratio` for N poses (working-mode IKP), (N,); poses where J
+    is singular get 0."""
+    f = _vec6(direction, "direction")
+    n = np.linalg.norm(f)
+    if n == 0:
+        raise InvalidInput("direction must be non-zero")
+    Kd, J = jacobians_batch(design, rotations, positions)
+    det = np.linalg.det(J)
+    good = np.abs(det) > 0
+    out = np.zeros(len(J))
+    if good.any():
+        y = np.linalg.solve(np.swapaxes(J[good], -1, -2), np.broadcast_to(f / n, (int(good.sum()), 6))[..., None])
+        out[good] = 1.0 / np.abs(Kd[good] * y[..., 0]).max(-1)
+    return out

@@ -24,6 +24,7 @@ and one for all: ``home_height``, z of P at home (P at the platform centre).
 from __future__ import annotations
 
 from dataclasses import dataclass, asdict, fields
+import math
 
 import numpy as np
 import pinocchio as pin
@@ -151,18 +152,39 @@ def symmetric_legs(g: SymmetricGeometry):
 
 def build_design(g, template, *, name: str | None = None, ball_axes=None, source: str = "<geometry>"):
     """A validated Design with the geometry ``g`` and every other field
-    (limits, masses, motors, shapes) from ``template``.  The home orientation
-    is the base's, the working mode the branch with theta = 0 at home, and
-    ``ball_axes`` (6, 3), platform frame, the ball-joint socket axes (None:
-    the home distal directions).  Raises DesignError for a degenerate
-    geometry (home on a leg's reach boundary, zero-length links)."""
+    (limits, masses, motors, shapes) from ``template``, with what depends on
+    the geometry rescaled: the links' transverse inertias with the square of
+    their mean lengths, the base plate radius to max |A_i| + 5 cm, the
+    platform disc to max |C_i| + 1 cm (its inertia that of a disc).  The home
+    orientation is the base's, the working mode the branch with theta = 0 at
+    home, and ``ball_axes`` (6, 3), platform frame, the ball-joint socket
+    axes (None: the home distal directions).  Raises DesignError for a
+    degenerate geometry (home on a leg's reach boundary, zero-length links)."""
+    from dataclasses import replace as _replace
     a, u, b0, c, home = leg_points(g)
     h = np.linalg.norm(c + home - b0, axis=1)
     Kh = (np.cross(b0 - a, c + home - a) * u).sum(1)      # K_ii at home: its sign picks the branch
-    mode = np.where(Kh > 0, 0, 1)
-    fixed = lambda x: (lambda y: (y.setflags(write=False), y)[1])(np.array(x, dtype=float))  # noqa: E731
-    wm = np.array(mode, dtype=int)
+    wm = np.where(Kh > 0, 0, 1).astype(int)
     wm.setflags(write=False)
-    return template.replace(name=name or template.name, a=fixed(a), u=fixed(u), b0=fixed(b0), h=fixed(h),
-                            c_platform=fixed(c), home=pin.SE3(np.eye(3), home), working_mode=wm,
-                            ball_axes=None if ball_axes is None else fixed(ball_axes), source=source)
+
+    def fixed(x):
+        y = np.array(x, dtype=float)
+        y.setflags(write=False)
+        return y
+
+    t = template
+    bl = float(np.linalg.norm(b0 - a, axis=1).mean())
+    sig = lambda x: float(f"{x:.6e}")                     # noqa: E731  (as the design file writes them)
+    mm_up = lambda x: math.ceil(round(x * 1e3, 6)) / 1e3  # noqa: E731  (sizes rounded up to the mm)
+    proximal = _replace(t.proximal, transverse=sig(t.proximal.transverse * (bl / float(t.b_length.mean())) ** 2))
+    distal = _replace(t.distal, transverse=sig(t.distal.transverse * (float(h.mean()) / float(t.h.mean())) ** 2))
+    pr = mm_up(float(np.linalg.norm(c, axis=1).max()) + 0.01)
+    shapes = _replace(t.shapes, base_plate_radius=mm_up(float(np.linalg.norm(a[:, :2], axis=1).max()) + 0.05),
+                      platform_radius=pr)
+    m = t.platform_mass
+    inertia = np.diag([sig(m * pr ** 2 / 4), sig(m * pr ** 2 / 4), sig(m * pr ** 2 / 2)])
+    return t.replace(name=name or t.name, a=fixed(a), u=fixed(u), b0=fixed(b0), h=fixed(h),
+                     c_platform=fixed(c), home=pin.SE3(np.eye(3), home), working_mode=wm,
+                     proximal=proximal, distal=distal, shapes=shapes, platform_inertia=fixed(inertia),
+                     platform_com=fixed(np.zeros(3)),
+                     ball_axes=None if ball_axes is None else fixed(ball_axes), source=source)

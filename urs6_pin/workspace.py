@@ -403,7 +403,7 @@ def interference_free(design: Design, rotations, positions, *, margin: float = 0
         it = tqdm(it, desc="interference (coal)", unit="pose")
     for i in it:
         try:
-            free[i] = not chk.check_pose(pin.SE3(R[i], P[i])).collision
+            free[i] = not chk.check_pose(pin.SE3(R[i], P[i])).collides
         except UnreachablePose:
             free[i] = False
     return free

@@ -1,0 +1,85 @@
+"""Design synthesis: reproducible from a seed, the same on every evaluator
+(serial, local process pool, Dask LocalCluster), outputs that load."""
+import math
+
+import numpy as np
+import pytest
+
+import urs6_pin as u
+from urs6_pin import synthesis as syn
+from urs6_pin.design import load_design
+
+
+@pytest.fixture(scope="module")
+def problem(design):
+    return syn.Problem(design, seed=3, n_samples=200)
+
+
+def _run(problem, evaluator, n=36):
+    return syn.synthesise(problem, max_evaluations=n, popsize=6, restarts=1, evaluator=evaluator, progress=False)
+
+
+def test_the_metrics_are_the_worst_values_over_the_samples(problem, design):
+    x = np.array([0.1277, 0.5076, -1.794, -0.4348, 0.0766, -1.308, 0.02366, 0.2526, 0.4])
+    m = problem.metrics(x)
+    d = problem.design(x)
+    R, P = problem._poses(d, ("home",))
+    c = u.workspace.classify(d, R, P, force_threshold=0.0)
+    assert math.isclose(m["home_force"], c.force.min(), rel_tol=1e-9)
+    pm = u.workspace.pose_measures(d, R, P)
+    assert math.isclose(m["home_cone"], pm.cone.max(), rel_tol=1e-9)
+    assert math.isclose(m["home_k_signed"], pm.k_min.min(), rel_tol=1e-9)
+    # sockets centred on the sampled distal directions: a smaller worst cone than the home-centred ones
+    Ro, Po = problem._poses(d, ("orient",))
+    home_axes = d.replace(ball_axes=None)
+    assert u.workspace.pose_measures(d, Ro, Po).cone.max() < u.workspace.pose_measures(home_axes, Ro, Po).cone.max()
+    assert problem.metrics(np.array([0.1, 0.5, 0, 0, 1e-7, 0, 0.02, 0.3, 0.3]))["cost"] == syn.BAD
+
+
+def test_a_run_is_reproducible_from_its_seed(problem, design):
+    a = _run(problem, syn.SerialEvaluator(problem))
+    b = _run(problem, syn.SerialEvaluator(problem))
+    assert np.array_equal(a.x, b.x) and a.history == b.history and a.evaluations == 36
+    other = syn.Problem(design, seed=4, n_samples=200)
+    assert not np.array_equal(_run(other, syn.SerialEvaluator(other)).x, a.x)
+    assert all(h1 >= h2 for h1, h2 in zip(a.history, a.history[1:]))           # best so far
+
+
+def test_process_pool_and_dask_cluster_give_the_serial_result(problem):
+    from distributed import Client, LocalCluster
+    ref = _run(problem, syn.SerialEvaluator(problem))
+    pool = syn.ProcessEvaluator(problem, workers=2)
+    try:
+        local = _run(problem, pool)
+    finally:
+        pool.close()
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        ev = syn.DaskEvaluator(problem, client)
+        dask = _run(problem, ev)
+        ev.close()
+        assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+    for r in (local, dask):
+        assert np.array_equal(r.x, ref.x) and r.history == ref.history
+
+
+def test_free_legs_search_needs_a_start_and_keeps_its_bounds(design):
+    with pytest.raises(u.InvalidInput, match="start"):
+        syn.Problem(design, symmetric=False, n_samples=100)
+    start = syn.SymmetricGeometry(0.1277, 0.5076, -1.794, -0.4348, 0.0766, -1.308, 0.02366, 0.2526, 0.4).legs()
+    p = syn.Problem(design, symmetric=False, n_samples=100, start=start.to_vector())
+    assert p.dimension == 49
+    assert np.allclose(p.to_physical(np.full(49, 0.5)), start.to_vector())
+    r = syn.synthesise(p, max_evaluations=16, popsize=8, restarts=0, progress=False)
+    assert (r.x >= p.bounds[:, 0] - 1e-12).all() and (r.x <= p.bounds[:, 1] + 1e-12).all()
+
+
+def test_outputs_load_and_report_the_verification(problem, tmp_path):
+    r = _run(problem, syn.SerialEvaluator(problem), n=12)
+    ver = syn.verify_design(problem.design(r.x), spacing=0.01, orientation_spacing=0.02, coal=False)
+    paths = syn.write_outputs(r, problem, tmp_path, verification=ver, command="urs6 design --test")
+    d = load_design(paths["design"])
+    assert np.allclose(d.a, problem.design(r.x).a, atol=1e-14) and d.ball_axes is not None
+    text = paths["md"].read_text()
+    assert "urs6 design --test" in text and "Checked with the full tools" in text
+    assert set(ver.met) == {"home_sphere_useful", "orientation_sphere", "orientation_goal", "force"}

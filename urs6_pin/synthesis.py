@@ -1,0 +1,503 @@
+"""Design synthesis: choose the geometry (paper sections 4-5, and its title).
+
+The geometric parameters (urs6_pin.geometry: base points, motor axes, crank
+lengths and angles, platform points, home height; three-fold symmetric or
+free per leg) are optimised with CMA-ES (the ``cma`` package) to meet the
+targets of :class:`Targets` with margins, then to cover the most of the
+stretch goal.  A candidate is scored on fixed pose samples drawn from the
+seed (:class:`Problem`), so an evaluation is a pure function of the
+parameters: the local process pool, a Dask cluster and a plain loop give the
+same numbers, and a run is reproducible from its seed.
+
+Score of a candidate (lower is better)::
+
+    cost = -softmin_k(margins) - 0.3 * goal_fraction + 0.3 * max(0, home_height - max_height) / 0.05
+
+``margins`` are normalised so that 0 is the target and 1 comfortable: on the
+12 cm sphere at the home orientation ("home") and on the tilt/torsion set
+over the orientation sphere ("orient"), the leg margin min |K_ii|/(b h), the
+sigma_min of the dimensionless J (with the home sign of det J), the motor
+range, the elbow range, the ball-joint cone, the clearance between parts
+(urs6_pin.clearance, conservative against the coal shapes), and on "home"
+the force guaranteed in every direction.  ``goal_fraction`` is the share of
+the stretch-goal samples (the tilt/torsion set over the 12 cm sphere) that
+pass every criterion.  The last term keeps the robot compact (a person
+carries it on a passive arm): a home height above ``max_height`` costs.  Each
+ball-joint socket is centred on the distal directions the samples need
+(mean direction), which is how a designer mounts it.
+
+The result is checked afterwards with the full tools (urs6_pin.workspace on
+dense grids, coal for interference): :func:`verify_design`.
+"""
+from __future__ import annotations
+
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field, asdict
+import json
+import math
+import os
+from pathlib import Path
+import time
+from typing import Callable, Sequence
+
+import numpy as np
+
+from .design import Design
+from .exceptions import DesignError, InvalidInput
+from .geometry import LegGeometry, SymmetricGeometry, build_design, LEG_PARAMETERS
+from .workspace import (TargetWorkspace, _state, _dimensionless, _force_moment, _home_det_sign, ball_grid,
+                        classify, interference_free, largest_orientation_sphere, pose_measures, useful_region)
+from .clearance import clearances
+
+__all__ = ["SymmetricGeometry", "Targets", "Problem", "synthesise", "SynthesisResult", "verify_design", "Verification",
+           "SerialEvaluator", "ProcessEvaluator", "DaskEvaluator", "write_outputs"]
+
+BAD = 100.0        # cost of a degenerate candidate (no valid design)
+
+# bounds of SymmetricGeometry's fields (m, rad)
+SYMMETRIC_BOUNDS = np.array([(0.08, 0.22), (math.radians(5), math.radians(55)), (-math.pi, math.pi), (-1.2, 1.2),
+                             (0.04, 0.20), (-math.pi, math.pi), (0.015, 0.08), (math.radians(5), math.radians(55)),
+                             (0.15, 0.50)])
+# half-widths around a start point for the free per-leg parameters (LEG_PARAMETERS order)
+LEG_SPANS = np.array([0.03, 0.3, 0.5, 0.3, 0.03, 0.5, 0.01, 0.3])
+
+
+@dataclass(frozen=True)
+class Targets:
+    """What the design must reach (paper sections 4-5 and issue 4).
+
+    ``position_radius``: the sphere at the home orientation that must be all
+    useful and where ``force`` (N, every direction, motors at their
+    continuous torque) must be guaranteed; ``orientation_radius``: the
+    sphere throughout which tilt <= ``tilt`` (any azimuth) and |torsion| <=
+    ``torsion`` must hold; ``goal_radius`` the stretch goal for the same;
+    ``clearance`` (m) between parts; ``sigma_threshold`` and ``k_threshold``
+    the regularity thresholds of urs6_pin.workspace.classify; ``max_height``
+    (m) the home height of P above the base beyond which the size costs."""
+    position_radius: float = 0.06
+    orientation_radius: float = 0.05
+    goal_radius: float = 0.06
+    tilt: float = math.radians(30.0)
+    torsion: float = math.radians(60.0)
+    force: float = 10.0
+    clearance: float = 0.001
+    sigma_threshold: float = 0.05
+    k_threshold: float = 0.1
+    max_height: float = 0.45
+
+    def as_dict(self):
+        return {k: float(v) for k, v in asdict(self).items()}
+
+
+@dataclass
+class Problem:
+    """Everything an evaluation needs (picklable, sent once to the workers):
+    the template design (masses, motors, limits), the parameterisation, the
+    targets and the pose samples drawn from ``seed``."""
+    template: Design
+    symmetric: bool = True
+    targets: Targets = field(default_factory=Targets)
+    seed: int = 0
+    n_samples: int = 2000
+    start: np.ndarray | None = None          # physical parameters the free (per-leg) search is centred on
+    samples: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self):
+        if not self.samples:
+            self.samples = self._draw()
+        if not self.symmetric and self.start is None:
+            raise InvalidInput("the per-leg (non-symmetric) search needs a start geometry: run the symmetric "
+                               "search first and pass its result")
+
+    # ---------------------------------------------------------- parameters
+    @property
+    def bounds(self) -> np.ndarray:
+        """(n, 2) physical bounds of the parameters."""
+        if self.symmetric:
+            return SYMMETRIC_BOUNDS
+        x0 = np.asarray(self.start, dtype=float)
+        spans = np.concatenate([np.tile(LEG_SPANS, 6), [0.03]])
+        return np.stack([x0 - spans, x0 + spans], 1)
+
+    @property
+    def dimension(self) -> int:
+        return len(self.bounds)
+
+    def to_physical(self, z) -> np.ndarray:
+        """Parameters from the optimiser's unit cube [0, 1]^n."""
+        b = self.bounds
+        return b[:, 0] + np.clip(np.asarray(z, dtype=float), 0.0, 1.0) * (b[:, 1] - b[:, 0])
+
+    def to_unit(self, x) -> np.ndarray:
+        b = self.bounds
+        return (np.asarray(x, dtype=float) - b[:, 0]) / (b[:, 1] - b[:, 0])
+
+    def geometry(self, x):
+        """The geometry of physical parameters ``x``."""
+        return SymmetricGeometry.from_vector(x) if self.symmetric else LegGeometry.from_vector(x)
+
+    # ---------------------------------------------------------- samples
+    def _draw(self):
+        rng = np.random.default_rng(self.seed)
+        t = self.targets
+        n = self.n_samples
+        zero = self.template
+        home = TargetWorkspace(t.position_radius, 0.0, 0.0).sample(zero, n // 4, rng, boundary_fraction=0.6)
+        orient = TargetWorkspace(t.orientation_radius, t.tilt, t.torsion).sample(
+            zero, n // 2, rng, boundary_fraction=0.3, corner_fraction=0.3)
+        goal = TargetWorkspace(t.goal_radius, t.tilt, t.torsion).sample(
+            zero, n // 4, rng, boundary_fraction=0.3, corner_fraction=0.3)
+        # relative to home: positions as offsets, rotations relative to the home orientation
+        rel = lambda RP: (zero.home.rotation.T @ RP[0], RP[1] - zero.home.translation)  # noqa: E731
+        return {"home": rel(home), "orient": rel(orient), "goal": rel(goal)}
+
+    # ---------------------------------------------------------- evaluation
+    def design(self, x, name: str | None = None, source: str = "<synthesis>") -> Design:
+        """The candidate design of physical parameters ``x``, its sockets
+        centred on the sampled distal directions."""
+        d = build_design(self.geometry(x), self.template, name=name, source=source)
+        R, P = self._poses(d)
+        s = _state(d, R, P)
+        dl = -np.einsum("nji,nkj->nki", R, s.d)                          # C -> B in the platform frame
+        dl /= np.linalg.norm(dl, axis=-1, keepdims=True)
+        ax = dl[s.reach_margin >= 0].mean(0) if (s.reach_margin >= 0).any() else dl.mean(0)
+        ax /= np.linalg.norm(ax, axis=1, keepdims=True)
+        return d.replace(ball_axes=_frozen(ax))
+
+    def _poses(self, d: Design, names=("home", "orient")):
+        R = np.concatenate([self.samples[k][0] for k in names])
+        P = np.concatenate([self.samples[k][1] for k in names]) + d.home.translation
+        return d.home.rotation @ R, P
+
+    def metrics(self, x) -> dict:
+        """Worst values over the samples of every criterion (see the module
+        docstring), the margins, the goal fraction and the cost."""
+        try:
+            d = self.design(x)
+        except (DesignError, np.linalg.LinAlgError, FloatingPointError):
+            return {"cost": BAD, "valid": False}
+        t = self.targets
+        out = {"valid": True}
+        terms = []
+        lim = d.limits
+        for name in ("home", "orient", "goal"):
+            R, P = self._poses(d, (name,))
+            m = _criteria(d, R, P, need_force=(name == "home"), need_clearance=(name != "goal"))
+            if name == "goal":
+                ok = ((m["k_signed"] > t.k_threshold) & (m["sigma_signed"] > t.sigma_threshold)
+                      & (m["theta_max"] <= lim.theta[0, 1]) & (m["elbow_min"] >= lim.elbow[0])
+                      & (m["elbow_max"] <= lim.elbow[1]) & (m["cone"] <= lim.ball_cone))
+                out["goal_fraction"] = float(ok.mean())
+                continue
+            w = {k: float(np.min(v)) if k not in ("theta_max", "elbow_max", "cone") else float(np.max(v))
+                 for k, v in m.items()}
+            out.update({f"{name}_{k}": v for k, v in w.items()})
+            terms += [(w["k_signed"] - t.k_threshold) / 0.2, (w["sigma_signed"] - t.sigma_threshold) / 0.1,
+                      (lim.theta[0, 1] - w["theta_max"]) / 0.5, (w["elbow_min"] - lim.elbow[0]) / 0.3,
+                      (lim.elbow[1] - w["elbow_max"]) / 0.3, (lim.ball_cone - w["cone"]) / 0.2,
+                      (w["clearance"] - t.clearance) / 0.003]
+            if name == "home":
+                terms.append((w["force"] - t.force) / (0.5 * t.force))
+        terms = np.array(terms)
+        soft = -np.log(np.exp(-8.0 * terms).sum()) / 8.0
+        out["softmin"] = float(soft)
+        out["worst_margin"] = float(terms.min())
+        out["home_height"] = float(d.home.translation[2])
+        out["cost"] = float(-soft - 0.3 * out["goal_fraction"] + 0.3 * max(0.0, out["home_height"] - t.max_height) / 0.05)
+        return out
+
+    def cost(self, z) -> float:
+        """The score of a point of the unit cube (what the optimiser sees)."""
+        return float(self.metrics(self.to_physical(z))["cost"])
+
+
+def _frozen(x):
+    y = np.array(x, dtype=float)
+    y.setflags(write=False)
+    return y
+
+
+def _criteria(d: Design, R, P, *, need_force: bool, need_clearance: bool) -> dict:
+    """Per-pose continuous criteria of a sample block (arrays (N,))."""
+    s = _state(d, R, P)
+    from .kinematics import _kin
+    k = _kin(d)
+    m = s.reach_margin
+    out = {"k_signed": np.sign(m) * np.sqrt(np.abs(m))}
+    sig = np.linalg.svd(_dimensionless(d, s.J), compute_uv=False)[:, -1]
+    det = np.linalg.det(s.J)
+    out["sigma_signed"] = np.where(np.sign(det) == _home_det_sign(d), sig, -sig)
+    out["theta_max"] = np.abs(s.theta).max(1)
+    cos_el = np.clip(-np.einsum("nij,nij->ni", s.bma, s.d) / (k.blen * k.h), -1, 1)
+    out["elbow_min"], out["elbow_max"] = np.arccos(cos_el.max(1)), np.arccos(cos_el.min(1))
+    cc = np.clip(-np.einsum("nij,nij->ni", s.Rax, s.d) / k.h, -1, 1)
+    out["cone"] = np.arccos(cc.min(1))
+    if need_clearance:
+        b = d.a + s.bma
+        c = b + s.d
+        cl = clearances(d, b, c, P, R)
+        out["clearance"] = np.minimum.reduce([cl["links"], cl["link_motor"], cl["base_plate"],
+                                              cl["platform_tool"], np.full(len(P), cl["motors"])])
+    if need_force:
+        with np.errstate(all="ignore"):
+            try:
+                out["force"] = _force_moment(d, s, d.motor.continuous_torque)[0]
+            except np.linalg.LinAlgError:
+                out["force"] = np.zeros(len(P))
+        out["force"] = np.where(m >= 0, out["force"], 0.0)
+    return out
+
+
+# ------------------------------------------------------------------ evaluators
+_WORKER_PROBLEM: Problem | None = None
+
+
+def _init_worker(problem: Problem):
+    global _WORKER_PROBLEM
+    _WORKER_PROBLEM = problem
+
+
+def _worker_cost(z) -> float:
+    return _WORKER_PROBLEM.cost(z)
+
+
+def _cost_of(z, problem: Problem) -> float:
+    return problem.cost(z)
+
+
+class SerialEvaluator:
+    """Evaluate candidates one after the other in this process."""
+
+    def __init__(self, problem: Problem):
+        self.problem = problem
+
+    def map(self, Z) -> list[float]:
+        return [self.problem.cost(z) for z in Z]
+
+    def close(self):
+        pass
+
+
+class ProcessEvaluator:
+    """Evaluate candidates in a local process pool of ``workers`` processes
+    (default: the number of CPUs); the problem is sent once to each."""
+
+    def __init__(self, problem: Problem, workers: int | None = None):
+        self.problem = problem
+        self.pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
+                                        initializer=_init_worker, initargs=(problem,))
+
+    def map(self, Z) -> list[float]:
+        return list(self.pool.map(_worker_cost, [np.asarray(z) for z in Z], chunksize=1))
+
+    def close(self):
+        self.pool.shutdown()
+
+
+class DaskEvaluator:
+    """Evaluate candidates on a Dask distributed cluster: ``address`` of its
+    scheduler (e.g. ``tcp://127.0.0.1:8786``) or a ``distributed.Client``.
+    The problem is scattered to every worker once."""
+
+    def __init__(self, problem: Problem, address):
+        from distributed import Client
+        self.problem = problem
+        self._own = not isinstance(address, Client)
+        self.client = Client(address) if self._own else address
+        self._problem_future = self.client.scatter(problem, broadcast=True)
+
+    def map(self, Z) -> list[float]:
+        futures = self.client.map(_cost_of, [np.asarray(z) for z in Z], problem=self._problem_future, pure=False)
+        return [float(v) for v in self.client.gather(futures)]
+
+    def close(self):
+        if self._own:
+            self.client.close()
+
+
+# ------------------------------------------------------------------ the search
+@dataclass
+class SynthesisResult:
+    """Best parameters found (physical ``x`` and the geometry), their
+    metrics, the number of evaluations, the best cost after each generation,
+    the settings of the run."""
+    x: np.ndarray
+    geometry: object
+    metrics: dict
+    evaluations: int
+    history: list
+    settings: dict
+
+
+def synthesise(problem: Problem, *, max_evaluations: int = 3000, popsize: int | None = None,
+               sigma0: float = 0.25, restarts: int = 1, evaluator=None, progress: bool = True,
+               callback: Callable | None = None) -> SynthesisResult:
+    """CMA-ES over the unit cube of the problem's parameters, ``restarts``
+    restarts with doubled population (IPOP), within ``max_evaluations`` in
+    all.  The first run starts from the problem's ``start`` if it has one
+    (the free per-leg search always does), the others from points drawn from
+    the problem's seed.  ``evaluator``: a SerialEvaluator (default),
+    ProcessEvaluator or DaskEvaluator."""
+    import cma
+    ev = evaluator or SerialEvaluator(problem)
+    n = problem.dimension
+    rng = np.random.default_rng(problem.seed + 7919)
+    best_z, best_f, history, used = None, math.inf, [], 0
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=max_evaluations, desc="design synthesis", unit="design")
+    lam0 = popsize or (4 + int(3 * math.log(n)))
+    for r in range(restarts + 1):
+        if used >= max_evaluations:
+            break
+        if r == 0 and problem.start is not None:
+            z0 = problem.to_unit(problem.start) if problem.symmetric else np.full(n, 0.5)
+        else:
+            z0 = rng.uniform(0.2, 0.8, n)
+        opts = {"seed": int(problem.seed) * 100 + r + 1, "bounds": [0.0, 1.0], "popsize": lam0 * 2 ** r,
+                "verbose": -9, "maxfevals": max_evaluations - used, "tolfun": 1e-7, "tolx": 1e-6}
+        es = cma.CMAEvolutionStrategy(list(z0), sigma0 if r or problem.start is None else sigma0 / 2, opts)
+        while not es.stop() and used < max_evaluations:
+            Z = es.ask()
+            f = ev.map(Z)
+            es.tell(Z, f)
+            used += len(Z)
+            i = int(np.argmin(f))
+            if f[i] < best_f:
+                best_f, best_z = float(f[i]), np.array(Z[i])
+            history.append(best_f)
+            if bar is not None:
+                bar.update(len(Z))
+                bar.set_postfix(best=f"{best_f:.3f}", restart=r)
+            if callback is not None:
+                callback(used, best_f)
+    if bar is not None:
+        bar.close()
+    x = problem.to_physical(best_z)
+    settings = {"seed": problem.seed, "symmetric": problem.symmetric, "max_evaluations": max_evaluations,
+                "popsize": lam0, "sigma0": sigma0, "restarts": restarts, "n_samples": problem.n_samples,
+                "targets": problem.targets.as_dict()}
+    return SynthesisResult(x, problem.geometry(x), problem.metrics(x), used, history, settings)
+
+
+# ------------------------------------------------------------------ verification
+@dataclass
+class Verification:
+    """The targets checked with the full tools on a design.
+
+    ``home_useful_fraction``: share of the grid points of the position
+    sphere, at the home orientation, that are useful (classify) and free of
+    interference (coal), and ``home_connected`` whether they form one region
+    around home; ``orientation_radius``: the largest sphere (m) throughout
+    which the tilt/torsion set holds (workspace.largest_orientation_sphere);
+    ``min_force`` / ``min_moment``: guaranteed in every direction over the
+    position sphere at home orientation (N, Nm); ``met``: per target."""
+    home_useful_fraction: float
+    home_connected: bool
+    home_failing: dict
+    interference_points: int
+    orientation_radius: float
+    min_force: float
+    min_moment: float
+    met: dict
+    settings: dict
+
+    def as_dict(self):
+        return asdict(self)
+
+
+def verify_design(design: Design, targets: Targets = Targets(), *, spacing: float = 0.004,
+                  orientation_spacing: float = 0.01, coal: bool = True, progress: bool = False) -> Verification:
+    """Check ``design`` against ``targets`` with urs6_pin.workspace (grid of
+    ``spacing`` m over the position sphere; orientation set sampled by
+    workspace.tilt_torsion_set on a grid of ``orientation_spacing``) and coal."""
+    t = targets
+    P, inside, shape = ball_grid(design, t.position_radius, spacing)
+    cls = classify(design, design.home.rotation, P, sigma_threshold=t.sigma_threshold,
+                   k_threshold=t.k_threshold, force_threshold=0.0)
+    ok = cls.ok & inside
+    n_coll = 0
+    if coal:
+        idx = np.flatnonzero(ok)
+        free = interference_free(design, design.home.rotation, P[idx], margin=0.0, progress=progress)
+        n_coll = int((~free).sum())
+        ok[idx[~free]] = False
+    region = useful_region(ok | ~inside, shape) & inside.reshape(shape)
+    frac = float(ok[inside].mean())
+    pm = pose_measures(design, design.home.rotation, P[inside])
+    reach = pm.reach_margin >= 0
+    f, mo = np.where(reach, pm.force, 0.0), np.where(reach, pm.moment, 0.0)     # out of reach: nothing
+    radius, _, _ = largest_orientation_sphere(design, t.tilt, t.torsion, max_radius=t.goal_radius + 0.02,
+                                              spacing=orientation_spacing, sigma_threshold=t.sigma_threshold,
+                                              k_threshold=t.k_threshold)
+    met = {"home_sphere_useful": frac == 1.0 and bool(region[inside.reshape(shape)].all()),
+           "orientation_sphere": radius > t.orientation_radius,
+           "orientation_goal": radius > t.goal_radius,
+           "force": float(f.min()) >= t.force}
+    return Verification(frac, bool(region[inside.reshape(shape)].all()), cls.failing(), n_coll, radius,
+                        float(f.min()), float(mo.min()), met,
+                        {"spacing": spacing, "orientation_spacing": orientation_spacing, "coal": coal,
+                         "targets": t.as_dict()})
+
+
+# ------------------------------------------------------------------ outputs
+def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: str = "urs6-synthesised",
+                  verification: Verification | None = None, command: str = "") -> dict:
+    """Write ``design.yaml``, ``report.json`` and ``report.md`` to
+    ``out_dir``; returns their paths."""
+    from .design_writer import write_design
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    d = problem.design(result.x, name=name, source=str(out / "design.yaml"))
+    geo = result.geometry.as_dict()
+    header = (f"Geometry from the design synthesis (urs6_pin.synthesis, CMA-ES), seed {problem.seed}:\n"
+              f"  {command or 'urs6 design'}\n"
+              f"{'three-fold symmetric' if problem.symmetric else 'free per leg'} parameters (m, rad):\n"
+              + "\n".join(f"  {k} = {v}" for k, v in geo.items())
+              + "\nSee report.md beside the synthesis output for the targets and what was reached.")
+    write_design(d, out / "design.yaml", header)
+    rep = {"command": command, "settings": result.settings, "geometry": geo, "x": list(map(float, result.x)),
+           "metrics": result.metrics, "evaluations": result.evaluations, "history": result.history,
+           "verification": None if verification is None else verification.as_dict()}
+    (out / "report.json").write_text(json.dumps(rep, indent=1, default=float))
+    (out / "report.md").write_text(_report_md(rep))
+    return {"design": out / "design.yaml", "json": out / "report.json", "md": out / "report.md"}
+
+
+def _report_md(rep: dict) -> str:
+    m, t = rep["metrics"], rep["settings"]["targets"]
+    deg = math.degrees
+    lines = [f"# Design synthesis report", "", f"Command: `{rep['command']}`", "",
+             f"Seed {rep['settings']['seed']}, {rep['evaluations']} evaluations, "
+             f"{'three-fold symmetric' if rep['settings']['symmetric'] else 'free per-leg'} parameters.", "",
+             "## Worst values over the synthesis samples", "",
+             "| criterion | 12 cm sphere, home orientation | tilt/torsion set | limit |", "|---|---|---|---|"]
+    if m.get("valid"):
+        same = float
+        rows = [("min \\|K_ii\\|/(b h)", "k_signed", same, f"> {t['k_threshold']}"),
+                ("sigma_min (dimensionless J)", "sigma_signed", same, f"> {t['sigma_threshold']}"),
+                ("max \\|theta\\| (deg)", "theta_max", deg, ""),
+                ("elbow min (deg)", "elbow_min", deg, ""), ("elbow max (deg)", "elbow_max", deg, ""),
+                ("ball cone (deg)", "cone", deg, ""),
+                ("clearance (mm)", "clearance", lambda v: v * 1e3, f">= {t['clearance'] * 1e3:.1f}")]
+        for label, key, f, limit in rows:
+            lines.append(f"| {label} | {f(m['home_' + key]):.3f} | {f(m['orient_' + key]):.3f} | {limit} |")
+        lines += ["", f"Guaranteed force at home orientation: {m['home_force']:.2f} N (target {t['force']:.1f} N).",
+                  f"Share of the stretch-goal samples (12 cm sphere with tilt and torsion) passing: "
+                  f"{100 * m['goal_fraction']:.1f} %.", f"Worst normalised margin: {m['worst_margin']:.3f} "
+                  "(>= 0: every sampled target met)."]
+    v = rep.get("verification")
+    if v:
+        lines += ["", "## Checked with the full tools", "",
+                  f"- 12 cm sphere at home orientation: {100 * v['home_useful_fraction']:.2f} % of the grid points "
+                  f"useful (spacing {v['settings']['spacing'] * 1e3:.0f} mm, coal {v['settings']['coal']}, "
+                  f"{v['interference_points']} points in interference); one connected region: {v['home_connected']}.",
+                  f"- tilt +-{deg(t['tilt']):.0f} deg and torsion +-{deg(t['torsion']):.0f} deg hold throughout a "
+                  f"sphere of {200 * v['orientation_radius']:.1f} cm diameter (target "
+                  f"{200 * t['orientation_radius']:.0f} cm, goal {200 * t['goal_radius']:.0f} cm).",
+                  f"- guaranteed in every direction over the 12 cm sphere at home orientation: "
+                  f"{v['min_force']:.2f} N and {v['min_moment']:.3f} Nm (target {t['force']:.0f} N).",
+                  "", "| target | met |", "|---|---|"] + [f"| {k} | {'yes' if ok else '**no**'} |"
+                                                        for k, ok in v["met"].items()]
+    return "\n".join(lines) + "\n"
