@@ -253,7 +253,7 @@ def main(argv=None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--evaluations", type=int, default=6000, help="budget of candidate evaluations")
     p.add_argument("--restarts", type=int, default=3, help="IPOP restarts within the budget")
-    p.add_argument("--samples", type=int, default=2000, help="pose samples per candidate")
+    p.add_argument("--samples", type=int, default=3000, help="pose samples per candidate")
     p.add_argument("--workers", type=int, default=None, help="local processes (default: CPUs; 1: no pool)")
     p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786 (instead of the pool)")
     p.add_argument("--free-legs", metavar="REPORT", help="free per-leg search started from a report.json")

@@ -43,20 +43,24 @@ def workspace_3d(design: Design, path, torsion: float = math.radians(80), half_w
     P, _, shape = ws.ball_grid(design, half_width, spacing)
     c = ws.classify(design, _torsion_rotation(design, torsion), P)
     reach = c.reachable.reshape(shape)
-    inner = reach.copy()
-    for ax in range(3):                      # boundary: reachable with an unreachable 6-neighbour
-        inner &= np.roll(reach, 1, ax) & np.roll(reach, -1, ax)
-    edge = (reach & ~inner).ravel()
+    useful = ws.useful_region(c.ok, shape)
+
+    def boundary(mask):                      # points of the set with a 6-neighbour outside it
+        inner = mask.copy()
+        for ax in range(3):
+            inner &= np.roll(mask, 1, ax) & np.roll(mask, -1, ax)
+        return (mask & ~inner).ravel()
+
     rel = (P - design.home.translation) * 100
     fig = plt.figure(figsize=(7, 6))
     ax = fig.add_subplot(projection="3d")
-    useful = edge & c.ok
-    ax.scatter(*rel[edge & ~c.ok].T, s=2, c="tab:blue", alpha=0.25, label="reachable")
-    ax.scatter(*rel[useful].T, s=2, c="tab:orange", alpha=0.6, label="useful (limits, regular)")
+    ax.scatter(*rel[boundary(reach)].T, s=1, c="tab:blue", alpha=0.08, label="boundary of the reachable set")
+    ax.scatter(*rel[boundary(useful)].T, s=2, c="tab:orange", alpha=0.5,
+               label="boundary of the useful region around home")
     ax.set_xlabel("x (cm)"), ax.set_ylabel("y (cm)"), ax.set_zlabel("z (cm)")
     ax.set_title(f"workspace boundary at {math.degrees(torsion):.0f} deg torsion (paper fig. 3)\n"
-                 f"{reach.sum() * (spacing * 100) ** 3:.0f} cm^3 reachable, {c.ok.sum() * (spacing * 100) ** 3:.0f}"
-                 " cm^3 useful")
+                 f"{reach.sum() * (spacing * 100) ** 3:.0f} cm^3 reachable, {useful.sum() * (spacing * 100) ** 3:.0f}"
+                 " cm^3 useful (connected to home)")
     ax.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -139,7 +143,7 @@ def force_ratio_slice(design: Design, path, torsion: float = math.radians(80), d
     fig.colorbar(cs, ax=ax, label="force ratio (N per Nm)")
     names = "xyz"
     ax.set_xlabel(f"{names[plane[0]]} - home (cm)"), ax.set_ylabel(f"{names[plane[1]]} - home (cm)")
-    ax.set_title(f"force ratio along {list(direction)} at {math.degrees(torsion):.0f} deg torsion (paper fig. 7)")
+    ax.set_title(f"force ratio along {list(direction)}\nat {math.degrees(torsion):.0f} deg torsion (paper fig. 7)")
     ax.set_aspect("equal")
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -24,7 +24,8 @@ the stretch-goal samples (the tilt/torsion set over the 12 cm sphere) that
 pass every criterion.  The last term keeps the robot compact (a person
 carries it on a passive arm): a home height above ``max_height`` costs.  Each
 ball-joint socket is centred on the distal directions the samples need
-(mean direction), which is how a designer mounts it.
+(the axis of the narrowest cone holding them, :func:`socket_axes`), which
+is how a designer mounts it.
 
 The result is checked afterwards with the full tools (urs6_pin.workspace on
 dense grids, coal for interference): :func:`verify_design`.
@@ -98,7 +99,7 @@ class Problem:
     symmetric: bool = True
     targets: Targets = field(default_factory=Targets)
     seed: int = 0
-    n_samples: int = 2000
+    n_samples: int = 3000
     start: np.ndarray | None = None          # physical parameters the free (per-leg) search is centred on
     samples: dict = field(default_factory=dict, repr=False)
 
@@ -138,18 +139,36 @@ class Problem:
 
     # ---------------------------------------------------------- samples
     def _draw(self):
+        """Pose samples relative to home (rotations relative to the home
+        orientation, position offsets): ``home`` the position sphere at the
+        home orientation (60 % on its surface); ``orient`` and ``goal`` the
+        tilt/torsion set over the orientation and goal spheres, half drawn at
+        random (30 % at the 6D corners), half structured: points on the
+        sphere surface times the corners of workspace.tilt_torsion_set (full
+        tilt at 12 azimuths with torsion -max, 0, +max), the poses the
+        verification finds hardest."""
+        from .workspace import tilt_torsion_set
         rng = np.random.default_rng(self.seed)
         t = self.targets
         n = self.n_samples
-        zero = self.template
-        home = TargetWorkspace(t.position_radius, 0.0, 0.0).sample(zero, n // 4, rng, boundary_fraction=0.6)
-        orient = TargetWorkspace(t.orientation_radius, t.tilt, t.torsion).sample(
-            zero, n // 2, rng, boundary_fraction=0.3, corner_fraction=0.3)
-        goal = TargetWorkspace(t.goal_radius, t.tilt, t.torsion).sample(
-            zero, n // 4, rng, boundary_fraction=0.3, corner_fraction=0.3)
-        # relative to home: positions as offsets, rotations relative to the home orientation
-        rel = lambda RP: (zero.home.rotation.T @ RP[0], RP[1] - zero.home.translation)  # noqa: E731
-        return {"home": rel(home), "orient": rel(orient), "goal": rel(goal)}
+        R0, p0 = self.template.home.rotation, self.template.home.translation
+        rel = lambda RP: (R0.T @ RP[0], RP[1] - p0)  # noqa: E731
+        home = rel(TargetWorkspace(t.position_radius, 0.0, 0.0).sample(self.template, n // 4, rng,
+                                                                        boundary_fraction=0.6))
+        corners = tilt_torsion_set(t.tilt, t.torsion, n_azimuth=12, n_tilt=1, n_torsion=3)[1:]   # (36, 3, 3)
+
+        def mixed(radius, count):
+            Rr, Pr = rel(TargetWorkspace(radius, t.tilt, t.torsion).sample(
+                self.template, count - count // 2, rng, boundary_fraction=0.3, corner_fraction=0.3))
+            k = max(2, (count // 2) // len(corners))
+            i = np.arange(k) + 0.5                      # Fibonacci points: even cover of the sphere
+            zf, phi = 1 - 2 * i / k, math.pi * (1 + 5 ** 0.5) * i + rng.uniform(0, 2 * math.pi)
+            v = radius * np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+            Rs = np.tile(corners, (k, 1, 1))
+            Ps = np.repeat(v, len(corners), axis=0)
+            return np.concatenate([Rr, Rs]), np.concatenate([Pr, Ps])
+
+        return {"home": home, "orient": mixed(t.orientation_radius, n // 2), "goal": mixed(t.goal_radius, n // 4)}
 
     # ---------------------------------------------------------- evaluation
     def design(self, x, name: str | None = None, source: str = "<synthesis>") -> Design:
@@ -160,9 +179,8 @@ class Problem:
         s = _state(d, R, P)
         dl = -np.einsum("nji,nkj->nki", R, s.d)                          # C -> B in the platform frame
         dl /= np.linalg.norm(dl, axis=-1, keepdims=True)
-        ax = dl[s.reach_margin >= 0].mean(0) if (s.reach_margin >= 0).any() else dl.mean(0)
-        ax /= np.linalg.norm(ax, axis=1, keepdims=True)
-        return d.replace(ball_axes=_frozen(ax))
+        reach = s.reach_margin >= 0
+        return d.replace(ball_axes=_frozen(socket_axes(dl[reach] if reach.any() else dl)))
 
     def _poses(self, d: Design, names=("home", "orient")):
         R = np.concatenate([self.samples[k][0] for k in names])
@@ -209,6 +227,21 @@ class Problem:
     def cost(self, z) -> float:
         """The score of a point of the unit cube (what the optimiser sees)."""
         return float(self.metrics(self.to_physical(z))["cost"])
+
+
+def socket_axes(directions: np.ndarray, iterations: int = 50) -> np.ndarray:
+    """Per leg, the axis of the narrowest cone that holds the unit distal
+    directions ``directions`` (N, 6, 3) (platform frame): Badoiu-Clarkson
+    iterations (move the axis towards the farthest direction by 1/(k+2)),
+    started from the mean direction.  Returns (6, 3) unit axes."""
+    ax = directions.mean(0)
+    ax /= np.linalg.norm(ax, axis=1, keepdims=True)
+    for k in range(iterations):
+        cos = np.einsum("nij,ij->ni", directions, ax)
+        far = directions[cos.argmin(0), np.arange(directions.shape[1])]
+        ax = ax + (far - ax) / (k + 2)
+        ax /= np.linalg.norm(ax, axis=1, keepdims=True)
+    return ax
 
 
 def _frozen(x):
@@ -416,6 +449,8 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     P, inside, shape = ball_grid(design, t.position_radius, spacing)
     cls = classify(design, design.home.rotation, P, sigma_threshold=t.sigma_threshold,
                    k_threshold=t.k_threshold, force_threshold=0.0)
+    failing = classify(design, design.home.rotation, P[inside], sigma_threshold=t.sigma_threshold,
+                       k_threshold=t.k_threshold).failing()
     ok = cls.ok & inside
     n_coll = 0
     if coal:
@@ -435,7 +470,7 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
            "orientation_sphere": radius > t.orientation_radius,
            "orientation_goal": radius > t.goal_radius,
            "force": float(f.min()) >= t.force}
-    return Verification(frac, bool(region[inside.reshape(shape)].all()), cls.failing(), n_coll, radius,
+    return Verification(frac, bool(region[inside.reshape(shape)].all()), failing, n_coll, radius,
                         float(f.min()), float(mo.min()), met,
                         {"spacing": spacing, "orientation_spacing": orientation_spacing, "coal": coal,
                          "targets": t.as_dict()})
@@ -457,7 +492,10 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
               + "\n".join(f"  {k} = {v}" for k, v in geo.items())
               + "\nSee report.md beside the synthesis output for the targets and what was reached.")
     write_design(d, out / "design.yaml", header)
-    rep = {"command": command, "settings": result.settings, "geometry": geo, "x": list(map(float, result.x)),
+    lim = problem.template.limits
+    limits = {"theta_deg": float(np.degrees(lim.theta[0, 1])), "elbow_deg": [float(np.degrees(e)) for e in lim.elbow],
+              "ball_cone_deg": float(np.degrees(lim.ball_cone))}
+    rep = {"command": command, "settings": result.settings, "limits": limits, "geometry": geo, "x": list(map(float, result.x)),
            "metrics": result.metrics, "evaluations": result.evaluations, "history": result.history,
            "verification": None if verification is None else verification.as_dict()}
     (out / "report.json").write_text(json.dumps(rep, indent=1, default=float))
@@ -466,7 +504,7 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
 
 
 def _report_md(rep: dict) -> str:
-    m, t = rep["metrics"], rep["settings"]["targets"]
+    m, t, L = rep["metrics"], rep["settings"]["targets"], rep["limits"]
     deg = math.degrees
     lines = [f"# Design synthesis report", "", f"Command: `{rep['command']}`", "",
              f"Seed {rep['settings']['seed']}, {rep['evaluations']} evaluations, "
@@ -477,9 +515,10 @@ def _report_md(rep: dict) -> str:
         same = float
         rows = [("min \\|K_ii\\|/(b h)", "k_signed", same, f"> {t['k_threshold']}"),
                 ("sigma_min (dimensionless J)", "sigma_signed", same, f"> {t['sigma_threshold']}"),
-                ("max \\|theta\\| (deg)", "theta_max", deg, ""),
-                ("elbow min (deg)", "elbow_min", deg, ""), ("elbow max (deg)", "elbow_max", deg, ""),
-                ("ball cone (deg)", "cone", deg, ""),
+                ("max \\|theta\\| (deg)", "theta_max", deg, f"<= {L['theta_deg']:.0f}"),
+                ("elbow min (deg)", "elbow_min", deg, f">= {L['elbow_deg'][0]:.0f}"),
+                ("elbow max (deg)", "elbow_max", deg, f"<= {L['elbow_deg'][1]:.0f}"),
+                ("ball cone (deg)", "cone", deg, f"<= {L['ball_cone_deg']:.0f}"),
                 ("clearance (mm)", "clearance", lambda v: v * 1e3, f">= {t['clearance'] * 1e3:.1f}")]
         for label, key, f, limit in rows:
             lines.append(f"| {label} | {f(m['home_' + key]):.3f} | {f(m['orient_' + key]):.3f} | {limit} |")
