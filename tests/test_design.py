@@ -82,3 +82,13 @@ def test_replace_revalidates(design):
     with pytest.raises(u.DesignError):
         design.replace(h=design.h * 1.1)
     assert math.isclose(design.replace(name="copy").h[0], design.h[0])
+
+
+def test_a_design_pickles_without_its_cache(design):
+    import pickle
+    from urs6_pin.collision import SelfCollisionChecker
+    u.inverse_kinematics(design, design.home)
+    SelfCollisionChecker(design).check_pose(design.home)          # fills caches that hold C++ objects
+    d = pickle.loads(pickle.dumps(design))
+    assert d._cache == {} and np.array_equal(d.a, design.a) and d.home.isApprox(design.home)
+    assert np.allclose(u.inverse_kinematics(d, design.home), 0, atol=1e-12)

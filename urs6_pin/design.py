@@ -194,6 +194,16 @@ class Design:
         """Platform plus the six U-joint yokes, proximal and distal links, kg."""
         return self.platform_mass + N_LEGS * (self.yoke.mass + self.proximal.mass + self.distal.mass)
 
+    def __getstate__(self):
+        """Pickled without its cache (kinematics constants, coal shapes, which
+        do not pickle; they are rebuilt on first use)."""
+        state = self.__dict__.copy()
+        state["_cache"] = {}
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+
     @classmethod
     def default(cls) -> "Design":
         """The shipped design, ``robot_description/urs6.yaml``."""
