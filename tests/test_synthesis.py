@@ -46,7 +46,7 @@ def test_a_run_is_reproducible_from_its_seed(problem, design):
 
 
 def test_process_pool_and_dask_cluster_give_the_serial_result(problem):
-    from distributed import Client, LocalCluster
+    from distributed import LocalCluster
     ref = _run(problem, syn.SerialEvaluator(problem))
     pool = syn.ProcessEvaluator(problem, workers=2)
     try:
@@ -54,11 +54,14 @@ def test_process_pool_and_dask_cluster_give_the_serial_result(problem):
     finally:
         pool.close()
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None) as cluster, Client(cluster) as client:
-        ev = syn.DaskEvaluator(problem, client)
-        dask = _run(problem, ev)
-        ev.close()
+                      dashboard_address=None) as cluster:
         assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
+        ev = syn.DaskEvaluator(problem, cluster.scheduler_address)      # as `urs6 design --scheduler ADDR`
+        try:
+            dask = _run(problem, ev)
+            assert len(ev.client.scheduler_info()["workers"]) == 2
+        finally:
+            ev.close()
     for r in (local, dask):
         assert np.array_equal(r.x, ref.x) and r.history == ref.history
 

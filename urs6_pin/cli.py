@@ -142,6 +142,8 @@ def _print_verification(v) -> None:
     print(f"  tilt +-{np.degrees(t['tilt']):.0f} deg and torsion +-{np.degrees(t['torsion']):.0f} deg hold throughout "
           f"a sphere of {200 * v.orientation_radius:.1f} cm diameter (target {200 * t['orientation_radius']:.0f} cm, "
           f"goal {200 * t['goal_radius']:.0f} cm)")
+    print(f"    over the {200 * t['goal_radius']:.0f} cm sphere, poses of the set failing: " +
+          ", ".join(f"{k} {100 * f:.2f} %" for k, f in v.orientation_failing.items()))
     print(f"  guaranteed over the 12 cm sphere at home orientation: {v.min_force:.2f} N and {v.min_moment:.3f} Nm "
           f"in every direction (target {t['force']:.0f} N)")
     print("  targets: " + ", ".join(f"{k} {'met' if ok else 'NOT met'}" for k, ok in v.met.items()))
@@ -184,7 +186,9 @@ def cmd_design(args) -> int:
             from .geometry import SymmetricGeometry
             start = SymmetricGeometry.from_vector(rep["x"]).legs().to_vector()
         symmetric = False
-    problem = syn.Problem(template, symmetric=symmetric, seed=args.seed, n_samples=args.samples, start=start)
+    targets = syn.Targets(force=args.force, max_height=args.max_height)
+    problem = syn.Problem(template, symmetric=symmetric, targets=targets, seed=args.seed, n_samples=args.samples,
+                          start=start)
     if args.scheduler:
         ev = syn.DaskEvaluator(problem, args.scheduler)
         where = f"Dask cluster at {args.scheduler}"
@@ -197,7 +201,8 @@ def cmd_design(args) -> int:
           f"evaluations on {where}")
     t0 = time.perf_counter()
     try:
-        res = syn.synthesise(problem, max_evaluations=args.evaluations, restarts=args.restarts, evaluator=ev)
+        res = syn.synthesise(problem, max_evaluations=args.evaluations, restarts=args.restarts, evaluator=ev,
+                             sigma0=args.sigma0)
     finally:
         ev.close()
     print(f"  {res.evaluations} evaluations in {time.perf_counter() - t0:.0f} s, cost {res.metrics['cost']:.4f}")
@@ -254,9 +259,13 @@ def main(argv=None) -> int:
     p.add_argument("--evaluations", type=int, default=6000, help="budget of candidate evaluations")
     p.add_argument("--restarts", type=int, default=3, help="IPOP restarts within the budget")
     p.add_argument("--samples", type=int, default=3000, help="pose samples per candidate")
+    p.add_argument("--sigma0", type=float, default=0.25, help="initial CMA step, share of each parameter's range "
+                   "(halved for the run from a start point)")
     p.add_argument("--workers", type=int, default=None, help="local processes (default: CPUs; 1: no pool)")
     p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786 (instead of the pool)")
     p.add_argument("--free-legs", metavar="REPORT", help="free per-leg search started from a report.json")
+    p.add_argument("--force", type=float, default=10.0, help="force target, N in every direction (default 10)")
+    p.add_argument("--max-height", type=float, default=0.45, help="home height beyond which size costs, m")
     p.add_argument("--name", default="urs6-synthesised")
     p.add_argument("--out", default="synthesis", help="output folder (default: synthesis/)")
     p.add_argument("--install", action="store_true", help="also install the result as the shipped design")

@@ -11,9 +11,10 @@ same numbers, and a run is reproducible from its seed.
 
 Score of a candidate (lower is better)::
 
-    cost = -softmin_k(margins) - 0.3 * goal_fraction + 0.3 * max(0, home_height - max_height) / 0.05
+    cost = -(min(margins) + 0.2 softmin_8(margins)) - 0.3 goal_fraction + 0.3 max(0, home_height - max_height) / 0.05
 
-``margins`` are normalised so that 0 is the target and 1 comfortable: on the
+(feasibility first: the worst margin, the soft minimum spreading the effort
+over the others).  ``margins`` are normalised so that 0 is the target and 1 comfortable: on the
 12 cm sphere at the home orientation ("home") and on the tilt/torsion set
 over the orientation sphere ("orient"), the leg margin min |K_ii|/(b h), the
 sigma_min of the dimensionless J (with the home sign of det J), the motor
@@ -142,9 +143,9 @@ class Problem:
         """Pose samples relative to home (rotations relative to the home
         orientation, position offsets): ``home`` the position sphere at the
         home orientation (60 % on its surface); ``orient`` and ``goal`` the
-        tilt/torsion set over the orientation and goal spheres, half drawn at
-        random (30 % at the 6D corners), half structured: points on the
-        sphere surface times the corners of workspace.tilt_torsion_set (full
+        tilt/torsion set over the orientation and goal spheres, a third drawn at
+        random (30 % at the 6D corners), two thirds structured: points on the
+        sphere surface (and a third of them at 0.8 of its radius) times the corners of workspace.tilt_torsion_set (full
         tilt at 12 azimuths with torsion -max, 0, +max), the poses the
         verification finds hardest."""
         from .workspace import tilt_torsion_set
@@ -159,11 +160,12 @@ class Problem:
 
         def mixed(radius, count):
             Rr, Pr = rel(TargetWorkspace(radius, t.tilt, t.torsion).sample(
-                self.template, count - count // 2, rng, boundary_fraction=0.3, corner_fraction=0.3))
-            k = max(2, (count // 2) // len(corners))
+                self.template, count - 2 * count // 3, rng, boundary_fraction=0.3, corner_fraction=0.3))
+            k = max(2, (2 * count // 3) // len(corners))
             i = np.arange(k) + 0.5                      # Fibonacci points: even cover of the sphere
             zf, phi = 1 - 2 * i / k, math.pi * (1 + 5 ** 0.5) * i + rng.uniform(0, 2 * math.pi)
-            v = radius * np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+            v = np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+            v *= radius * np.where(np.arange(k) % 3 == 2, 0.8, 1.0)[:, None]     # a third on an inner shell
             Rs = np.tile(corners, (k, 1, 1))
             Ps = np.repeat(v, len(corners), axis=0)
             return np.concatenate([Rr, Rs]), np.concatenate([Pr, Ps])
@@ -221,7 +223,8 @@ class Problem:
         out["softmin"] = float(soft)
         out["worst_margin"] = float(terms.min())
         out["home_height"] = float(d.home.translation[2])
-        out["cost"] = float(-soft - 0.3 * out["goal_fraction"] + 0.3 * max(0.0, out["home_height"] - t.max_height) / 0.05)
+        out["cost"] = float(-(terms.min() + 0.2 * soft) - 0.3 * out["goal_fraction"]
+                            + 0.3 * max(0.0, out["home_height"] - t.max_height) / 0.05)
         return out
 
     def cost(self, z) -> float:
@@ -381,11 +384,15 @@ def synthesise(problem: Problem, *, max_evaluations: int = 3000, popsize: int | 
         from tqdm import tqdm
         bar = tqdm(total=max_evaluations, desc="design synthesis", unit="design")
     lam0 = popsize or (4 + int(3 * math.log(n)))
+    if problem.start is not None:              # the start itself competes: a refinement never ends worse
+        z_start = problem.to_unit(problem.start)
+        best_f, best_z, used = float(ev.map([z_start])[0]), z_start, 1
+        history.append(best_f)
     for r in range(restarts + 1):
         if used >= max_evaluations:
             break
         if r == 0 and problem.start is not None:
-            z0 = problem.to_unit(problem.start) if problem.symmetric else np.full(n, 0.5)
+            z0 = problem.to_unit(problem.start)
         else:
             z0 = rng.uniform(0.2, 0.8, n)
         opts = {"seed": int(problem.seed) * 100 + r + 1, "bounds": [0.0, 1.0], "popsize": lam0 * 2 ** r,
@@ -423,7 +430,9 @@ class Verification:
     sphere, at the home orientation, that are useful (classify) and free of
     interference (coal), and ``home_connected`` whether they form one region
     around home; ``orientation_radius``: the largest sphere (m) throughout
-    which the tilt/torsion set holds (workspace.largest_orientation_sphere);
+    which the tilt/torsion set holds (workspace.largest_orientation_sphere),
+    ``orientation_failing`` the share of the poses of that set over the
+    goal sphere failing each criterion (why it stops);
     ``min_force`` / ``min_moment``: guaranteed in every direction over the
     position sphere at home orientation (N, Nm); ``met``: per target."""
     home_useful_fraction: float
@@ -431,6 +440,7 @@ class Verification:
     home_failing: dict
     interference_points: int
     orientation_radius: float
+    orientation_failing: dict
     min_force: float
     min_moment: float
     met: dict
@@ -463,14 +473,20 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     pm = pose_measures(design, design.home.rotation, P[inside])
     reach = pm.reach_margin >= 0
     f, mo = np.where(reach, pm.force, 0.0), np.where(reach, pm.moment, 0.0)     # out of reach: nothing
-    radius, _, _ = largest_orientation_sphere(design, t.tilt, t.torsion, max_radius=t.goal_radius + 0.02,
-                                              spacing=orientation_spacing, sigma_threshold=t.sigma_threshold,
-                                              k_threshold=t.k_threshold)
+    radius, Po, _ = largest_orientation_sphere(design, t.tilt, t.torsion, max_radius=t.goal_radius + 0.02,
+                                               spacing=orientation_spacing, sigma_threshold=t.sigma_threshold,
+                                               k_threshold=t.k_threshold)
+    # why it stops: the criteria failing over the orientation set within the goal sphere
+    from .workspace import tilt_torsion_set
+    rot = design.home.rotation @ tilt_torsion_set(t.tilt, t.torsion)
+    Pg = Po[np.linalg.norm(Po - design.home.translation, axis=1) <= t.goal_radius + 1e-9]
+    orientation_failing = classify(design, np.tile(rot, (len(Pg), 1, 1)), np.repeat(Pg, len(rot), axis=0),
+                                   sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).failing()
     met = {"home_sphere_useful": frac == 1.0 and bool(region[inside.reshape(shape)].all()),
            "orientation_sphere": radius > t.orientation_radius,
            "orientation_goal": radius > t.goal_radius,
            "force": float(f.min()) >= t.force}
-    return Verification(frac, bool(region[inside.reshape(shape)].all()), failing, n_coll, radius,
+    return Verification(frac, bool(region[inside.reshape(shape)].all()), failing, n_coll, radius, orientation_failing,
                         float(f.min()), float(mo.min()), met,
                         {"spacing": spacing, "orientation_spacing": orientation_spacing, "coal": coal,
                          "targets": t.as_dict()})
@@ -534,7 +550,9 @@ def _report_md(rep: dict) -> str:
                   f"{v['interference_points']} points in interference); one connected region: {v['home_connected']}.",
                   f"- tilt +-{deg(t['tilt']):.0f} deg and torsion +-{deg(t['torsion']):.0f} deg hold throughout a "
                   f"sphere of {200 * v['orientation_radius']:.1f} cm diameter (target "
-                  f"{200 * t['orientation_radius']:.0f} cm, goal {200 * t['goal_radius']:.0f} cm).",
+                  f"{200 * t['orientation_radius']:.0f} cm, goal {200 * t['goal_radius']:.0f} cm). Over the "
+                  f"{200 * t['goal_radius']:.0f} cm sphere the poses of the set that fail: "
+                  + ", ".join(f"{k} {100 * f:.2f} %" for k, f in v["orientation_failing"].items()) + ".",
                   f"- guaranteed in every direction over the 12 cm sphere at home orientation: "
                   f"{v['min_force']:.2f} N and {v['min_moment']:.3f} Nm (target {t['force']:.0f} N).",
                   "", "| target | met |", "|---|---|"] + [f"| {k} | {'yes' if ok else '**no**'} |"
