@@ -226,10 +226,16 @@ def test_motor_turned_down_drives_the_proximal_link_into_the_base_plate(design, 
         assert d == pytest.approx(B[2] - r - z_top, abs=1e-9)
 
 
-def test_motor_turned_drives_a_proximal_link_into_another_motor(design, checker):
+def test_motor_turned_drives_a_proximal_link_into_another_motor(design):
     """Turn one motor alone until its link A_i B_i passes through another
     motor's cylinder (a point of the link axis inside it, checked by hand):
-    the checker reports that pair."""
+    the checker reports that pair.  On a more compact earlier geometry: the
+    shipped design's motors are too far apart for a crank to reach another."""
+    from urs6_pin.geometry import SymmetricGeometry, build_design
+    design = build_design(SymmetricGeometry(0.10904542458256575, 0.6101582151597625, 1.9744339289446533,
+                                            0.288713826905572, 0.09776192706841334, -1.1110544998009941,
+                                            0.02029106953127782, 0.4475619994258483, 0.3608170032228345), design)
+    checker = SelfCollisionChecker(design)
     s = design.shapes
     found = None
     for leg in range(6):

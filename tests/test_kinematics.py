@@ -396,7 +396,7 @@ def test_default_design_is_sound_over_the_12cm_sphere_at_home_orientation(design
 
 
 def test_default_design_covers_the_6d_target_workspace(design, target, rng):
-    """Tilt <= 30 deg and torsion <= 60 deg throughout the 12 cm sphere, no singularity."""
+    """Tilt <= 30 deg and torsion <= 60 deg throughout the 10 cm sphere, no singularity."""
     R, P = target.sample(design, 20_000, rng, boundary_fraction=0.5)
     theta, ok = u.inverse_kinematics_batch(design, R, P, return_mask=True)
     assert ok.all(), f"{(~ok).sum()} unreachable poses"

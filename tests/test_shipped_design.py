@@ -15,7 +15,7 @@ SYN = ROBOT_DESCRIPTION / "synthesis"
 
 @pytest.fixture(scope="module")
 def report():
-    return json.loads((SYN / "free_legs" / "report.json").read_text())
+    return json.loads((SYN / "report.json").read_text())
 
 
 @pytest.fixture(scope="module")
@@ -24,11 +24,9 @@ def verification(design):
 
 
 def test_the_shipped_file_is_the_synthesis_output(report):
-    assert default_design_path().read_text() == (SYN / "free_legs" / "design.yaml").read_text()
-    assert report["command"].startswith("urs6 design --free-legs robot_description/synthesis/symmetric/report.json")
-    sym = json.loads((SYN / "symmetric" / "report.json").read_text())
-    assert sym["settings"]["symmetric"] and not report["settings"]["symmetric"]
-    assert report["metrics"]["cost"] <= sym["metrics"]["cost"]            # the refinement did not lose
+    assert default_design_path().read_text() == (SYN / "design.yaml").read_text()
+    assert report["command"].startswith("urs6 design --seed 0")
+    assert report["evaluations"] >= 10000 and report["settings"]["targets"] == Targets().as_dict()
 
 
 def test_the_12cm_sphere_at_home_orientation_is_useful(verification):
@@ -50,7 +48,7 @@ def test_the_report_states_what_the_tools_find(report, verification):
     assert rv["met"] == verification.met
     assert math.isclose(rv["orientation_radius"], verification.orientation_radius, rel_tol=1e-12)
     assert math.isclose(rv["min_force"], verification.min_force, rel_tol=1e-9)
-    md = (SYN / "free_legs" / "report.md").read_text()
+    md = (SYN / "report.md").read_text()
     assert f"{200 * verification.orientation_radius:.1f} cm diameter" in md
     for name, ok in verification.met.items():
         assert f"| {name} | {'yes' if ok else '**no**'} |" in md

@@ -206,7 +206,7 @@ def cmd_design(args) -> int:
     finally:
         ev.close()
     print(f"  {res.evaluations} evaluations in {time.perf_counter() - t0:.0f} s, cost {res.metrics['cost']:.4f}")
-    design = problem.design(res.x, name=args.name)
+    design = problem.design(res.x, name=args.name, dense=True)
     print("checking the result with the full tools (grids, coal):")
     ver = syn.verify_design(design, problem.targets, progress=True)
     _print_verification(ver)
@@ -265,7 +265,7 @@ def main(argv=None) -> int:
     p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786 (instead of the pool)")
     p.add_argument("--free-legs", metavar="REPORT", help="free per-leg search started from a report.json")
     p.add_argument("--force", type=float, default=10.0, help="force target, N in every direction (default 10)")
-    p.add_argument("--max-height", type=float, default=0.45, help="home height beyond which size costs, m")
+    p.add_argument("--max-height", type=float, default=0.50, help="home height beyond which size costs, m")
     p.add_argument("--name", default="urs6-synthesised")
     p.add_argument("--out", default="synthesis", help="output folder (default: synthesis/)")
     p.add_argument("--install", action="store_true", help="also install the result as the shipped design")

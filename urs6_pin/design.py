@@ -250,7 +250,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         ui = _vector(_get(leg, "u", w), f"{w}.u")
         if abs(np.linalg.norm(ui) - 1.0) > 1e-6:
             raise DesignError(f"{w}.u", f"must be a unit vector, norm is {np.linalg.norm(ui):.9g}")
-        u.append(ui / np.linalg.norm(ui))
+        u.append(ui if abs(np.linalg.norm(ui) - 1.0) < 1e-12 else ui / np.linalg.norm(ui))   # written digits kept
         b0.append(_vector(_get(leg, "b0", w), f"{w}.b0"))
         h.append(_number(_get(leg, "h", w), f"{w}.h", positive=True))
         c.append(_vector(_get(leg, "c", w), f"{w}.c") - ref)
@@ -258,7 +258,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
             ax = _vector(leg["ball_axis"], f"{w}.ball_axis")
             if abs(np.linalg.norm(ax) - 1.0) > 1e-6:
                 raise DesignError(f"{w}.ball_axis", f"must be a unit vector, norm is {np.linalg.norm(ax):.9g}")
-            axes.append(ax / np.linalg.norm(ax))
+            axes.append(ax if abs(np.linalg.norm(ax) - 1.0) < 1e-12 else ax / np.linalg.norm(ax))
     if axes and len(axes) != N_LEGS:
         raise DesignError("legs", "give ball_axis for every leg or for none")
 

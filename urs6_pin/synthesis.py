@@ -75,7 +75,11 @@ class Targets:
     ``torsion`` must hold; ``goal_radius`` the stretch goal for the same;
     ``clearance`` (m) between parts; ``sigma_threshold`` and ``k_threshold``
     the regularity thresholds of urs6_pin.workspace.classify; ``max_height``
-    (m) the home height of P above the base beyond which the size costs."""
+    (m) the home height of P above the base beyond which the size costs;
+    ``cone_margin`` (rad) and ``force_margin`` (N) are kept from the cone
+    limit and the force target during the search, because its samples miss
+    the worst pose of the dense check by a fraction of a degree and of a
+    newton."""
     position_radius: float = 0.06
     orientation_radius: float = 0.05
     goal_radius: float = 0.06
@@ -85,7 +89,9 @@ class Targets:
     clearance: float = 0.001
     sigma_threshold: float = 0.05
     k_threshold: float = 0.1
-    max_height: float = 0.45
+    max_height: float = 0.50
+    cone_margin: float = math.radians(0.5)
+    force_margin: float = 0.2
 
     def as_dict(self):
         return {k: float(v) for k, v in asdict(self).items()}
@@ -173,11 +179,27 @@ class Problem:
         return {"home": home, "orient": mixed(t.orientation_radius, n // 2), "goal": mixed(t.goal_radius, n // 4)}
 
     # ---------------------------------------------------------- evaluation
-    def design(self, x, name: str | None = None, source: str = "<synthesis>") -> Design:
+    def design(self, x, name: str | None = None, source: str = "<synthesis>", dense: bool = False) -> Design:
         """The candidate design of physical parameters ``x``, its sockets
-        centred on the sampled distal directions."""
+        centred on the distal directions it needs: over the samples (what
+        the search sees), or with ``dense`` over the poses the verification
+        checks (grids of 1 cm over the position sphere at the home
+        orientation and over the orientation sphere times
+        workspace.tilt_torsion_set), which is how the final design is
+        written."""
         d = build_design(self.geometry(x), self.template, name=name, source=source)
-        R, P = self._poses(d)
+        if dense:
+            from .workspace import tilt_torsion_set
+            t = self.targets
+            Ph, inside, _ = ball_grid(d, t.position_radius, 0.01)
+            Po, inside_o, _ = ball_grid(d, t.orientation_radius, 0.01)
+            rot = d.home.rotation @ tilt_torsion_set(t.tilt, t.torsion)
+            Po = Po[inside_o]
+            R = np.concatenate([np.broadcast_to(d.home.rotation, (int(inside.sum()), 3, 3)),
+                                np.tile(rot, (len(Po), 1, 1))])
+            P = np.concatenate([Ph[inside], np.repeat(Po, len(rot), axis=0)])
+        else:
+            R, P = self._poses(d)
         s = _state(d, R, P)
         dl = -np.einsum("nji,nkj->nki", R, s.d)                          # C -> B in the platform frame
         dl /= np.linalg.norm(dl, axis=-1, keepdims=True)
@@ -214,10 +236,10 @@ class Problem:
             out.update({f"{name}_{k}": v for k, v in w.items()})
             terms += [(w["k_signed"] - t.k_threshold) / 0.2, (w["sigma_signed"] - t.sigma_threshold) / 0.1,
                       (lim.theta[0, 1] - w["theta_max"]) / 0.5, (w["elbow_min"] - lim.elbow[0]) / 0.3,
-                      (lim.elbow[1] - w["elbow_max"]) / 0.3, (lim.ball_cone - w["cone"]) / 0.2,
+                      (lim.elbow[1] - w["elbow_max"]) / 0.3, (lim.ball_cone - t.cone_margin - w["cone"]) / 0.2,
                       (w["clearance"] - t.clearance) / 0.003]
             if name == "home":
-                terms.append((w["force"] - t.force) / (0.5 * t.force))
+                terms.append((w["force"] - t.force - t.force_margin) / (0.5 * t.force))
         terms = np.array(terms)
         soft = -np.log(np.exp(-8.0 * terms).sum()) / 8.0
         out["softmin"] = float(soft)
@@ -430,7 +452,9 @@ class Verification:
     sphere, at the home orientation, that are useful (classify) and free of
     interference (coal), and ``home_connected`` whether they form one region
     around home; ``orientation_radius``: the largest sphere (m) throughout
-    which the tilt/torsion set holds (workspace.largest_orientation_sphere),
+    which the tilt/torsion set holds (workspace.largest_orientation_sphere;
+    its target is met when it exceeds the target radius and the set also
+    holds at 400 points on the target sphere itself),
     ``orientation_failing`` the share of the poses of that set over the
     goal sphere failing each criterion (why it stops);
     ``min_force`` / ``min_moment``: guaranteed in every direction over the
@@ -482,9 +506,18 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     Pg = Po[np.linalg.norm(Po - design.home.translation, axis=1) <= t.goal_radius + 1e-9]
     orientation_failing = classify(design, np.tile(rot, (len(Pg), 1, 1)), np.repeat(Pg, len(rot), axis=0),
                                    sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).failing()
+    # and on the target and goal sphere surfaces themselves, 400 Fibonacci points each
+    from .workspace import orientation_set_holds
+    i = np.arange(400) + 0.5
+    zf, phi = 1 - 2 * i / 400, math.pi * (1 + 5 ** 0.5) * i
+    unit = np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+    on_surface = {r: bool(orientation_set_holds(design, design.home.translation + r * unit,
+                                                tilt_torsion_set(t.tilt, t.torsion),
+                                                sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).all())
+                  for r in (t.orientation_radius, t.goal_radius)}
     met = {"home_sphere_useful": frac == 1.0 and bool(region[inside.reshape(shape)].all()),
-           "orientation_sphere": radius > t.orientation_radius,
-           "orientation_goal": radius > t.goal_radius,
+           "orientation_sphere": radius > t.orientation_radius and on_surface[t.orientation_radius],
+           "orientation_goal": radius > t.goal_radius and on_surface[t.goal_radius],
            "force": float(f.min()) >= t.force}
     return Verification(frac, bool(region[inside.reshape(shape)].all()), failing, n_coll, radius, orientation_failing,
                         float(f.min()), float(mo.min()), met,
@@ -500,7 +533,7 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
     from .design_writer import write_design
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    d = problem.design(result.x, name=name, source=str(out / "design.yaml"))
+    d = problem.design(result.x, name=name, source=str(out / "design.yaml"), dense=True)
     geo = result.geometry.as_dict()
     header = (f"Geometry from the design synthesis (urs6_pin.synthesis, CMA-ES), seed {problem.seed}:\n"
               f"  {command or 'urs6 design'}\n"

@@ -336,6 +336,8 @@ def pose_measures(design: Design, rotations, positions, *, tau_max: float | None
                         pass
         parts.append((s.reach_margin, np.abs(s.theta).max(1), np.arccos(cos_el.max(1)), np.arccos(cos_el.min(1)),
                       np.arccos(cc.min(1)), np.linalg.det(s.J), sig, (np.abs(s.Kd) / k.norm_k).min(1), f, mo))
+    if not parts:
+        return PoseMeasures(*[np.zeros(0)] * len(PoseMeasures._fields))
     return PoseMeasures(*[np.concatenate(c) for c in zip(*parts)])
 
 
