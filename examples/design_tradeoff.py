@@ -19,7 +19,7 @@ from urs6_pin import synthesis as syn  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--evaluations", type=int, default=4000)
-ap.add_argument("--forces", type=float, nargs="+", default=[4.0, 6.0, 8.0, 10.0, 12.0])
+ap.add_argument("--forces", type=float, nargs="+", default=[6.0, 8.0, 10.0, 12.0])
 ap.add_argument("--seed", type=int, default=0)
 ap.add_argument("--out", default="robot_description/synthesis")
 args = ap.parse_args()
