@@ -95,18 +95,8 @@ def cmd_loads(args) -> int:
         g_worst[name] = np.abs(g).max()
         print(f"  {name:>8}   {np.abs(t).max():16.4f}   {z[k[0]] * 100:9.1f}   {k[1] + 1:3d}   | {g_worst[name]:.4f}")
     if args.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(7, 4))
-        ax.plot(z * 100, tau["-X"])
-        ax.set_xlabel("vertical displacement of P from home (cm)")
-        ax.set_ylabel("motor torque (Nm)")
-        ax.set_title(f"{args.load:g} N on the effector in -X (paper fig. 6)")
-        ax.legend([f"motor {i + 1}" for i in range(6)], ncol=3, fontsize=8)
-        ax.grid(True, alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=120)
+        from .figures import load_torques
+        load_torques(d, args.plot, args.load, args.span)
         print(f"plot saved to {args.plot}")
     return 0
 
