@@ -82,7 +82,7 @@ def main():
         t0 = time.perf_counter()
         paths = all_figures(d, tmp, math.radians(80), progress=False)
         t_fig = time.perf_counter() - t0
-    print(f"all {len(paths)} figures (figs 3, 4, 6, 7, orientation and force maps): {t_fig:.1f} s (target <= 60 s)")
+    print(f"all {len(paths)} figures (figs 3, 4, 6, 7, orientation, failure and force maps): {t_fig:.1f} s (target <= 60 s)")
 
 
 if __name__ == "__main__":

@@ -4,7 +4,11 @@ of force targets, each result checked with the full tools; plots the largest
 sphere where tilt +-30 deg / torsion +-60 deg hold against the guaranteed
 force, and saves the numbers.
 
-    python examples/design_tradeoff.py [--evaluations 4000] [--out robot_description/synthesis]
+    python examples/design_tradeoff.py [--evaluations 12000] [--forces 6 8 10 12] [--out DIR]
+
+About 12 minutes per force target on 2 cores at the default budget (the
+shipped design's); a smaller budget leaves the searches unconverged and the
+curve noisy.
 """
 import argparse
 import json
@@ -18,10 +22,10 @@ from urs6_pin.design import Design  # noqa: E402
 from urs6_pin import synthesis as syn  # noqa: E402
 
 ap = argparse.ArgumentParser()
-ap.add_argument("--evaluations", type=int, default=4000)
+ap.add_argument("--evaluations", type=int, default=12000)
 ap.add_argument("--forces", type=float, nargs="+", default=[6.0, 8.0, 10.0, 12.0])
 ap.add_argument("--seed", type=int, default=0)
-ap.add_argument("--out", default="robot_description/synthesis")
+ap.add_argument("--out", default="tradeoff")
 args = ap.parse_args()
 
 rows = []

@@ -3,7 +3,7 @@ from urs6_pin.cli import main
 from urs6_pin.design import load_design
 
 FIGURES = {"fig3_workspace_3d", "fig4_det_sign", "fig6_load_torques", "fig7_force_ratio_x", "orientation_map",
-           "force_map"}
+           "orientation_failures", "force_map"}
 
 
 def test_workspace_command_writes_every_figure_and_the_targets(tmp_path, capsys):

@@ -3,7 +3,8 @@
 torsion), figure 4 (sign of det J over a slice, with the singularity locus),
 figure 6 (motor torques along a vertical displacement with a load on the
 effector), figure 7 (force ratio in X over the same slice), and maps of the
-orientation workspace (tilt and torsion ranges) and of the guaranteed force.
+orientation workspace (tilt and torsion ranges), of where and why the
+tilt/torsion set fails, and of the guaranteed force.
 
 Slices are vertical planes through home (normal Y by default), positions in
 cm relative to home in the figures; every function returns the path written.
@@ -20,7 +21,7 @@ from .rotations import tilt_torsion_to_rotation
 from . import workspace as ws
 
 __all__ = ["workspace_3d", "det_sign_slice", "load_torques", "force_ratio_slice", "orientation_map",
-           "force_map", "all_figures"]
+           "orientation_failures", "force_map", "all_figures"]
 
 
 def _plt():
@@ -90,14 +91,17 @@ def det_sign_slice(design: Design, path, torsion: float = math.radians(80), half
     ax.pcolormesh(U * 100, V * 100, sgn, cmap=ListedColormap(["#3b5bdb", "#ffd43b"]), vmin=-1, vmax=1,
                   shading="auto")
     det = np.where(reach, m.det_J.reshape(U.shape), np.nan)
-    if np.nanmin(det) < 0 < np.nanmax(det):
+    crossed = bool(np.nanmin(det) < 0 < np.nanmax(det))
+    if crossed:
         ax.contour(U * 100, V * 100, det, levels=[0.0], colors="k", linewidths=1.5)
     ax.contour(U * 100, V * 100, c.ok.reshape(U.shape).astype(float), levels=[0.5], colors="tab:red",
                linewidths=1, linestyles="--")
     names = "xyz"
     ax.set_xlabel(f"{names[plane[0]]} - home (cm)"), ax.set_ylabel(f"{names[plane[1]]} - home (cm)")
     ax.set_title(f"sign of det J at {math.degrees(torsion):.0f} deg torsion (paper fig. 4)\n"
-                 "yellow > 0, blue < 0, black: det J = 0, red dashed: useful region")
+                 + ("yellow > 0, blue < 0, black: det J = 0" if crossed else
+                    "det J keeps one sign: no singularity locus in this slice")
+                 + ", red dashed: useful region", fontsize=9)
     ax.set_aspect("equal")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -208,6 +212,52 @@ def force_map(design: Design, path, half_width: float = 0.07, spacing: float = 0
     return Path(path)
 
 
+def orientation_failures(design: Design, path, radius: float = 0.06, tilt: float = math.radians(30),
+                         torsion: float = math.radians(60), spacing: float = 0.01) -> Path:
+    """Where and why the orientation set (tilt <= ``tilt`` at any azimuth,
+    |torsion| <= ``torsion``, workspace.tilt_torsion_set) fails inside the
+    ball of ``radius``: the grid positions with a failing pose, coloured by
+    the first criterion that fails (reach, motor range, elbow, cone,
+    regularity), and the share of the set's poses failing each criterion."""
+    plt = _plt()
+    P, inside, _ = ws.ball_grid(design, radius, spacing)
+    P = P[inside]
+    rot = design.home.rotation @ ws.tilt_torsion_set(tilt, torsion)
+    m = len(rot)
+    c = ws.classify(design, np.tile(rot, (len(P), 1, 1)), np.repeat(P, m, axis=0))
+    names = ["reachable", "theta_ok", "elbow_ok", "cone_ok", "regular"]
+    labels = ["out of reach", "motor range", "elbow", "ball-joint cone", "singularity margin"]
+    reach = c.reachable.reshape(len(P), m)
+    fail = np.stack([~reach] + [~getattr(c, k).reshape(len(P), m) & reach for k in names[1:]])   # (5, N, m)
+    first = np.full(len(P), -1)
+    for k in range(len(names) - 1, -1, -1):                                       # the first in the list wins
+        first[fail[k].any(1)] = k
+    rel = (P - design.home.translation) * 100
+    fig = plt.figure(figsize=(11, 4.8))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    colours = ["tab:red", "tab:purple", "tab:orange", "tab:blue", "k"]
+    ax.scatter(*rel[first < 0].T, s=1, c="0.8", alpha=0.15, label="the whole set holds")
+    for k in range(len(names)):
+        sel = first == k
+        if sel.any():
+            ax.scatter(*rel[sel].T, s=12, c=colours[k], label=labels[k])
+    ax.set_xlabel("x (cm)"), ax.set_ylabel("y (cm)"), ax.set_zlabel("z (cm)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title(f"positions of the {200 * radius:.0f} cm sphere where some pose of the set fails", fontsize=9)
+    ax2 = fig.add_subplot(1, 2, 2)
+    share = [100 * f.mean() for f in fail]
+    ax2.barh(labels, share, color=colours)
+    ax2.set_xlabel("share of the set's poses failing (%; limits counted on reachable poses)")
+    dist = np.linalg.norm(rel, axis=1)
+    bad = first >= 0
+    ax2.set_title(f"tilt {math.degrees(tilt):.0f} / torsion {math.degrees(torsion):.0f} deg: holds within "
+                  f"{2 * dist[bad].min():.1f} cm" if bad.any() else "holds everywhere", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return Path(path)
+
+
 def all_figures(design: Design, out_dir, torsion: float = math.radians(80), progress: bool = True) -> dict:
     """Every figure of this module into ``out_dir``; returns name -> path and
     the orientation ranges of the map."""
@@ -218,6 +268,7 @@ def all_figures(design: Design, out_dir, torsion: float = math.radians(80), prog
              ("fig6_load_torques", lambda p: load_torques(design, p)),
              ("fig7_force_ratio_x", lambda p: force_ratio_slice(design, p, torsion)),
              ("orientation_map", lambda p: orientation_map(design, p)[0]),
+             ("orientation_failures", lambda p: orientation_failures(design, p)),
              ("force_map", lambda p: force_map(design, p))]
     it = steps
     bar = None

@@ -590,4 +590,23 @@ def _report_md(rep: dict) -> str:
                   f"{v['min_force']:.2f} N and {v['min_moment']:.3f} Nm (target {t['force']:.0f} N).",
                   "", "| target | met |", "|---|---|"] + [f"| {k} | {'yes' if ok else '**no**'} |"
                                                         for k, ok in v["met"].items()]
+        if not all(v["met"].values()):
+            of = v["orientation_failing"]
+            lines += ["", "## Where a target is not met, and why", ""]
+            if not v["met"]["orientation_goal"] or not v["met"]["orientation_sphere"]:
+                limits = {k: f for k, f in of.items() if k not in ("reachable", "strong")}
+                lines += [f"The tilt/torsion set holds within {200 * v['orientation_radius']:.1f} cm. Over the "
+                          f"{200 * t['goal_radius']:.0f} cm sphere, {100 * of['reachable']:.2f} % of its poses are "
+                          "out of reach of some leg, and of the reachable ones these fail a limit or the "
+                          "regularity margins (shares of all poses, a pose may fail several): "
+                          + ", ".join(f"{k} {100 * (f - of['reachable']):.2f} %" for k, f in limits.items()) + ".",
+                          "`figures/orientation_failures.png` shows where, and which criterion fails first at "
+                          "each position; `figures/orientation_map.png` the tilt and torsion ranges over a "
+                          "slice; `figures/force_map.png` the force the search balances them against."]
+            if not v["met"]["force"]:
+                lines += [f"The guaranteed force is {v['min_force']:.2f} N against {t['force']:.1f} N: "
+                          "`figures/force_map.png`."]
+            if not v["met"]["home_sphere_useful"]:
+                lines += ["Failing criteria over the 12 cm sphere at home orientation: "
+                          + ", ".join(f"{k} {100 * f:.2f} %" for k, f in v["home_failing"].items() if f > 0) + "."]
     return "\n".join(lines) + "\n"
