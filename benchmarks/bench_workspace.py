@@ -65,6 +65,12 @@ def main():
         rows.append((f"classify, all criteria incl. force, {workers} thread(s)", n / t))
         t = best_of(lambda: ws.classify(d, R, P, workers=workers), rep)
         rows.append((f"classify, without the force criterion, {workers} thread(s)", n / t))
+    ws.classify(d, R, P, force_threshold=10.0, processes=os.cpu_count())          # starts the pool
+    t = best_of(lambda: ws.classify(d, R, P, force_threshold=10.0, processes=os.cpu_count()), rep)
+    rows.append((f"classify, all criteria incl. force, {os.cpu_count()} processes", n / t))
+    t = best_of(lambda: ws.classify(d, R, P, processes=os.cpu_count()), rep)
+    rows.append((f"classify, without the force criterion, {os.cpu_count()} processes", n / t))
+    ws.shutdown_pools()
     m = 500 if args.quick else 3000
     idx = np.random.default_rng(0).choice(n, m, replace=False)
     chk = None

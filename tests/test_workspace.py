@@ -68,11 +68,15 @@ from urs6_pin.geometry import SymmetricGeometry, build_design  # noqa: E402
 def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
     """The block-wise fast path (one leg state, Cholesky sigma test, threads)
     gives what kinematics and force compute pose by pose."""
-    R, P = ws.TargetWorkspace(0.08, math.radians(40), math.radians(90)).sample(design, 9000, rng,
+    R, P = ws.TargetWorkspace(0.08, math.radians(40), math.radians(90)).sample(design, 20000, rng,
                                                                               corner_fraction=0.3)
     c1 = ws.classify(design, R, P, force_threshold=3.0, workers=1)
     c2 = ws.classify(design, R, P, force_threshold=3.0, workers=2)
-    assert all(np.array_equal(a, b) for a, b in zip(c1, c2))
+    try:
+        c3 = ws.classify(design, R, P, force_threshold=3.0, processes=2)
+    finally:
+        ws.shutdown_pools()
+    assert all(np.array_equal(a, b) for a, b in zip(c1, c2)) and all(np.array_equal(a, b) for a, b in zip(c1, c3))
     reach = c1.reachable
     assert 0.2 < reach.mean() < 0.99 and 0.05 < c1.ok.mean() < 0.95        # the set straddles every boundary
     from urs6_pin.kinematics import singularity_measures_batch
@@ -226,3 +230,17 @@ def test_largest_orientation_sphere_is_the_nearest_failure(design):
     for k in np.flatnonzero(np.isclose(dist, 0.02))[:3]:
         ok = ws.classify(design, design.home.rotation @ rot, np.tile(P[k], (len(rot), 1))).ok
         assert ok.all() == holds[k]
+
+
+def test_gram_inverse_and_sigma_tests_against_lapack(rng):
+    """The vector-code factorisations behind classify: the sigma_min test of
+    both paths equals the SVD's, the inverse rows equal np.linalg.inv's."""
+    A = rng.normal(size=(3000, 6, 6)) * rng.uniform(0.05, 1.0, size=(3000, 1, 6))
+    sig = np.linalg.svd(A, compute_uv=False)[:, -1]
+    t = float(np.median(sig))
+    assert np.array_equal(ws._smallest_singular_above(A, t), sig > t)
+    pd, ok, X = ws._gram_inverse(A, t)
+    assert pd.all() and np.array_equal(ok, sig > t)
+    inv = np.linalg.inv(A)[:, :3, :]
+    well = sig > 1e-3
+    assert np.allclose(X.transpose(2, 0, 1)[well], inv[well], rtol=0, atol=1e-9 * np.abs(inv).max())

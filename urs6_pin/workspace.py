@@ -38,7 +38,7 @@ from .kinematics import _kin, _root, singularity_measures
 from .rotations import tilt_torsion_to_rotation
 
 __all__ = ["TargetWorkspace", "WorkspaceClassification", "PoseMeasures", "classify", "pose_measures",
-           "ball_grid", "plane_slice", "useful_region", "interference_free", "tilt_torsion_set",
+           "ball_grid", "plane_slice", "useful_region", "interference_free", "shutdown_pools", "tilt_torsion_set",
            "OrientationRange", "orientation_ranges", "orientation_set_holds", "largest_orientation_sphere"]
 
 CHUNK = 4096          # poses per vectorised block: the temporaries stay in cache
@@ -181,6 +181,54 @@ def _smallest_singular_above(Jn: np.ndarray, t: float) -> np.ndarray:
     return ok
 
 
+def _cholesky_pivots_positive(A) -> tuple[np.ndarray, list]:
+    """Column-wise Cholesky of (6, 6, N) symmetric blocks, entry by entry on
+    (N,) vectors: (all pivots > 0, the lower factor as nested lists)."""
+    L = [[None] * 6 for _ in range(6)]
+    ok = np.ones(A.shape[2], dtype=bool)
+    for j in range(6):
+        piv = A[j, j].copy()
+        for q in range(j):
+            piv -= L[j][q] * L[j][q]
+        ok &= piv > 0
+        r = np.sqrt(np.where(piv > 0, piv, 1.0))
+        inv_r = 1.0 / r
+        for i in range(j + 1, 6):
+            v = A[i, j].copy()
+            for q in range(j):
+                v -= L[i][q] * L[j][q]
+            L[i][j] = v * inv_r
+        L[j][j] = r
+    return ok, L
+
+
+def _gram_inverse(Jn: np.ndarray, t: float):
+    """From the Gram matrix G = Jn^T Jn of (N, 6, 6) blocks: whether G is
+    positive definite, whether sigma_min(Jn) > t (I/t^2 - G^-1 positive
+    definite), and rows 0..2 of Jn^-1 = G^-1 Jn^T, (3, 6, N).  Vector code
+    (matmul, einsum, whole-vector arithmetic), which numpy runs without the
+    GIL, unlike its batched inv and det; the normal equations cost
+    precision only near singularities (cond(Jn)^2 eps), where the poses are
+    not regular anyway."""
+    G = (np.swapaxes(Jn, 1, 2) @ Jn).transpose(1, 2, 0)
+    pd, L = _cholesky_pivots_positive(G)
+    n = G.shape[2]
+    Li = np.zeros((6, 6, n))                          # L^-1, lower triangular
+    for i in range(6):
+        Li[i, i] = 1.0 / L[i][i]
+        for j in range(i):
+            v = L[i][j] * Li[j, j]
+            for k in range(j + 1, i):
+                v = v + L[i][k] * Li[k, j]
+            Li[i, j] = -v * Li[i, i]
+    H = np.einsum("kin,kjn->ijn", Li, Li)             # G^-1 = L^-T L^-1
+    A = -H
+    A[range(6), range(6)] += 1.0 / (t * t)
+    sigma_ok = _cholesky_pivots_positive(A)[0] & pd
+    JnT = np.ascontiguousarray(Jn.transpose(1, 2, 0))
+    return pd, sigma_ok, np.einsum("rkn,ckn->rcn", H[:3], JnT)
+
+
 def _force_moment(design: Design, s: _State, tau_max: float):
     """Guaranteed force and moment (urs6_pin.force) of a block: row i of
     A = K J^-T is K_ii times column i of J^-1."""
@@ -226,13 +274,21 @@ class WorkspaceClassification(NamedTuple):
 
 def classify(design: Design, rotations, positions, *, sigma_threshold: float = 0.05,
              k_threshold: float = 0.1, force_threshold: float | None = None,
-             tau_max: float | None = None, workers: int | None = None) -> WorkspaceClassification:
+             tau_max: float | None = None, workers: int | None = None,
+             processes: int | None = None) -> WorkspaceClassification:
     """Classify N poses: ``rotations`` (N, 3, 3) or one (3, 3) for all,
     ``positions`` (N, 3), base frame.  ``force_threshold`` (N) with motors
     limited to ``tau_max`` (default: the continuous torque).  Vectorised in
     blocks of CHUNK poses, spread over ``workers`` threads (default: the
-    number of CPUs; numpy releases the GIL in these loops).  Interference is
-    :func:`interference_free`."""
+    number of CPUs; numpy releases the GIL in most of these loops, not in
+    all).  ``processes`` > 1 splits large batches over that many worker
+    processes instead (a pool kept for the next calls; for sweeps of
+    100,000 poses and more, where it is about 1.5x faster than threads on
+    2 cores).  Interference is :func:`interference_free`."""
+    kw = dict(sigma_threshold=sigma_threshold, k_threshold=k_threshold, force_threshold=force_threshold,
+              tau_max=tau_max)
+    if processes is not None and processes > 1 and len(positions) >= 4 * CHUNK:
+        return _classify_in_processes(design, rotations, positions, int(processes), kw)
     R, P = _as_poses(rotations, positions)
     n = len(P)
     tau_max = design.motor.continuous_torque if tau_max is None else float(tau_max)
@@ -254,6 +310,42 @@ def classify(design: Design, rotations, positions, *, sigma_threshold: float = 0
     return WorkspaceClassification(**out, **vals)
 
 
+_POOLS: dict = {}
+
+
+def _process_pool(n: int):
+    pool = _POOLS.get(n)
+    if pool is None:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+        methods = mp.get_all_start_methods()
+        ctx = mp.get_context("fork" if "fork" in methods else methods[0])
+        pool = _POOLS[n] = ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+    return pool
+
+
+def shutdown_pools() -> None:
+    """Stop the worker processes of ``classify(..., processes=n)``."""
+    while _POOLS:
+        _POOLS.popitem()[1].shutdown()
+
+
+def _classify_part(design, R, P, kw):
+    return tuple(classify(design, R, P, workers=1, **kw))
+
+
+def _classify_in_processes(design, rotations, positions, n, kw) -> WorkspaceClassification:
+    R = np.asarray(rotations, dtype=float)
+    P = np.asarray(positions, dtype=float)
+    _as_poses(R, P)                                             # validate here, not in the workers
+    cuts = np.linspace(0, len(P), n + 1).astype(int)
+    one = R.shape == (3, 3)
+    futures = [_process_pool(n).submit(_classify_part, design, R if one else R[a:b], P[a:b], kw)
+               for a, b in zip(cuts[:-1], cuts[1:])]
+    parts = [f.result() for f in futures]
+    return WorkspaceClassification(*[np.concatenate(c) for c in zip(*parts)])
+
+
 def _classify_block(design, R, P, blk, out, vals, sigma_threshold, k_threshold, force_threshold, tau_max):
     s0, e = blk
     k = _kin(design)
@@ -270,20 +362,25 @@ def _classify_block(design, R, P, blk, out, vals, sigma_threshold, k_threshold, 
     ds = np.sign(np.linalg.det(s.J))
     km = (np.abs(s.Kd) / k.norm_k).min(1)
     reg = reach & (ds == _home_det_sign(design)) & (km > k_threshold)
-    if reg.any():
-        idx = np.flatnonzero(reg)
-        reg[idx] = _smallest_singular_above(_dimensionless(design, s.J[idx]), sigma_threshold)
-    out["regular"][s0:e] = reg
     vals["det_sign"][s0:e] = np.where(reach, ds, 0.0)
     vals["k_min"][s0:e] = np.where(reach, km, 0.0)
     if force_threshold is None:
+        if reg.any():
+            idx = np.flatnonzero(reg)
+            reg[idx] = _smallest_singular_above(_dimensionless(design, s.J[idx]), sigma_threshold)
+        out["regular"][s0:e] = reg
         out["strong"][s0:e] = reach
         return
+    # the force needs rows 0..2 of J^-1: one Gram-matrix factorisation gives them and the sigma test
     f = np.zeros(e - s0)
     good = reach & (ds != 0)
     if good.any():
         idx = np.flatnonzero(good)
-        f[idx] = _force_moment(design, s._replace(J=s.J[idx], Kd=s.Kd[idx]), tau_max)[0]
+        pd, sig_ok, X = _gram_inverse(_dimensionless(design, s.J[idx]), sigma_threshold)
+        reg[idx] &= sig_ok
+        col = np.sqrt(np.einsum("rcn,rcn->nc", X, X)) / k.h              # |(J^-1)[:3, i]|
+        f[idx] = np.where(pd, tau_max / (np.abs(s.Kd[idx]) * col).max(1), 0.0)
+    out["regular"][s0:e] = reg & good
     vals["force"][s0:e] = f
     out["strong"][s0:e] = reach & (f > force_threshold)
 
