@@ -160,25 +160,10 @@ def _dimensionless(design: Design, J: np.ndarray) -> np.ndarray:
 def _smallest_singular_above(Jn: np.ndarray, t: float) -> np.ndarray:
     """sigma_min(Jn) > t for each (6, 6) block, exactly: J^T J - t^2 I is
     positive definite iff every pivot of its Cholesky factorisation is
-    positive.  Factorised entry by entry on (N,) vectors (a fifth of the
-    cost of a batched SVD)."""
+    positive (a fifth of the cost of a batched SVD)."""
     G = (np.swapaxes(Jn, 1, 2) @ Jn).transpose(1, 2, 0).copy()        # (6, 6, N)
-    L = [[None] * 6 for _ in range(6)]
-    ok = np.ones(G.shape[2], dtype=bool)
-    t2 = t * t
-    for j in range(6):
-        piv = G[j, j] - t2
-        for q in range(j):
-            piv = piv - L[j][q] * L[j][q]
-        ok &= piv > 0
-        inv_r = 1.0 / np.sqrt(np.where(piv > 0, piv, 1.0))
-        for i in range(j + 1, 6):
-            v = G[i, j]
-            for q in range(j):
-                v = v - L[i][q] * L[j][q]
-            L[i][j] = v * inv_r
-        L[j][j] = 1.0 / inv_r
-    return ok
+    G[range(6), range(6)] -= t * t
+    return _cholesky_pivots_positive(G)[0]
 
 
 def _cholesky_pivots_positive(A) -> tuple[np.ndarray, list]:
