@@ -23,3 +23,15 @@ def test_design_command_writes_a_design_a_report_and_figures(tmp_path, capsys):
     assert {p.stem for p in (out / "figures").glob("*.png")} == FIGURES
     assert "urs6 design --evaluations 12" in (out / "report.md").read_text()
     assert "evaluations on this process" in capsys.readouterr().out
+
+
+def test_design_command_on_a_dask_cluster_gives_the_pool_result(tmp_path, capsys):
+    import json
+    from distributed import LocalCluster
+    args = ["design", "--evaluations", "12", "--restarts", "0", "--samples", "200"]
+    with LocalCluster(n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster:
+        assert main(args + ["--scheduler", cluster.scheduler_address, "--out", str(tmp_path / "dask")]) == 0
+    assert main(args + ["--workers", "2", "--out", str(tmp_path / "pool")]) == 0
+    dask, pool = (json.loads((tmp_path / k / "report.json").read_text()) for k in ("dask", "pool"))
+    assert dask["x"] == pool["x"] and dask["history"] == pool["history"]
+    assert "on Dask cluster at tcp://127.0.0.1:" in capsys.readouterr().out
