@@ -39,13 +39,19 @@ def test_tilt_torsion_meaning():
 
 
 def test_quaternion_and_log_exp(rng):
-    for _ in range(50):
-        R = pin.SE3.Random().rotation
+    """Round trips on rotations drawn from the seed (uniform quaternions) and
+    at angles close to pi, where the log loses digits: seen up to 4.5e-11 on
+    the matrix over 200,000 uniform draws, hence 1e-10 there."""
+    qs = rng.normal(size=(500, 4))
+    axes = rng.normal(size=(20, 3))
+    near_pi = [pin.exp3((math.pi - 10.0 ** -k) * a / np.linalg.norm(a)) for k, a in zip(range(3, 13), axes)]
+    rotations = [pin.Quaternion(*(q[[3, 0, 1, 2]] / np.linalg.norm(q))).toRotationMatrix() for q in qs] + near_pi
+    for R in rotations:
         q = rotation_to_quaternion(R)
         assert q[3] >= 0 and math.isclose(np.linalg.norm(q), 1.0, rel_tol=1e-12)
         assert np.abs(quaternion_to_rotation(q) - R).max() < 1e-12
         w = rotation_log(R)
-        assert np.abs(rotation_exp(w) - R).max() < 1e-12
+        assert np.abs(rotation_exp(w) - R).max() < 1e-10
         assert np.linalg.norm(w) <= math.pi + 1e-12
     # quaternion order is [x, y, z, w]: a rotation of pi/2 about x
     q = rotation_to_quaternion(np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0.0]]))
