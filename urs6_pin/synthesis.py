@@ -559,6 +559,8 @@ def _report_md(rep: dict) -> str:
              f"Seed {rep['settings']['seed']}, {rep['evaluations']} evaluations, "
              f"{'three-fold symmetric' if rep['settings']['symmetric'] else 'free per-leg'} parameters.", "",
              "## Worst values over the synthesis samples", "",
+             "(with the sockets centred on the samples; the written design centres them on the poses of the "
+             "dense check below, `Problem.design(x, dense=True)`)", "",
              "| criterion | 12 cm sphere, home orientation | tilt/torsion set | limit |", "|---|---|---|---|"]
     if m.get("valid"):
         same = float
