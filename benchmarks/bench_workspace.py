@@ -77,7 +77,7 @@ def main():
     from urs6_pin.collision import SelfCollisionChecker
     chk = SelfCollisionChecker(d)
     t0 = time.perf_counter()
-    c = ws.classify(d, R[idx], P[idx], force_threshold=10.0)
+    ws.classify(d, R[idx], P[idx], force_threshold=10.0)
     ws.interference_free(d, R[idx], P[idx], checker=chk)
     t_coal = (time.perf_counter() - t0) / m
     rows.append((f"classify + coal interference ({m} poses sampled)", 1.0 / t_coal))

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from robot_description import PATH as ROBOT_DESCRIPTION
-from urs6_pin.design import default_design_path, load_design
+from urs6_pin.design import default_design_path
 from urs6_pin.synthesis import Targets, verify_design
 
 SYN = ROBOT_DESCRIPTION / "synthesis"

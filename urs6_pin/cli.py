@@ -101,15 +101,17 @@ def cmd_loads(args) -> int:
     return 0
 
 
-def cmd_urdf(args) -> int:
-    from .urdf import write_robot_description
-    d = _design(args.design)
-    out = args.out or ROBOT_DESCRIPTION
-    for f in write_robot_description(d, out):
-        print(f"wrote {f}")
+def _write_generated(d: Design, out) -> list:
+    """The URDF, closures and MuJoCo twin of ``d`` into folder ``out``; their paths."""
     from pathlib import Path
     from .mjcf import MJCF_NAME, write_mjcf
-    print(f"wrote {write_mjcf(d, Path(out) / MJCF_NAME)}")
+    from .urdf import write_robot_description
+    return list(write_robot_description(d, out)) + [write_mjcf(d, Path(out) / MJCF_NAME)]
+
+
+def cmd_urdf(args) -> int:
+    for f in _write_generated(_design(args.design), args.out or ROBOT_DESCRIPTION):
+        print(f"wrote {f}")
     return 0
 
 
@@ -208,11 +210,7 @@ def cmd_design(args) -> int:
         import shutil
         target = ROBOT_DESCRIPTION / "urs6.yaml"
         shutil.copy(paths["design"], target)
-        from .urdf import write_robot_description
-        from .mjcf import MJCF_NAME, write_mjcf
-        d = load_design(target)
-        write_robot_description(d, ROBOT_DESCRIPTION)
-        write_mjcf(d, ROBOT_DESCRIPTION / MJCF_NAME)
+        _write_generated(load_design(target), ROBOT_DESCRIPTION)
         print(f"installed as {target} (URDF, closures and MJCF regenerated)")
     return 0
 

@@ -23,7 +23,7 @@ and one for all: ``home_height``, z of P at home (P at the platform centre).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, asdict, fields
+from dataclasses import dataclass, asdict, fields, replace
 import math
 
 import numpy as np
@@ -160,7 +160,6 @@ def build_design(g, template, *, name: str | None = None, ball_axes=None, source
     home, and ``ball_axes`` (6, 3), platform frame, the ball-joint socket
     axes (None: the home distal directions).  Raises DesignError for a
     degenerate geometry (home on a leg's reach boundary, zero-length links)."""
-    from dataclasses import replace as _replace
     a, u, b0, c, home = leg_points(g)
     h = np.linalg.norm(c + home - b0, axis=1)
     Kh = (np.cross(b0 - a, c + home - a) * u).sum(1)      # K_ii at home: its sign picks the branch
@@ -176,10 +175,10 @@ def build_design(g, template, *, name: str | None = None, ball_axes=None, source
     bl = float(np.linalg.norm(b0 - a, axis=1).mean())
     sig = lambda x: float(f"{x:.6e}")                     # noqa: E731  (as the design file writes them)
     mm_up = lambda x: math.ceil(round(x * 1e3, 6)) / 1e3  # noqa: E731  (sizes rounded up to the mm)
-    proximal = _replace(t.proximal, transverse=sig(t.proximal.transverse * (bl / float(t.b_length.mean())) ** 2))
-    distal = _replace(t.distal, transverse=sig(t.distal.transverse * (float(h.mean()) / float(t.h.mean())) ** 2))
+    proximal = replace(t.proximal, transverse=sig(t.proximal.transverse * (bl / float(t.b_length.mean())) ** 2))
+    distal = replace(t.distal, transverse=sig(t.distal.transverse * (float(h.mean()) / float(t.h.mean())) ** 2))
     pr = mm_up(float(np.linalg.norm(c, axis=1).max()) + 0.01)
-    shapes = _replace(t.shapes, base_plate_radius=mm_up(float(np.linalg.norm(a[:, :2], axis=1).max()) + 0.05),
+    shapes = replace(t.shapes, base_plate_radius=mm_up(float(np.linalg.norm(a[:, :2], axis=1).max()) + 0.05),
                       platform_radius=pr)
     m = t.platform_mass
     inertia = np.diag([sig(m * pr ** 2 / 4), sig(m * pr ** 2 / 4), sig(m * pr ** 2 / 2)])

@@ -39,17 +39,19 @@ import json
 import math
 import os
 from pathlib import Path
-import time
-from typing import Callable, Sequence
+from typing import Callable
 
 import numpy as np
 
 from .design import Design
+from .design_writer import write_design
 from .exceptions import DesignError, InvalidInput
-from .geometry import LegGeometry, SymmetricGeometry, build_design, LEG_PARAMETERS
-from .workspace import (TargetWorkspace, _state, _dimensionless, _force_moment, _home_det_sign, ball_grid,
-                        classify, interference_free, largest_orientation_sphere, pose_measures, useful_region)
+from .geometry import LegGeometry, SymmetricGeometry, build_design
+from .workspace import (TargetWorkspace, WorkspaceClassification, _state, _dimensionless, _force_moment,
+                        _home_det_sign, ball_grid, classify, interference_free, largest_orientation_sphere,
+                        orientation_set_holds, pose_measures, tilt_torsion_set, useful_region)
 from .clearance import clearances
+from .kinematics import _kin
 
 __all__ = ["SymmetricGeometry", "Targets", "Problem", "synthesise", "SynthesisResult", "verify_design", "Verification",
            "SerialEvaluator", "ProcessEvaluator", "DaskEvaluator", "write_outputs"]
@@ -154,7 +156,6 @@ class Problem:
         sphere surface (and a third of them at 0.8 of its radius) times the corners of workspace.tilt_torsion_set (full
         tilt at 12 azimuths with torsion -max, 0, +max), the poses the
         verification finds hardest."""
-        from .workspace import tilt_torsion_set
         rng = np.random.default_rng(self.seed)
         t = self.targets
         n = self.n_samples
@@ -168,9 +169,7 @@ class Problem:
             Rr, Pr = rel(TargetWorkspace(radius, t.tilt, t.torsion).sample(
                 self.template, count - 2 * count // 3, rng, boundary_fraction=0.3, corner_fraction=0.3))
             k = max(2, (2 * count // 3) // len(corners))
-            i = np.arange(k) + 0.5                      # Fibonacci points: even cover of the sphere
-            zf, phi = 1 - 2 * i / k, math.pi * (1 + 5 ** 0.5) * i + rng.uniform(0, 2 * math.pi)
-            v = np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+            v = fibonacci_sphere(k, rng.uniform(0, 2 * math.pi))
             v *= radius * np.where(np.arange(k) % 3 == 2, 0.8, 1.0)[:, None]     # a third on an inner shell
             Rs = np.tile(corners, (k, 1, 1))
             Ps = np.repeat(v, len(corners), axis=0)
@@ -189,7 +188,6 @@ class Problem:
         written."""
         d = build_design(self.geometry(x), self.template, name=name, source=source)
         if dense:
-            from .workspace import tilt_torsion_set
             t = self.targets
             Ph, inside, _ = ball_grid(d, t.position_radius, 0.01)
             Po, inside_o, _ = ball_grid(d, t.orientation_radius, 0.01)
@@ -254,6 +252,14 @@ class Problem:
         return float(self.metrics(self.to_physical(z))["cost"])
 
 
+def fibonacci_sphere(k: int, phase: float = 0.0) -> np.ndarray:
+    """``k`` unit vectors (k, 3) spread evenly over the sphere (Fibonacci
+    lattice), turned by ``phase`` (rad) about z."""
+    i = np.arange(k) + 0.5
+    zf, phi = 1 - 2 * i / k, math.pi * (1 + 5 ** 0.5) * i + phase
+    return np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+
+
 def socket_axes(directions: np.ndarray, iterations: int = 50) -> np.ndarray:
     """Per leg, the axis of the narrowest cone that holds the unit distal
     directions ``directions`` (N, 6, 3) (platform frame): Badoiu-Clarkson
@@ -278,7 +284,6 @@ def _frozen(x):
 def _criteria(d: Design, R, P, *, need_force: bool, need_clearance: bool) -> dict:
     """Per-pose continuous criteria of a sample block (arrays (N,))."""
     s = _state(d, R, P)
-    from .kinematics import _kin
     k = _kin(d)
     m = s.reach_margin
     out = {"k_signed": np.sign(m) * np.sqrt(np.abs(m))}
@@ -481,10 +486,8 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     workspace.tilt_torsion_set on a grid of ``orientation_spacing``) and coal."""
     t = targets
     P, inside, shape = ball_grid(design, t.position_radius, spacing)
-    cls = classify(design, design.home.rotation, P, sigma_threshold=t.sigma_threshold,
-                   k_threshold=t.k_threshold, force_threshold=0.0)
-    failing = classify(design, design.home.rotation, P[inside], sigma_threshold=t.sigma_threshold,
-                       k_threshold=t.k_threshold).failing()
+    cls = classify(design, design.home.rotation, P, sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold)
+    failing = WorkspaceClassification(*[f[inside] for f in cls]).failing()
     ok = cls.ok & inside
     n_coll = 0
     if coal:
@@ -501,18 +504,14 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
                                                spacing=orientation_spacing, sigma_threshold=t.sigma_threshold,
                                                k_threshold=t.k_threshold)
     # why it stops: the criteria failing over the orientation set within the goal sphere
-    from .workspace import tilt_torsion_set
-    rot = design.home.rotation @ tilt_torsion_set(t.tilt, t.torsion)
+    rot_rel = tilt_torsion_set(t.tilt, t.torsion)
+    rot = design.home.rotation @ rot_rel
     Pg = Po[np.linalg.norm(Po - design.home.translation, axis=1) <= t.goal_radius + 1e-9]
     orientation_failing = classify(design, np.tile(rot, (len(Pg), 1, 1)), np.repeat(Pg, len(rot), axis=0),
                                    sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).failing()
     # and on the target and goal sphere surfaces themselves, 400 Fibonacci points each
-    from .workspace import orientation_set_holds
-    i = np.arange(400) + 0.5
-    zf, phi = 1 - 2 * i / 400, math.pi * (1 + 5 ** 0.5) * i
-    unit = np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
-    on_surface = {r: bool(orientation_set_holds(design, design.home.translation + r * unit,
-                                                tilt_torsion_set(t.tilt, t.torsion),
+    unit = fibonacci_sphere(400)
+    on_surface = {r: bool(orientation_set_holds(design, design.home.translation + r * unit, rot_rel,
                                                 sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).all())
                   for r in (t.orientation_radius, t.goal_radius)}
     met = {"home_sphere_useful": frac == 1.0 and bool(region[inside.reshape(shape)].all()),
@@ -530,7 +529,6 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
                   verification: Verification | None = None, command: str = "") -> dict:
     """Write ``design.yaml``, ``report.json`` and ``report.md`` to
     ``out_dir``; returns their paths."""
-    from .design_writer import write_design
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     d = problem.design(result.x, name=name, source=str(out / "design.yaml"), dense=True)
@@ -555,7 +553,7 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
 def _report_md(rep: dict) -> str:
     m, t, L = rep["metrics"], rep["settings"]["targets"], rep["limits"]
     deg = math.degrees
-    lines = [f"# Design synthesis report", "", f"Command: `{rep['command']}`", "",
+    lines = ["# Design synthesis report", "", f"Command: `{rep['command']}`", "",
              f"Seed {rep['settings']['seed']}, {rep['evaluations']} evaluations, "
              f"{'three-fold symmetric' if rep['settings']['symmetric'] else 'free per-leg'} parameters.", "",
              "## Worst values over the synthesis samples", "",

@@ -116,8 +116,9 @@ def _state(design: Design, R: np.ndarray, P: np.ndarray) -> _State:
     quantity computed once (the same formulas as kinematics.jacobians_batch)."""
     k = _kin(design)
     m = len(P)
-    uxv, uxm = design._cache.get("ws_uxvm") or design._cache.setdefault(
-        "ws_uxvm", (np.cross(k.u, k.v), np.cross(k.u, k.m)))
+    if "ws_uxvm" not in design._cache:                              # u x v, u x m: K_ii = cos (ca.uxv) + sin (ca.uxm)
+        design._cache["ws_uxvm"] = (np.cross(k.u, k.v), np.cross(k.u, k.m))
+    uxv, uxm = design._cache["ws_uxvm"]
     Rf = np.ascontiguousarray(R).reshape(3 * m, 3)
     cp = (Rf @ k.cp.T).reshape(m, 3, 6).transpose(0, 2, 1)           # R c_i^P
     Rax = (Rf @ design.ball_axis.T).reshape(m, 3, 6).transpose(0, 2, 1)
