@@ -29,7 +29,7 @@
       <inertia ixx="1.9999999999999999e-07" ixy="0" ixz="0" iyy="1.9999999999999999e-07" iyz="0" izz="1.9999999999999999e-07"/>
     </inertial>
   </link>
-  <joint name="leg1_twist" type="revolute">
+  <joint name="leg1_spin" type="revolute">
     <parent link="leg1_yoke"/>
     <child link="leg1_proximal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -84,7 +84,7 @@
       <inertia ixx="1.9999999999999999e-07" ixy="0" ixz="0" iyy="1.9999999999999999e-07" iyz="0" izz="1.9999999999999999e-07"/>
     </inertial>
   </link>
-  <joint name="leg2_twist" type="revolute">
+  <joint name="leg2_spin" type="revolute">
     <parent link="leg2_yoke"/>
     <child link="leg2_proximal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -139,7 +139,7 @@
       <inertia ixx="1.9999999999999999e-07" ixy="0" ixz="0" iyy="1.9999999999999999e-07" iyz="0" izz="1.9999999999999999e-07"/>
     </inertial>
   </link>
-  <joint name="leg3_twist" type="revolute">
+  <joint name="leg3_spin" type="revolute">
     <parent link="leg3_yoke"/>
     <child link="leg3_proximal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -194,7 +194,7 @@
       <inertia ixx="1.9999999999999999e-07" ixy="0" ixz="0" iyy="1.9999999999999999e-07" iyz="0" izz="1.9999999999999999e-07"/>
     </inertial>
   </link>
-  <joint name="leg4_twist" type="revolute">
+  <joint name="leg4_spin" type="revolute">
     <parent link="leg4_yoke"/>
     <child link="leg4_proximal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -249,7 +249,7 @@
       <inertia ixx="1.9999999999999999e-07" ixy="0" ixz="0" iyy="1.9999999999999999e-07" iyz="0" izz="1.9999999999999999e-07"/>
     </inertial>
   </link>
-  <joint name="leg5_twist" type="revolute">
+  <joint name="leg5_spin" type="revolute">
     <parent link="leg5_yoke"/>
     <child link="leg5_proximal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -304,7 +304,7 @@
       <inertia ixx="1.9999999999999999e-07" ixy="0" ixz="0" iyy="1.9999999999999999e-07" iyz="0" izz="1.9999999999999999e-07"/>
     </inertial>
   </link>
-  <joint name="leg6_twist" type="revolute">
+  <joint name="leg6_spin" type="revolute">
     <parent link="leg6_yoke"/>
     <child link="leg6_proximal"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -72,9 +72,9 @@ limits:
   # less than +-62 deg; interference with the base plate is the collision
   # checker's business, urs6_pin.collision)
   theta_deg: [-90, 90]
-  # second dof of the U joint (proximal link about A_i B_i), typical of a
-  # cross-pin universal joint (our choice)
-  twist_deg: [-90, 90]
+  # spin: second dof of the U joint (proximal link about its axis A_i B_i),
+  # typical of a cross-pin universal joint (our choice)
+  spin_deg: [-90, 90]
   # interior angle between proximal and distal link at B_i (clevis clearance)
   elbow_deg: [15, 165]
   # ball joint: half-angle of the cone about the home distal direction (a

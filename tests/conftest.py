@@ -24,6 +24,6 @@ def rng():
     return np.random.default_rng(20261213)
 
 
-def random_pose(design, rng, target=TargetWorkspace()):
-    R, p = target.sample(design, 1, rng)
+def random_pose(design, rng, target=None):
+    R, p = (TargetWorkspace() if target is None else target).sample(design, 1, rng)
     return pin.SE3(R[0], p[0])

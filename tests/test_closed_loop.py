@@ -66,7 +66,18 @@ def test_velocity_map_equals_the_analytic_k_inverse_j(clm, design, target, rng):
 
 
 def test_bad_gravity_raises(design):
+    clm = ClosedLoopModel(design)
     with pytest.raises(u.InvalidInput):
-        ClosedLoopModel(design, gravity=(0, 0))
+        clm.dynamics_model(gravity=(0, 0))
     with pytest.raises(u.InvalidInput):
-        ClosedLoopModel(design, gravity=(0, 0, np.nan))
+        clm.dynamics_model(gravity=(0, 0, np.nan))
+    with pytest.raises(u.InvalidInput):
+        clm.dynamics_model(gravity="down")
+
+
+def test_the_description_has_no_gravity_and_owners_get_their_own(design):
+    clm = ClosedLoopModel(design)
+    assert np.array_equal(clm.model.gravity.linear, np.zeros(3))
+    m = clm.dynamics_model((1.0, 2.0, 3.0))
+    assert np.array_equal(m.gravity.linear, [1.0, 2.0, 3.0]) and np.array_equal(clm.model.gravity.linear, np.zeros(3))
+    assert np.array_equal(m.armature, clm.model.armature)

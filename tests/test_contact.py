@@ -4,8 +4,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.collision import HoleBlock
-from urs6_pin.contact import CompliantContact
+from urs6_pin.contact import CompliantContact, HoleBlock
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.sim import Simulator
 from urs6_pin.statics import joint_torques
@@ -57,7 +56,7 @@ def test_chamfered_peg_in_hole_insertion(design):
     Kr, Dr = 2.0, 0.05
     p0 = design.home.translation + [offset, 0, 0]
     sim.reset(pin.SE3(design.home.rotation, p0))
-    for k in range(1200):
+    for _ in range(1200):
         t = sim.time
         pd = p0 + [0, 0, min(0.016, 0.016 * t / 0.8)]
         pose, tw = sim.platform_pose, sim.platform_twist

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 import urs6_pin as u
-from urs6_pin.design import design_from_dict, default_design_path
+from urs6_pin.design import default_design_path, design_from_dict
 
 
 @pytest.fixture(scope="module")
@@ -84,11 +84,20 @@ def test_replace_revalidates(design):
     assert math.isclose(design.replace(name="copy").h[0], design.h[0])
 
 
-def test_a_design_pickles_without_its_cache(design):
+def test_a_design_pickles_and_holds_no_scratch_state(design):
     import pickle
+
     from urs6_pin.collision import SelfCollisionChecker
     u.inverse_kinematics(design, design.home)
-    SelfCollisionChecker(design).check_pose(design.home)          # fills caches that hold C++ objects
+    SelfCollisionChecker(design).check_pose(design.home)          # owns its coal objects: the design does not
     d = pickle.loads(pickle.dumps(design))
-    assert d._cache == {} and np.array_equal(d.a, design.a) and d.home.isApprox(design.home)
+    assert np.array_equal(d.a, design.a) and d.home.isApprox(design.home)
+    assert np.array_equal(d.legs.klm_flat, design.legs.klm_flat)
     assert np.allclose(u.inverse_kinematics(d, design.home), 0, atol=1e-12)
+    # every array the design holds is read-only
+    import dataclasses
+    arrays = [getattr(design, f.name) for f in dataclasses.fields(design)]
+    arrays += [getattr(design.legs, f.name) for f in dataclasses.fields(design.legs)]
+    for a in arrays:
+        if isinstance(a, np.ndarray):
+            assert not a.flags.writeable

@@ -21,11 +21,12 @@ def random_motion(rng):
 
 def test_inverse_then_forward_dynamics_reproduces_the_acceleration(dyn, design, target, rng):
     clm = dyn.clm
-    m, d = clm.model, pin.Data(clm.model)
+    m = dyn.model                   # MotorDynamics' own model: its gravity is dyn.gravity
+    d = pin.Data(m)
     pin.initConstraintDynamics(m, d, clm.constraint_models, clm.constraint_datas)
     try:
         for gravity in ([0, 0, -9.81], [3.0, -4.0, -8.0]):
-            clm.set_gravity(gravity)
+            dyn.gravity = gravity
             for pose in target.sample_poses(design, 10, rng):
                 tw, twd = random_motion(rng)
                 q, v, a = dyn.tree_state(pose, tw, twd)
@@ -40,7 +41,7 @@ def test_inverse_then_forward_dynamics_reproduces_the_acceleration(dyn, design, 
                                 for i, f in enumerate(clm.tip_frames)])
                 assert np.abs(lam - res.closure_forces).max() < 1e-8 * max(1.0, np.abs(lam).max())
     finally:
-        clm.set_gravity([0, 0, -9.80665])
+        dyn.gravity = [0, 0, -9.80665]
 
 
 def test_mass_matrix_and_bias_split(dyn, design, target, rng):
@@ -63,14 +64,14 @@ def test_gravity_torques_are_the_derivative_of_the_potential_energy(dyn, design,
     clm = dyn.clm
     pose = target.sample_poses(design, 1, rng)[0]
     theta = u.inverse_kinematics(design, pose)
-    clm.set_gravity(gravity)
+    dyn.gravity = gravity
     try:
         g = dyn.gravity_torques(clm.q_from_pose(pose, theta))
         e = 1e-6
         dV = np.array([(dyn.potential_energy(clm.q_from_theta(theta + e * k, pose))
                         - dyn.potential_energy(clm.q_from_theta(theta - e * k, pose))) / (2 * e) for k in np.eye(6)])
     finally:
-        clm.set_gravity((0, 0, -9.80665))
+        dyn.gravity = (0, 0, -9.80665)
     # g is what the motors apply to hold still: the torque of gravity on them, -dV/dtheta, is -g
     assert np.abs(g - dV).max() < 1e-7
     assert np.abs(g).max() > 1e-3
@@ -79,12 +80,12 @@ def test_gravity_torques_are_the_derivative_of_the_potential_energy(dyn, design,
 def test_gravity_argument_leaves_the_model_gravity_alone(dyn, design):
     q = dyn.clm.q_from_pose(design.home)
     g1 = dyn.gravity_torques(q, gravity=(0, 0, -2 * 9.80665))
-    assert np.allclose(dyn.clm.gravity, (0, 0, -9.80665))
+    assert np.allclose(dyn.gravity, (0, 0, -9.80665))
     assert np.allclose(g1, 2 * dyn.gravity_torques(q))
 
 
 def test_external_wrench_matches_the_analytic_statics(dyn, design, target, rng):
-    dyn.clm.set_gravity((0, 0, 0))
+    dyn.gravity = (0, 0, 0)
     try:
         for pose in target.sample_poses(design, 10, rng):
             w = rng.normal(size=6)
@@ -92,7 +93,7 @@ def test_external_wrench_matches_the_analytic_statics(dyn, design, target, rng):
             # the platform pushes back with -w: eq. 30
             assert np.abs(tau - joint_torques(design, pose, -w)).max() < 1e-10
     finally:
-        dyn.clm.set_gravity((0, 0, -9.80665))
+        dyn.gravity = (0, 0, -9.80665)
 
 
 def test_friction_is_added_at_the_motors(dyn, design, rng):
@@ -102,7 +103,9 @@ def test_friction_is_added_at_the_motors(dyn, design, rng):
     without = dyn.inverse_dynamics(pose, tw, twd, friction=False).torques
     thd = u.joint_velocities(design, pose, tw)
     m = design.motor
-    assert np.allclose(with_f - without, m.viscous_friction * thd + m.coulomb_friction * np.sign(thd), atol=1e-14)
+    # the one friction law (urs6_pin.friction): viscous + Coulomb smoothed over 0.05 rad/s
+    assert np.allclose(with_f - without, m.viscous_friction * thd + m.coulomb_friction * np.tanh(thd / 0.05),
+                       atol=1e-14)
 
 
 def test_bad_inputs_raise(dyn, design):
@@ -127,11 +130,11 @@ def test_bad_inputs_raise(dyn, design):
 def test_figure_6_loads_equal_the_pinocchio_route(dyn, design):
     from urs6_pin.statics import load_torques_along_vertical
     z, tau = load_torques_along_vertical(design, load=3.0, span=0.06, n=5, directions={"-X": (-1, 0, 0)})
-    dyn.clm.set_gravity((0, 0, 0))
+    dyn.gravity = (0, 0, 0)
     try:
         for zi, t in zip(z, tau["-X"]):
             pose = pin.SE3(design.home.rotation, design.home.translation + [0, 0, zi])
             ref = dyn.inverse_dynamics(pose, external_wrench=[-3.0, 0, 0, 0, 0, 0], friction=False).torques
             assert np.abs(t - ref).max() < 1e-10
     finally:
-        dyn.clm.set_gravity((0, 0, -9.80665))
+        dyn.gravity = (0, 0, -9.80665)

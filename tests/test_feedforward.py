@@ -24,11 +24,16 @@ def models(design):
 
 @pytest.fixture
 def gravity_of(models):
-    """Set the gravity of the shared ClosedLoopModel; restored afterwards."""
-    clm = models[0]
-    old = clm.gravity
-    yield clm.set_gravity
-    clm.set_gravity(old)
+    """Set the same gravity on the reference and the fast dynamics (each owns
+    its model and its gravity); restored afterwards."""
+    _, ref, ff = models
+    old = ref.gravity
+
+    def set_both(g):
+        ref.gravity = g
+        ff.gravity = g
+    yield set_both
+    set_both(old)
 
 
 def random_motion(rng):
@@ -73,7 +78,7 @@ def test_static_case_is_the_gravity_torques(models, gravity_of, design, target, 
         assert np.abs(ff.torques(pose, None, None) - g).max() <= 1e-10 * max(1.0, np.abs(g).max())
 
 
-def test_gravity_is_read_at_each_call(models, gravity_of, design):
+def test_gravity_is_the_one_set_last(models, gravity_of, design):
     clm, ref, ff = models
     pose = design.home
     gravity_of((0.0, 0.0, -STANDARD_GRAVITY))

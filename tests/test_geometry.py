@@ -52,13 +52,13 @@ def test_build_design_keeps_the_template_and_rescales_with_the_geometry(design):
                         rel_tol=1e-6)
     assert 0 <= d.shapes.platform_radius - (np.linalg.norm(d.c_platform, axis=1).max() + 0.01) < 1e-3
     axes = np.tile([0, 0, -1.0], (6, 1))
-    assert np.array_equal(build_design(G, design, ball_axes=axes).ball_axis, axes)
+    assert np.array_equal(build_design(G, design, ball_axis=axes).ball_axis, axes)
     with pytest.raises(DesignError, match="zero length"):
         build_design(SymmetricGeometry(crank_length=1e-6), design)
 
 
 def test_design_file_round_trip(design, tmp_path):
-    d = build_design(G, design, name="written", ball_axes=np.tile([0.0, 0.6, -0.8], (6, 1)))
+    d = build_design(G, design, name="written", ball_axis=np.tile([0.0, 0.6, -0.8], (6, 1)))
     p = write_design(d, tmp_path / "d.yaml", "a header\nover two lines")
     text = p.read_text()
     assert "# a header\n# over two lines" in text and "ball_axis" in text
@@ -74,12 +74,13 @@ def test_design_file_round_trip(design, tmp_path):
 
 
 def test_ball_axis_entries_are_validated(design, tmp_path):
-    text = design_yaml(build_design(G, design, ball_axes=np.tile([0.0, 0.6, -0.8], (6, 1))))
+    text = design_yaml(build_design(G, design, ball_axis=np.tile([0.0, 0.6, -0.8], (6, 1))))
     bad = tmp_path / "bad.yaml"
     bad.write_text(text.replace("ball_axis: [0, 0.6, -0.8]", "ball_axis: [0, 0.6, -0.9]", 1))
     with pytest.raises(DesignError, match=r"legs\[0\].ball_axis"):
         load_design(bad)
     import yaml
+
     from urs6_pin.design import design_from_dict
     data = yaml.safe_load(text)
     del data["legs"][3]["ball_axis"]

@@ -5,12 +5,11 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
+from conftest import random_pose
 
 import urs6_pin as u
 from urs6_pin import kinematics as kin
 from urs6_pin.statics import joint_torques, platform_wrench
-
-from conftest import random_pose
 
 
 def leg_lengths(design, pose, theta):
@@ -73,7 +72,7 @@ def test_all_64_solutions_satisfy_the_leg_constraints(design, rng):
 def test_branch_0_is_the_papers_eq_10_root(design, rng):
     pose = random_pose(design, rng)
     c = u.platform_points(design, pose)[None]
-    K, L, M = [x[0] for x in kin.ikp_coefficients(design, c)]
+    K, L, M = [x[0] for x in u.legs.ikp_coefficients(design.legs, c)]
     # eq. 10 with the discriminant of eq. 9 (the printed M^2 + K^2 - L^2 is an erratum)
     t10 = 2 * np.arctan((-M + np.sqrt(M * M - K * K + L * L)) / (K - L))
     t11 = 2 * np.arctan((-M - np.sqrt(M * M - K * K + L * L)) / (K - L))
@@ -95,7 +94,7 @@ def test_ikp_roots_handle_k_equal_l(rng):
     K[0, 3:] = rng.normal(size=3) * 0.5          # half the legs generic
     disc = L * L + M * M - K * K
     assert (disc > 0).all()
-    th = kin.leg_branch_angles(K, L, M, disc)[0]
+    th = u.legs.leg_branch_angles(K, L, M, disc)[0]
     assert np.abs(K + L * np.cos(th) + M * np.sin(th)).max() < 1e-12
     assert np.allclose(np.abs(th[:, :3]).max(0), np.pi)        # theta = pi is one root where K = L
     assert (np.abs(th) <= np.pi).all()
@@ -162,7 +161,7 @@ def test_dkp_iteration_cap_raises(design, rng):
         u.DKPSolver(design, max_iter=2).solve(theta, far)
     assert e.value.iterations == 2 and e.value.residual > 1e-6
     nan_guess = pin.SE3(pose.rotation, np.full(3, np.nan))
-    with pytest.raises(u.NoConvergence):
+    with pytest.raises(u.InvalidInput, match="guess"):
         u.forward_kinematics(design, theta, guess=nan_guess)
 
 
@@ -281,7 +280,7 @@ def test_singularity_measures_at_home(design):
     assert m.sigma_min > 0.1 and m.k_min > 0.2 and m.condition < 20
     # sigma_min is a singular value of the scaled J
     K, J = u.jacobians(design, design.home)
-    k = kin._kin(design)
+    k = design.legs
     Jn = J / design.h[:, None]
     Jn[:, 3:] /= k.char_length
     assert math.isclose(np.linalg.svd(Jn, compute_uv=False).min(), m.sigma_min, rel_tol=1e-12)

@@ -14,13 +14,13 @@ import pytest
 
 mujoco = pytest.importorskip("mujoco", minversion="3.7")
 
-import urs6_pin as u                                       # noqa: E402
-from urs6_pin.closed_loop import ClosedLoopModel          # noqa: E402
-from urs6_pin.dynamics import MotorDynamics               # noqa: E402
-from urs6_pin.kinematics import singularity_measures      # noqa: E402
-from urs6_pin.mjcf import StateMap, mjcf_string           # noqa: E402
-from urs6_pin.urdf import leg_names                       # noqa: E402
-from urs6_pin.workspace import TargetWorkspace            # noqa: E402
+import urs6_pin as u  # noqa: E402
+from urs6_pin.closed_loop import ClosedLoopModel  # noqa: E402
+from urs6_pin.dynamics import MotorDynamics  # noqa: E402
+from urs6_pin.kinematics import singularity_measures  # noqa: E402
+from urs6_pin.mjcf import StateMap, mjcf_string  # noqa: E402
+from urs6_pin.urdf import leg_names  # noqa: E402
+from urs6_pin.workspace import TargetWorkspace  # noqa: E402
 
 N_EQ_ROWS = 18          # 6 connect constraints x 3 rows: more rows means a joint limit is active
 
@@ -33,8 +33,9 @@ def make_twin(design, clm, **options):
 @pytest.fixture(scope="module")
 def pin_side(design):
     clm = ClosedLoopModel(design)
-    pin.initConstraintDynamics(clm.model, clm.data, clm.constraint_models, clm.constraint_datas)
-    return SimpleNamespace(clm=clm, md=MotorDynamics(design, clm), model=clm.model, data=clm.data)
+    md = MotorDynamics(design, clm)                 # owns the dynamics model, gravity along -z
+    pin.initConstraintDynamics(md.model, md.data, clm.constraint_models, clm.constraint_datas)
+    return SimpleNamespace(clm=clm, md=md, model=md.model, data=md.data)
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +48,7 @@ def body_joint(body: str) -> str:
     """Pinocchio joint that carries a MuJoCo body of the twin."""
     if body == "platform":
         return "platform_free"
-    return body.replace("_yoke", "_motor").replace("_proximal", "_twist").replace("_distal", "_elbow")
+    return body.replace("_yoke", "_motor").replace("_proximal", "_spin").replace("_distal", "_elbow")
 
 
 def set_state(tw, q, v=None, tau=None):
@@ -103,7 +104,7 @@ def test_masses_coms_inertias_and_armature_equal_the_urdf(twin, pin_side):
     arm[twin.map.mj_v] = pm.armature[twin.map.pin_v]
     assert np.array_equal(m.dof_armature, arm)
     assert (m.dof_damping == 0).all() and (m.dof_frictionloss == 0).all()
-    assert np.allclose(m.opt.gravity, pin_side.clm.gravity, rtol=0, atol=0)
+    assert np.allclose(m.opt.gravity, pin_side.md.gravity, rtol=0, atol=0)
 
 
 def test_free_joint_convention_of_this_mujoco(twin, pin_side, rng):
@@ -117,7 +118,7 @@ def test_free_joint_convention_of_this_mujoco(twin, pin_side, rng):
     h = 1e-7
     q1 = qpos.copy()
     mujoco.mj_integratePos(m, q1, qvel, h)
-    R0, R1 = sm._rotation_mj(qpos), sm._rotation_mj(q1)
+    R0, R1 = sm.platform_rotation_mj(qpos), sm.platform_rotation_mj(q1)
     assert np.abs((q1[sm.mj_pos] - qpos[sm.mj_pos]) / h - qvel[sm.mj_lin]).max() < 1e-6
     assert np.abs(pin.log3(R0.T @ R1) / h - qvel[sm.mj_ang]).max() < 1e-6
     assert np.abs(pin.log3(R1 @ R0.T) / h - qvel[sm.mj_ang]).max() > 1e-2      # not the world frame

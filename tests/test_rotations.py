@@ -5,8 +5,16 @@ import pinocchio as pin
 import pytest
 
 from urs6_pin import InvalidInput
-from urs6_pin.rotations import (quaternion_to_rotation, rotation_exp, rotation_log, rotation_to_quaternion,
-                                rotation_to_tilt_torsion, tilt_torsion_to_rotation, rotz, roty)
+from urs6_pin.rotations import (
+    quaternion_to_rotation,
+    rotation_exp,
+    rotation_log,
+    rotation_to_quaternion,
+    rotation_to_tilt_torsion,
+    roty,
+    rotz,
+    tilt_torsion_to_rotation,
+)
 
 
 def test_tilt_torsion_round_trip(rng):

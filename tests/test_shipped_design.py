@@ -37,8 +37,9 @@ def test_the_12cm_sphere_at_home_orientation_is_useful(verification):
 def test_the_force_target_holds_over_the_12cm_sphere(design, verification):
     assert verification.min_force >= Targets().force
     # and at hand-picked points: home and the six extreme points of the sphere
-    from urs6_pin.force import force_capability
     import pinocchio as pin
+
+    from urs6_pin.force import force_capability
     for off in [np.zeros(3)] + [s * 0.06 * e for e in np.eye(3) for s in (1, -1)]:
         assert force_capability(design, pin.SE3(design.home.rotation, design.home.translation + off)).force >= 10.0
 

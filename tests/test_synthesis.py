@@ -23,15 +23,15 @@ def test_the_metrics_are_the_worst_values_over_the_samples(problem, design):
     x = np.array([0.1277, 0.5076, -1.794, -0.4348, 0.0766, -1.308, 0.02366, 0.2526, 0.4])
     m = problem.metrics(x)
     d = problem.design(x)
-    R, P = problem._poses(d, ("home",))
+    R, P = problem.poses(d, ("home",))
     c = u.workspace.classify(d, R, P, force_threshold=0.0)
     assert math.isclose(m["home_force"], c.force.min(), rel_tol=1e-9)
     pm = u.workspace.pose_measures(d, R, P)
     assert math.isclose(m["home_cone"], pm.cone.max(), rel_tol=1e-9)
     assert math.isclose(m["home_k_signed"], pm.k_min.min(), rel_tol=1e-9)
     # sockets centred on the sampled distal directions: a smaller worst cone than the home-centred ones
-    Ro, Po = problem._poses(d, ("orient",))
-    home_axes = d.replace(ball_axes=None)
+    Ro, Po = problem.poses(d, ("orient",))
+    home_axes = d.replace(ball_axis=None)
     assert u.workspace.pose_measures(d, Ro, Po).cone.max() < u.workspace.pose_measures(home_axes, Ro, Po).cone.max()
     assert problem.metrics(np.array([0.1, 0.5, 0, 0, 1e-7, 0, 0.02, 0.3, 0.3]))["cost"] == syn.BAD
 
@@ -82,7 +82,8 @@ def test_outputs_load_and_report_the_verification(problem, tmp_path):
     ver = syn.verify_design(problem.design(r.x), spacing=0.01, orientation_spacing=0.02, coal=False)
     paths = syn.write_outputs(r, problem, tmp_path, verification=ver, command="urs6 design --test")
     d = load_design(paths["design"])
-    assert np.allclose(d.a, problem.design(r.x).a, atol=1e-14) and d.ball_axes is not None
+    assert np.allclose(d.a, problem.design(r.x).a, atol=1e-14)
+    assert not np.allclose(d.ball_axis, d.replace(ball_axis=None).ball_axis)      # the synthesis' own sockets
     text = paths["md"].read_text()
     assert "urs6 design --test" in text and "Checked with the full tools" in text
     assert set(ver.met) == {"home_sphere_useful", "orientation_sphere", "orientation_goal", "force"}

@@ -152,9 +152,9 @@ def test_a_constructed_interference_is_found_by_coal_and_the_clearances(design, 
     assert not ws.interference_free(d, H.rotation, H.translation[None])[0]
     assert ws.interference_free(design, design.home.rotation, design.home.translation[None])[0]
     from urs6_pin.clearance import clearances
-    s = ws._state(d, H.rotation[None], H.translation[None])
+    s = ws.leg_state_batch(d, H.rotation[None], H.translation[None])
     b = d.a + s.bma
-    cl = clearances(d, b, b + s.d, H.translation[None], H.rotation[None])
+    cl = clearances(d, b, b + s.cmb, H.translation[None], H.rotation[None])
     # the base-plate clearance is exact for a capsule on a plane: the coal distance
     from urs6_pin.collision import SelfCollisionChecker
     rep = SelfCollisionChecker(d).check_pose(H)
@@ -171,9 +171,9 @@ def test_clearances_are_conservative_against_coal(design, rng):
                                                                               corner_fraction=0.5)
     keep = ws.classify(design, R, P).reachable
     R, P = R[keep], P[keep]
-    s = ws._state(design, R, P)
+    s = ws.leg_state_batch(design, R, P)
     b = design.a + s.bma
-    cl = clearances(design, b, b + s.d, P, R)
+    cl = clearances(design, b, b + s.cmb, P, R)
     worst = np.minimum.reduce([cl[k] for k in ("links", "link_motor", "base_plate", "platform_tool")])
     chk = SelfCollisionChecker(design)
     coal_min = np.array([chk.check_pose(pin.SE3(r, p)).min_distance for r, p in zip(R, P)])
@@ -210,11 +210,11 @@ def test_orientation_ranges_are_the_first_failures(design):
         t = rg.tilt[i]
         assert t > math.radians(10)
         az = np.linspace(-math.pi, math.pi, 12, endpoint=False)
-        ok_at = lambda tilt: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
+        ok_at = lambda tilt, i=i, az=az: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
             az, np.full(12, tilt), np.zeros(12)), np.tile(P[i], (12, 1))).ok
         assert ok_at(t).all() and not ok_at(t + step).all()
         for side, lim in ((1, rg.torsion_max[i]), (-1, rg.torsion_min[i])):
-            okt = lambda tor: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
+            okt = lambda tor, i=i: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
                 0.0, 0.0, tor), P[i][None]).ok[0]
             assert okt(lim) and (abs(lim) >= math.radians(120) - 1e-9 or not okt(lim + side * step))
 

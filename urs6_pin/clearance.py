@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .collision import _lowest_motor_point
+from .collision import lowest_motor_point
 from .design import Design
 
 __all__ = ["segment_distance", "clearances", "CLEARANCE_KEYS"]
@@ -61,7 +61,7 @@ def clearances(design: Design, b, c, P, R) -> dict:
         (segment_distance(a[:, _OI], b[:, _OI], M0[:, _OJ], M1[:, _OJ]) - s.motor_radius - rp).min(-1),
         (segment_distance(b[:, :, None], c[:, :, None], M0[:, None, :], M1[:, None, :])
          - s.motor_radius - rd).min((-1, -2)))
-    z_plate = _lowest_motor_point(design)               # top face of the base plate
+    z_plate = lowest_motor_point(design)               # top face of the base plate
     plate = np.minimum((b[..., 2] - rp).min(-1), (c[..., 2] - rd).min(-1)) - z_plate
     z_axis = R[:, :, 2]
     tool0, tool1 = P, P + s.tool_length * z_axis

@@ -2,7 +2,7 @@
 
 This is the one module that talks to Pinocchio's tree and constraint API (the
 constraint API is marked as changing upstream).  The tree is the generated
-``urs6.urdf``: six legs of three revolute joints (motor, twist, elbow) and the
+``urs6.urdf``: six legs of three revolute joints (motor, spin, elbow) and the
 platform on a free-flyer; the ball joint of leg i is the closure
 ``tip_i(q) = ball_i(q)`` between the distal tip frame and the C_i frame.
 
@@ -11,36 +11,65 @@ their layout is looked up by joint name (``motor_q``, ``platform_q``, ...),
 never assumed.  The free-flyer velocity is Pinocchio's LOCAL twist of the
 platform frame; :meth:`ClosedLoopModel.platform_v_from_twist` converts from the
 base-frame twist ``[pdot, omega]`` of :mod:`urs6_pin.conventions`.
+
+Gravity is not part of the description: ``ClosedLoopModel.model`` has zero
+gravity, and whoever computes dynamics (urs6_pin.dynamics, .feedforward,
+.sim) owns a copy of the model with its own gravity
+(:meth:`ClosedLoopModel.dynamics_model`), set explicitly.
 """
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 
-from .conventions import N_LEGS
+from .conventions import GRAVITY_DOWN, N_LEGS, STANDARD_GRAVITY
 from .design import Design
-from .exceptions import InvalidInput
-from .kinematics import as_pose, forward_kinematics, inverse_kinematics, joint_velocities, proximal_points
+from .exceptions import InvalidInput, NoConvergence
+from .inputs import as_float_array, as_pose
+from .kinematics import forward_kinematics, inverse_kinematics, joint_velocities, proximal_points
 from .urdf import leg_joint_geometry, leg_names, urdf_string
 
-__all__ = ["ClosedLoopModel", "STANDARD_GRAVITY"]
+__all__ = ["ClosedLoopModel", "LegJointFrames", "STANDARD_GRAVITY", "gravity_motion"]
 
-STANDARD_GRAVITY = 9.80665
+
+def gravity_motion(gravity) -> pin.Motion:
+    """Gravity (3,), m/s^2, base frame, as the ``pin.Motion`` a model holds;
+    InvalidInput unless 3 finite numbers."""
+    g = as_float_array(gravity, "gravity", (3,), "3 numbers (base frame, m/s^2)")
+    return pin.Motion(g, np.zeros(3))
+
+
+class LegJointFrames(NamedTuple):
+    """The joint frames of the six legs (urdf.leg_joint_geometry), stacked:
+    ``motor_frame`` (6, 3, 3) the motor joint frames at A_i (base frame, z =
+    u_i); in each motor frame (the yoke frame at theta = 0): ``spin_axis``
+    (6, 3) the U joint's second axis (along A_i B_i), ``elbow_axis`` (6, 3)
+    the elbow axis at zero spin, ``spin_normal`` (6, 3) = spin_axis x
+    elbow_axis; ``phi0`` (6,) the home angle between the spin axis and the
+    distal link (rad)."""
+    motor_frame: np.ndarray
+    spin_axis: np.ndarray
+    elbow_axis: np.ndarray
+    spin_normal: np.ndarray
+    phi0: np.ndarray
 
 
 class ClosedLoopModel:
     """Pinocchio tree + loop closures of a design.
 
-    Attributes: ``model``/``data`` (pin), index arrays ``motor_q``, ``motor_v``,
-    ``twist_q``, ``twist_v``, ``elbow_q``, ``elbow_v`` (6,) and slices
-    ``platform_q`` (7) / ``platform_v`` (6); ``tip_frames``/``ball_frames``
-    (frame ids); ``constraint_models``/``constraint_datas`` (StdVec of
-    ``pin.RigidConstraintModel`` CONTACT_3D in LOCAL, for constraintDynamics;
-    ``constraint_list``/``constraint_data_list`` hold the same as Python lists).
+    Attributes: ``model``/``data`` (pin; kinematic calls; zero gravity), index
+    arrays ``motor_q``, ``motor_v``, ``spin_q``, ``spin_v``, ``elbow_q``,
+    ``elbow_v`` (6,) and slices ``platform_q`` (7) / ``platform_v`` (6);
+    ``tip_frames``/``ball_frames`` (frame ids); ``constraint_models``/
+    ``constraint_datas`` (StdVec of ``pin.RigidConstraintModel`` CONTACT_3D in
+    LOCAL, for constraintDynamics; ``constraint_list``/``constraint_data_list``
+    hold the same as Python lists); ``joint_frames`` (:class:`LegJointFrames`).
     The motor rotor inertia is in ``model.armature`` of the motor joints.
     """
 
-    def __init__(self, design: Design, gravity=(0.0, 0.0, -STANDARD_GRAVITY)):
+    def __init__(self, design: Design):
         self.design = design
         self.model = pin.buildModelFromXML(urdf_string(design))
         m = self.model
@@ -53,18 +82,18 @@ class ClosedLoopModel:
             return jid, m.joints[jid].idx_q, m.joints[jid].idx_v
 
         self.motor_joints, self.motor_q, self.motor_v = map(np.array, zip(*[idx(n["motor"]) for n in names]))
-        _, self.twist_q, self.twist_v = map(np.array, zip(*[idx(n["twist"]) for n in names]))
+        _, self.spin_q, self.spin_v = map(np.array, zip(*[idx(n["spin"]) for n in names]))
         _, self.elbow_q, self.elbow_v = map(np.array, zip(*[idx(n["elbow"]) for n in names]))
         self.platform_joint, iq, iv = idx("platform_free")
         self.platform_q = slice(iq, iq + 7)
         self.platform_v = slice(iv, iv + 6)
-        self.passive_v = np.sort(np.concatenate([self.twist_v, self.elbow_v]))
+        self.passive_v = np.sort(np.concatenate([self.spin_v, self.elbow_v]))
         self.tip_frames = [m.getFrameId(n["tip"]) for n in names]
         self.ball_frames = [m.getFrameId(n["ball"]) for n in names]
         arm = np.zeros(m.nv)
         arm[self.motor_v] = design.motor.rotor_inertia
         m.armature = arm
-        self.set_gravity(gravity)
+        m.gravity = pin.Motion.Zero()
         self.data = m.createData()
 
         # Pinocchio's calls take StdVec containers, which hold copies of what is appended;
@@ -85,14 +114,24 @@ class ClosedLoopModel:
         self.S = np.zeros((N_LEGS, m.nv))
         self.S[np.arange(N_LEGS), self.motor_v] = 1.0
 
-        # per-leg constants of the closed-form passive angles (urdf.leg_joint_geometry)
+        # per-leg constants of the closed-form passive angles
         geo = [leg_joint_geometry(design, i) for i in range(N_LEGS)]
-        self._F = np.array([g[0] for g in geo])                  # (6, 3, 3) motor joint frames
-        self._nr = np.array([g[2] for g in geo])                 # twist axes (yoke frame)
-        self._e = np.array([g[5] for g in geo])                  # elbow axes at zero twist
-        self._w = np.cross(self._nr, self._e)
-        nd0 = np.array([g[4] for g in geo])
-        self._phi0 = np.arctan2(np.linalg.norm(np.cross(self._nr, nd0), axis=1), (self._nr * nd0).sum(1))
+        spin_axis = np.array([g.spin_axis for g in geo])
+        elbow_axis = np.array([g.elbow_axis for g in geo])
+        nd0 = np.array([g.distal_axis for g in geo])
+        self.joint_frames = LegJointFrames(
+            motor_frame=np.array([g.motor_frame for g in geo]), spin_axis=spin_axis, elbow_axis=elbow_axis,
+            spin_normal=np.cross(spin_axis, elbow_axis),
+            phi0=np.arctan2(np.linalg.norm(np.cross(spin_axis, nd0), axis=1), (spin_axis * nd0).sum(1)))
+        for a in self.joint_frames:
+            a.setflags(write=False)
+
+    def dynamics_model(self, gravity=GRAVITY_DOWN) -> pin.Model:
+        """A copy of the tree model (rotor inertia as armature) with its own
+        ``gravity`` (3,), m/s^2, base frame: for an owner of dynamics."""
+        m = pin.Model(self.model)
+        m.gravity = gravity_motion(gravity)
+        return m
 
     def set_baumgarte(self, kp: float, kd: float) -> None:
         """Baumgarte gains (1/s^2, 1/s) of the six closures in constraintDynamics."""
@@ -100,36 +139,26 @@ class ClosedLoopModel:
         for cm in self.constraint_list:
             cm.setBaumgarteCorrectorParameters(bp)
 
-    # --------------------------------------------------------------- gravity
-    def set_gravity(self, gravity) -> None:
-        """Gravity (3,), m/s^2, in the base frame (the base may be tilted)."""
-        g = np.asarray(gravity, dtype=float)
-        if g.shape != (3,) or not np.isfinite(g).all():
-            raise InvalidInput(f"gravity must be 3 finite numbers (base frame, m/s^2), got {gravity!r}")
-        self.model.gravity = pin.Motion(g, np.zeros(3))
-
-    @property
-    def gravity(self) -> np.ndarray:
-        return self.model.gravity.linear.copy()
-
     # --------------------------------------------------------- configurations
     def passive_angles(self, theta: np.ndarray, c: np.ndarray):
         """Twist and elbow angles (6,), (6,) that take each distal tip to C_i.
 
         ``c`` (6, 3): the C_i in the base frame (consistent with theta: the
         IKP holds).  Closed form: in the yoke frame the distal direction is
-        ``cos(phi) nr - sin(phi) cos(psi) w + sin(phi) sin(psi) e`` with
-        ``phi = phi0 + elbow`` and ``psi`` the twist (``w = nr x e``)."""
+        ``cos(phi) n - sin(phi) cos(psi) w + sin(phi) sin(psi) e`` with
+        ``phi = phi0 + elbow``, ``psi`` the spin, ``n`` the spin axis, ``e``
+        the elbow axis at zero spin and ``w = n x e``."""
+        jf = self.joint_frames
         b = proximal_points(self.design, theta)
         ct, st = np.cos(theta), np.sin(theta)
         # world -> yoke frame: (F Rz(theta))^T x = Rz(-theta) F^T x
-        x = np.einsum("nji,nj->ni", self._F, c - b)
+        x = np.einsum("nji,nj->ni", jf.motor_frame, c - b)
         xl = np.column_stack([ct * x[:, 0] + st * x[:, 1], -st * x[:, 0] + ct * x[:, 1], x[:, 2]])
-        tr = (xl * self._nr).sum(1)
-        tw = (xl * self._w).sum(1)
-        te = (xl * self._e).sum(1)
+        tr = (xl * jf.spin_axis).sum(1)
+        tw = (xl * jf.spin_normal).sum(1)
+        te = (xl * jf.elbow_axis).sum(1)
         phi = np.arctan2(np.hypot(tw, te), tr)
-        return np.arctan2(te, -tw), phi - self._phi0
+        return np.arctan2(te, -tw), phi - jf.phi0
 
     def q_from_pose(self, pose, theta=None) -> np.ndarray:
         """Full closed-loop configuration (nq,) for a platform pose; theta
@@ -140,7 +169,7 @@ class ClosedLoopModel:
         psi, beta = self.passive_angles(th, c)
         q = pin.neutral(self.model)
         q[self.motor_q] = th
-        q[self.twist_q] = psi
+        q[self.spin_q] = psi
         q[self.elbow_q] = beta
         q[self.platform_q] = pin.SE3ToXYZQUAT(pose)
         return q
@@ -176,6 +205,37 @@ class ClosedLoopModel:
         pin.framesForwardKinematics(m, d, q)
         return np.concatenate([d.oMf[t].translation - d.oMf[b].translation
                                for t, b in zip(self.tip_frames, self.ball_frames)])
+
+    def project(self, q, v, *, locked=(), tol: float = 1e-12, max_iter: int = 20):
+        """(q, v) moved onto the closed loop: the nearest configuration in the
+        kinetic metric (Gauss-Newton, every joint but the ``locked`` ones (v
+        indices, e.g. motors held by their end stops) free to move, so that it
+        exists near a serial singularity too, where a DKP from fixed motor
+        angles has no solution) and the velocity with its constraint-violating
+        part removed in the same metric (what impulses at the ball joints
+        would do).  Raises :class:`~urs6_pin.exceptions.NoConvergence` if the
+        gap does not close."""
+        m, d = self.model, self.data
+        q = np.array(q, dtype=float)
+        v = np.array(v, dtype=float)
+        free = np.setdiff1d(np.arange(m.nv), np.asarray(locked, dtype=int))
+        dq = np.zeros(m.nv)
+        for it in range(max_iter + 1):
+            r = self.constraint_residual(q)
+            Jc = self.constraint_jacobian(q)[:, free]
+            M = pin.crba(m, d, q)
+            M = (np.triu(M) + np.triu(M, 1).T)[np.ix_(free, free)]
+            MiJt = np.linalg.solve(M, Jc.T)
+            gap = float(np.abs(r).max())
+            if gap <= tol:
+                break
+            if it == max_iter or not np.isfinite(gap):
+                raise NoConvergence(f"projection onto the closed loop stalled: gap {gap:.3g} m after {it} "
+                                    "iterations", it, gap)
+            dq[free] = -MiJt @ np.linalg.solve(Jc @ MiJt, r)
+            q = pin.integrate(m, q, dq)
+        v[free] -= MiJt @ np.linalg.solve(Jc @ MiJt, Jc @ v[free])
+        return q, v
 
     def constraint_jacobian(self, q) -> np.ndarray:
         """(18, nv): d(tip_i - ball_i)/dt = Jc v, base-frame axes."""

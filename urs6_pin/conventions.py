@@ -26,9 +26,20 @@ Twists and wrenches  (Pinocchio's order: linear first, then angular)
     ``omega`` the angular velocity of the platform, both expressed in the base
     frame (Pinocchio's LOCAL_WORLD_ALIGNED twist of the platform frame).
 
-    wrench ``f = [force, moment]`` (6,): the force applied *by the platform on
-    its environment* and the moment of that force about P, both in base-frame
-    axes.  With this order the virtual power is ``xdot @ f``.
+    wrench ``w = [force, moment]`` (6,): always a wrench *acting on the
+    platform*, the force and its moment about P, both in base-frame axes.
+    Who applies it is in the name:
+
+    * ``external_wrench``: the environment on the platform (a person
+      pushing it, a contact, a load hanging from it);
+    * the *actuation* wrench: the motors on the platform through the legs,
+      ``w = J^T K^-1 tau`` (eq. 32), ``tau = K J^-T w`` (eq. 30) for motor
+      torques ``tau``.
+
+    In static balance without gravity the two add up to zero, so the
+    actuation wrench is also the wrench the platform exerts *on* its
+    environment: the paper's ``f`` of eqs. 27-32.  With this order the
+    virtual power of a wrench is ``xdot @ w``.
 
     twist acceleration ``xddot = [pddot, omegadot]``: the plain time
     derivatives of the two base-frame vectors above.
@@ -37,19 +48,28 @@ Twists and wrenches  (Pinocchio's order: linear first, then angular)
     every matrix of this package uses the order above instead, i.e. the
     paper's J with its two column blocks swapped.
 
-Joints
-    ``theta`` (6,): the actuated joint angles, leg i = 0..5 (the paper's
-    legs 1..6), zero at the design's ``b0`` (home) configuration, positive
-    counter-clockwise about the motor axis ``u_i``.
+Legs and joints
+    Legs are indexed i = 0..5 in arrays; the paper, the URDF frames
+    (``leg1`` .. ``leg6``) and every message count them 1..6, and messages
+    give both (``leg 3 (index 2)``, :func:`leg_label`).
+
+    ``theta`` (6,): the actuated joint angles, zero at the design's ``b0``
+    (home) configuration, positive counter-clockwise about the motor axis
+    ``u_i``.  The U joint's second rotation, about the proximal link's own
+    axis A_i B_i, is its *spin*; the passive revolute at B_i is the *elbow*.
 
 Quaternions
     ``[x, y, z, w]`` as in Pinocchio's free-flyer configuration and
     ``pinocchio.Quaternion.coeffs()``; canonical sign ``w >= 0``.
 
 Orientation angles
-    Bonev's tilt-and-torsion angles ``(azimuth phi, tilt theta, torsion
-    sigma)``: ``R = Rz(phi) Ry(theta) Rz(sigma - phi)``, measured relative to
+    Bonev's tilt-and-torsion angles ``(azimuth, tilt, torsion)``:
+    ``R = Rz(azimuth) Ry(tilt) Rz(torsion - azimuth)``, measured relative to
     the home orientation of the platform (``R_home^T R``).
+
+Gravity
+    A vector (3,) in m/s^2, expressed in the base frame, passed explicitly to
+    whatever needs it; :data:`STANDARD_GRAVITY` is its magnitude on Earth.
 """
 
 TWIST_ORDER = ("vx", "vy", "vz", "wx", "wy", "wz")
@@ -58,3 +78,10 @@ QUATERNION_ORDER = ("x", "y", "z", "w")
 N_LEGS = 6
 LINEAR = slice(0, 3)
 ANGULAR = slice(3, 6)
+STANDARD_GRAVITY = 9.80665          # m/s^2
+GRAVITY_DOWN = (0.0, 0.0, -STANDARD_GRAVITY)   # base upright: gravity along -z of the base frame
+
+
+def leg_label(i: int) -> str:
+    """How messages name leg index ``i`` (0-based): ``"leg 3 (index 2)"``."""
+    return f"leg {int(i) + 1} (index {int(i)})"

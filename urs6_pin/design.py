@@ -10,12 +10,15 @@ in metres and radians (see :mod:`urs6_pin.conventions`):
 ``h`` (6,)            distal link lengths |C_i - B_i|
 ``c_platform`` (6, 3) ball-joint centres C_i, platform frame (origin at P)
 ``home``              ``pinocchio.SE3`` home pose; theta = 0 there
-``working_mode`` (6,) IKP branch of each leg (0 or 1, see kinematics)
+``working_mode`` (6,) IKP branch of each leg (0 or 1, see urs6_pin.legs)
+``ball_axis`` (6, 3)  unit axes of the ball-joint sockets, platform frame
+``legs``              the legs' kinematic constants (urs6_pin.legs), derived
 
 Any malformed or inconsistent entry raises :class:`DesignError` naming it.
 """
 from __future__ import annotations
 
+import difflib
 import math
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
@@ -25,8 +28,9 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
-from .conventions import N_LEGS
+from .conventions import N_LEGS, leg_label
 from .exceptions import DesignError
+from .legs import LegConstants, ikp_coefficients, leg_branch_angles, leg_constants
 
 __all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "CollisionShapes", "load_design",
            "default_design_path"]
@@ -40,6 +44,26 @@ def default_design_path() -> Path:
 
 
 # ----------------------------------------------------------------- parsing helpers
+RENAMED_KEYS = {"limits.twist_deg": "limits.spin_deg"}   # old name -> new name
+
+
+def _check_keys(d, allowed, where: str) -> None:
+    """Refuse keys of mapping ``d`` that are not in ``allowed``, naming the
+    closest allowed one (a misspelling is reported as what it is, not as the
+    key it was meant to be going missing)."""
+    if not isinstance(d, dict):
+        return                      # _get reports the wrong type
+    for key in d:
+        path = f"{where}.{key}" if where else str(key)
+        if key in allowed:
+            continue
+        if path in RENAMED_KEYS:
+            raise DesignError(path, f"was renamed to '{RENAMED_KEYS[path].split('.')[-1]}'")
+        close = difflib.get_close_matches(str(key), [str(a) for a in allowed], n=1, cutoff=0.6)
+        hint = f"; did you mean '{close[0]}'?" if close else f"; allowed keys: {', '.join(sorted(allowed))}"
+        raise DesignError(path, f"unknown key{hint}")
+
+
 def _get(d: dict, key: str, where: str):
     if not isinstance(d, dict):
         raise DesignError(where, f"expected a mapping, got {type(d).__name__}")
@@ -114,13 +138,13 @@ class DriveData:
 @dataclass(frozen=True)
 class Limits:
     """Joint limits, rad.  ``theta`` is (6, 2) [lower, upper] of the actuated
-    joints; ``twist`` the range of the second U-joint dof (rotation of the
-    proximal link about A_i B_i); ``elbow`` the range of the interior angle
+    joints; ``spin`` the range of the second U-joint dof (rotation of the
+    proximal link about its own axis A_i B_i); ``elbow`` the range of the interior angle
     between proximal and distal link at B_i; ``ball_cone`` the half-angle of
     the cone, about the ball joint's axis fixed to the platform, in which the
     distal link must stay."""
     theta: np.ndarray
-    twist: tuple[float, float]
+    spin: tuple[float, float]
     elbow: tuple[float, float]
     ball_cone: float
 
@@ -167,42 +191,36 @@ class Design:
     drive: DriveData
     shapes: CollisionShapes
     source: str = "<memory>"
-    ball_axes: np.ndarray | None = None   # (6, 3) platform frame; None: the home distal directions
-    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+    ball_axis: np.ndarray | None = None
+    """Ball-joint socket axes (6, 3), unit, platform frame: the legs'
+    ``ball_axis`` entries of the design file (the synthesis centres each
+    socket on the distal directions the workspace needs); given as None, the
+    direction from C_i to B_i at home, filled in when the design is made."""
+    legs: LegConstants = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        if self.ball_axis is None:
+            R = self.home.rotation
+            c = self.c_platform @ R.T + self.home.translation
+            with np.errstate(all="ignore"):
+                dl = (self.b0 - c) @ R
+                axes = dl / np.linalg.norm(dl, axis=1, keepdims=True)
+            object.__setattr__(self, "ball_axis", _readonly(axes))
+        with np.errstate(all="ignore"):        # a degenerate geometry is reported by _validate
+            legs = leg_constants(self.a, self.u, self.b0, self.h, self.c_platform, self.working_mode,
+                                 self.home.rotation, self.home.translation)
+        object.__setattr__(self, "legs", legs)
 
     # derived quantities -----------------------------------------------------
     @property
     def b_length(self) -> np.ndarray:
         """Proximal link lengths |B_i - A_i| (6,), m."""
-        return np.linalg.norm(self.b0 - self.a, axis=1)
-
-    @property
-    def ball_axis(self) -> np.ndarray:
-        """Ball-joint socket axes (6, 3), unit, platform frame: the legs'
-        ``ball_axis`` entries of the design file when given (the synthesis
-        centres each socket on the distal directions the workspace needs),
-        else the direction from C_i to B_i at home."""
-        if self.ball_axes is not None:
-            return self.ball_axes
-        R = self.home.rotation
-        c = self.c_platform @ R.T + self.home.translation
-        d = (self.b0 - c) @ R
-        return d / np.linalg.norm(d, axis=1, keepdims=True)
+        return self.legs.blen
 
     @property
     def moving_mass(self) -> float:
         """Platform plus the six U-joint yokes, proximal and distal links, kg."""
         return self.platform_mass + N_LEGS * (self.yoke.mass + self.proximal.mass + self.distal.mass)
-
-    def __getstate__(self):
-        """Pickled without its cache (kinematics constants, coal shapes, which
-        do not pickle; they are rebuilt on first use)."""
-        state = self.__dict__.copy()
-        state["_cache"] = {}
-        return state
-
-    def __setstate__(self, state):
-        self.__dict__.update(state)
 
     @classmethod
     def default(cls) -> "Design":
@@ -210,8 +228,10 @@ class Design:
         return load_design(default_design_path())
 
     def replace(self, **changes) -> "Design":
-        """A copy with some fields changed, validated again."""
-        d = replace(self, _cache={}, **changes)
+        """A copy with some fields changed, validated again; its ``legs`` are
+        derived anew.  ``ball_axis`` is kept unless changed: pass
+        ``ball_axis=None`` for the home distal directions of the new geometry."""
+        d = replace(self, **changes)
         _validate(d)
         return d
 
@@ -236,16 +256,20 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
     """Build a validated :class:`Design` from the parsed YAML mapping."""
     if not isinstance(data, dict):
         raise DesignError("<file>", "the top level must be a mapping")
+    _check_keys(data, ("name", "legs", "platform", "home", "working_mode", "limits", "links", "motor", "drive",
+                       "collision_shapes"), "")
     name = str(data.get("name", "unnamed"))
 
     legs = _get(data, "legs", "")
     if not isinstance(legs, list) or len(legs) != N_LEGS:
         raise DesignError("legs", f"expected a list of {N_LEGS} legs")
     platform = _get(data, "platform", "")
+    _check_keys(platform, ("reference_point", "mass", "com", "inertia"), "platform")
     ref = _vector(_get(platform, "reference_point", "platform"), "platform.reference_point")
     a, u, b0, h, c, axes = [], [], [], [], [], []
     for i, leg in enumerate(legs):
         w = f"legs[{i}]"
+        _check_keys(leg, ("a", "u", "b0", "h", "c", "ball_axis"), w)
         a.append(_vector(_get(leg, "a", w), f"{w}.a"))
         ui = _vector(_get(leg, "u", w), f"{w}.u")
         if abs(np.linalg.norm(ui) - 1.0) > 1e-6:
@@ -263,6 +287,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         raise DesignError("legs", "give ball_axis for every leg or for none")
 
     home = _get(data, "home", "")
+    _check_keys(home, ("position", "rpy_deg"), "home")
     hp = _vector(_get(home, "position", "home"), "home.position")
     rpy = np.radians(_vector(_get(home, "rpy_deg", "home"), "home.rpy_deg"))
     home_pose = pin.SE3(pin.rpy.rpyToMatrix(*rpy), hp)
@@ -272,18 +297,22 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         raise DesignError("working_mode", f"expected a list of {N_LEGS} branch indices, each 0 or 1, got {wm!r}")
 
     lim = _get(data, "limits", "")
+    _check_keys(lim, ("theta_deg", "spin_deg", "elbow_deg", "ball_cone_half_angle_deg"), "limits")
     th = _get(lim, "theta_deg", "limits")
     th = np.radians(_vector(th, "limits.theta_deg", 2))
-    tw = np.radians(_vector(_get(lim, "twist_deg", "limits"), "limits.twist_deg", 2))
+    sp = np.radians(_vector(_get(lim, "spin_deg", "limits"), "limits.spin_deg", 2))
     el = np.radians(_vector(_get(lim, "elbow_deg", "limits"), "limits.elbow_deg", 2))
     cone = math.radians(_number(_get(lim, "ball_cone_half_angle_deg", "limits"),
                                 "limits.ball_cone_half_angle_deg", positive=True))
-    limits = Limits(theta=_readonly(np.tile(th, (N_LEGS, 1))), twist=(tw[0], tw[1]),
+    limits = Limits(theta=_readonly(np.tile(th, (N_LEGS, 1))), spin=(sp[0], sp[1]),
                     elbow=(el[0], el[1]), ball_cone=cone)
+
+    _check_keys(_get(data, "links", ""), ("yoke", "proximal", "distal"), "links")
 
     def link(key):
         d = _get(_get(data, "links", ""), key, "links")
         w = f"links.{key}"
+        _check_keys(d, ("mass", "com_fraction", "inertia_axial", "inertia_transverse"), w)
         return LinkInertia(
             mass=_number(_get(d, "mass", w), f"{w}.mass", positive=True),
             com_fraction=_number(_get(d, "com_fraction", w), f"{w}.com_fraction"),
@@ -303,6 +332,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
     pI = np.array([_vector(r, f"platform.inertia[{k}]") for k, r in enumerate(pin_)])
 
     m = _get(data, "motor", "")
+    _check_keys(m, [f.name for f in fields(MotorData)], "motor")
     motor = MotorData(
         continuous_torque=_number(_get(m, "continuous_torque", "motor"), "motor.continuous_torque", positive=True),
         peak_torque=_number(_get(m, "peak_torque", "motor"), "motor.peak_torque", positive=True),
@@ -312,11 +342,13 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
         viscous_friction=_number(_get(m, "viscous_friction", "motor"), "motor.viscous_friction", nonnegative=True),
         coulomb_friction=_number(_get(m, "coulomb_friction", "motor"), "motor.coulomb_friction", nonnegative=True))
     dr = _get(data, "drive", "")
+    _check_keys(dr, [f.name for f in fields(DriveData)], "drive")
     drive = DriveData(
         continuous_current=_number(_get(dr, "continuous_current", "drive"), "drive.continuous_current", positive=True),
         peak_current=_number(_get(dr, "peak_current", "drive"), "drive.peak_current", positive=True))
 
     cs = _get(data, "collision_shapes", "")
+    _check_keys(cs, [f.name for f in fields(CollisionShapes)], "collision_shapes")
     shapes = CollisionShapes(**{f.name: _number(_get(cs, f.name, "collision_shapes"), f"collision_shapes.{f.name}",
                                                 positive=True) for f in fields(CollisionShapes)})
 
@@ -325,7 +357,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
                     limits=limits, yoke=yoke, proximal=proximal, distal=distal, platform_mass=pm,
                     platform_com=_readonly(pcom), platform_inertia=_readonly(pI), motor=motor,
                     drive=drive, shapes=shapes, source=source,
-                    ball_axes=_readonly(np.array(axes)) if axes else None)
+                    ball_axis=_readonly(np.array(axes)) if axes else None)
     design.working_mode.setflags(write=False)
     _validate(design)
     return design
@@ -350,8 +382,8 @@ def _validate(d: Design) -> None:
     lo, hi = d.limits.theta[:, 0], d.limits.theta[:, 1]
     if not (lo < 0).all() or not (hi > 0).all():
         raise DesignError("limits.theta_deg", "the range must contain 0 (the home angle)")
-    if not d.limits.twist[0] < 0 < d.limits.twist[1]:
-        raise DesignError("limits.twist_deg", "the range must contain 0 (the home twist)")
+    if not d.limits.spin[0] < 0 < d.limits.spin[1]:
+        raise DesignError("limits.spin_deg", "the range must contain 0 (the home spin)")
     e0, e1 = d.limits.elbow
     if not 0 <= e0 < e1 <= math.pi:
         raise DesignError("limits.elbow_deg", "must be an increasing pair within [0, 180]")
@@ -363,17 +395,16 @@ def _validate(d: Design) -> None:
     if d.drive.peak_current < d.drive.continuous_current:
         raise DesignError("drive.peak_current", "must be >= drive.continuous_current")
     # the home pose must be an interior point of the working mode, with theta = 0
-    from .kinematics import ikp_coefficients, leg_branch_angles  # import here: kinematics needs Design
-    K, L, M = ikp_coefficients(d, c_home[None])
+    K, L, M = ikp_coefficients(d.legs, c_home[None])
     disc = (L * L + M * M - K * K)[0]
     scale = (2 * d.b_length * d.h) ** 2
     for i in range(N_LEGS):
         if disc[i] <= 1e-6 * scale[i]:
-            raise DesignError(f"legs[{i}]", "the home pose is on the boundary of the leg's workspace "
+            raise DesignError(f"legs[{i}]", f"the home pose is on the boundary of the workspace of {leg_label(i)} "
                               "(discriminant ~ 0): proximal and distal links are aligned")
     th = leg_branch_angles(K, L, M, disc[None])[0]   # (2, 6)
     for i in range(N_LEGS):
         if abs(th[d.working_mode[i], i]) > 1e-7:
-            raise DesignError("working_mode", f"leg {i}: branch {d.working_mode[i]} gives theta = "
+            raise DesignError("working_mode", f"{leg_label(i)}: branch {d.working_mode[i]} gives theta = "
                               f"{th[d.working_mode[i], i]:.3g} rad at home, not 0; use branch "
                               f"{1 - d.working_mode[i]}")

@@ -56,9 +56,9 @@ limits:
   # less than +-62 deg; interference with the base plate is the collision
   # checker's business, urs6_pin.collision)
   theta_deg: [{th0:.6g}, {th1:.6g}]
-  # second dof of the U joint (proximal link about A_i B_i), typical of a
-  # cross-pin universal joint (our choice)
-  twist_deg: [{tw0:.6g}, {tw1:.6g}]
+  # spin: second dof of the U joint (proximal link about its axis A_i B_i),
+  # typical of a cross-pin universal joint (our choice)
+  spin_deg: [{sp0:.6g}, {sp1:.6g}]
   # interior angle between proximal and distal link at B_i (clevis clearance)
   elbow_deg: [{el0:.6g}, {el1:.6g}]
   # ball joint: half-angle of the cone about the home distal direction (a
@@ -123,8 +123,7 @@ def design_yaml(design: Design, header: str = "") -> str:
     for i in range(6):
         e = (f"  - {{a: {_vec(d.a[i])}, u: {_vec(d.u[i])},\n     b0: {_vec(d.b0[i])}, h: {d.h[i]:.15g},\n"
              f"     c: {_vec(d.c_platform[i])}")
-        if d.ball_axes is not None:
-            e += f",\n     ball_axis: {_vec(d.ball_axes[i])}"
+        e += f",\n     ball_axis: {_vec(d.ball_axis[i])}"
         legs.append(e + "}")
     th = np.degrees(d.limits.theta)
     if np.ptp(th, axis=0).max() > 1e-9:
@@ -135,7 +134,7 @@ def design_yaml(design: Design, header: str = "") -> str:
         pm=d.platform_mass, pcom=_vec(d.platform_com), pI="[" + ", ".join(_vec(r) for r in d.platform_inertia) + "]",
         hp=_vec(d.home.translation), rpy=_vec(np.where(np.abs(rpy) < 1e-12, 0.0, rpy)),
         mode="[" + ", ".join(str(int(m)) for m in d.working_mode) + "]",
-        th0=th[0, 0], th1=th[0, 1], tw0=np.degrees(d.limits.twist[0]), tw1=np.degrees(d.limits.twist[1]),
+        th0=th[0, 0], th1=th[0, 1], sp0=np.degrees(d.limits.spin[0]), sp1=np.degrees(d.limits.spin[1]),
         el0=np.degrees(d.limits.elbow[0]), el1=np.degrees(d.limits.elbow[1]),
         cone=np.degrees(d.limits.ball_cone), yoke=_link(d.yoke), proximal=_link(d.proximal),
         distal=_link(d.distal), bl=float(d.b_length.mean()), hl=float(d.h.mean()))

@@ -15,8 +15,13 @@ frame, N).
 
 Signs: ``g(theta)`` is the motor torque that holds the robot against gravity
 (``+dV/dtheta``, V the potential energy).  ``w_ext = [force, moment about P]``
-(base frame) is the wrench applied *on* the platform by its environment (a
-person pushing it, a load).
+(base frame) is the ``external_wrench``: the environment's wrench on the
+platform (a person pushing it, a load), as :mod:`urs6_pin.conventions` says.
+
+Gravity (3,), m/s^2, base frame, is the one this object was given
+(``MotorDynamics(design, gravity=...)``, or the :attr:`MotorDynamics.gravity`
+setter); it lives on the object's own copy of the tree model, never on a
+model shared with others.  Friction is :func:`urs6_pin.friction.motor_friction`.
 """
 from __future__ import annotations
 
@@ -25,11 +30,13 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from .closed_loop import ClosedLoopModel
-from .conventions import N_LEGS
+from .closed_loop import ClosedLoopModel, gravity_motion
+from .conventions import GRAVITY_DOWN, N_LEGS
 from .design import Design
 from .exceptions import InvalidInput
-from .kinematics import as_pose, inverse_kinematics, joint_accelerations, _vec6
+from .friction import motor_friction
+from .inputs import as_float_array, as_pose, vector6
+from .kinematics import inverse_kinematics, joint_accelerations
 
 __all__ = ["MotorDynamics", "InverseDynamicsResult", "TreeState"]
 
@@ -51,21 +58,29 @@ class InverseDynamicsResult(NamedTuple):
 class MotorDynamics:
     """Motor-space dynamics of a design, on a :class:`ClosedLoopModel`."""
 
-    def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None):
+    def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None, gravity=GRAVITY_DOWN):
         self.design = design
         self.clm = closed_loop or ClosedLoopModel(design)
-        self.model, self.data = self.clm.model, self.clm.data
-        self._viscous = design.motor.viscous_friction
-        self._coulomb = design.motor.coulomb_friction
+        self.model = self.clm.dynamics_model(gravity)         # our own copy: its gravity is ours
+        self.data = self.model.createData()
         self._ST = self.clm.S.T
+
+    @property
+    def gravity(self) -> np.ndarray:
+        """Gravity (3,), m/s^2, base frame, of this object's dynamics."""
+        return self.model.gravity.linear.copy()
+
+    @gravity.setter
+    def gravity(self, g) -> None:
+        self.model.gravity = gravity_motion(g)
 
     # ----------------------------------------------------------- kinematics
     def tree_state(self, pose, twist=None, twist_dot=None) -> TreeState:
         """q, v, a of the tree for a platform pose, twist [pdot, omega] and
         twist derivative [pddot, omegadot] (base frame; zero if None)."""
         pose = as_pose(pose)
-        twist = np.zeros(6) if twist is None else _vec6(twist, "twist")
-        twist_dot = np.zeros(6) if twist_dot is None else _vec6(twist_dot, "twist_dot")
+        twist = np.zeros(6) if twist is None else vector6(twist, "twist")
+        twist_dot = np.zeros(6) if twist_dot is None else vector6(twist_dot, "twist_dot")
         clm = self.clm
         theta = inverse_kinematics(self.design, pose)
         q = clm.q_from_pose(pose, theta)
@@ -83,15 +98,16 @@ class MotorDynamics:
 
     # -------------------------------------------------------------- torques
     def friction_torques(self, theta_dot) -> np.ndarray:
-        """Motor-joint friction (6,), Nm, opposing motion: the motors supply it."""
-        thd = np.asarray(theta_dot, dtype=float)
-        return self._viscous * thd + self._coulomb * np.sign(thd)
+        """Motor-joint friction (6,), Nm, opposing motion: the motors supply it
+        (:func:`urs6_pin.friction.motor_friction`)."""
+        return motor_friction(self.design.motor, theta_dot)
 
     def inverse_dynamics(self, pose, twist=None, twist_dot=None, external_wrench=None,
                          friction: bool = True) -> InverseDynamicsResult:
         """Motor torques that make the platform follow (pose, twist, twist_dot)
-        under the model's gravity and an optional ``external_wrench`` on the
-        platform; the feedforward of the position controller."""
+        under this object's gravity and an optional ``external_wrench`` (the
+        environment's wrench on the platform, [force, moment about P], base
+        frame); the feedforward of the position controller."""
         q, v, a = self.tree_state(pose, twist, twist_dot)
         return self.inverse_dynamics_tree(q, v, a, external_wrench, friction)
 
@@ -102,7 +118,7 @@ class MotorDynamics:
         v, a = self._vector(v, "v"), self._vector(a, "a")
         tau_tree = pin.rnea(m, d, q, v, a).copy()
         if external_wrench is not None:
-            tau_tree -= self._platform_jacobian(q).T @ _vec6(external_wrench, "external_wrench")
+            tau_tree -= self._platform_jacobian(q).T @ vector6(external_wrench, "external_wrench")
         Jc = clm.constraint_jacobian(q)
         sol = np.linalg.solve(np.hstack([self._ST, Jc.T]), tau_tree)
         tau = sol[:N_LEGS]
@@ -142,20 +158,19 @@ class MotorDynamics:
 
     def gravity_torques(self, q, gravity=None) -> np.ndarray:
         """g(theta) (6,), Nm: motor torques that hold the robot still against
-        ``gravity`` (base frame, m/s^2; default the model's)."""
+        ``gravity`` (3,), m/s^2, base frame (default: this object's).  Computed
+        as ``G^T (-m J_com^T gravity)`` (the potential energy is ``-m gravity .
+        com``), so the argument never touches a model."""
         q = self.clm.check_on_loop(q)
-        if gravity is not None:
-            old = self.clm.gravity
-            self.clm.set_gravity(gravity)
-        try:
-            G = self.clm.velocity_map(q)
-            return G.T @ pin.computeGeneralizedGravity(self.model, self.data, q)
-        finally:
-            if gravity is not None:
-                self.clm.set_gravity(old)
+        g = self.gravity if gravity is None else as_float_array(gravity, "gravity", (3,),
+                                                                "3 numbers (base frame, m/s^2)")
+        m, d = self.model, self.data
+        Jcom = pin.jacobianCenterOfMass(m, d, q, False)
+        G = self.clm.velocity_map(q)
+        return G.T @ (-d.mass[0] * (Jcom.T @ g))
 
     def potential_energy(self, q) -> float:
-        """Gravitational potential energy (J) of the moving parts (model gravity)."""
+        """Gravitational potential energy (J) of the moving parts (this object's gravity)."""
         return float(pin.computePotentialEnergy(self.model, self.data, q))
 
     def kinetic_energy(self, q, v) -> float:

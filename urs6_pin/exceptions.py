@@ -47,3 +47,14 @@ class NoConvergence(Urs6Error):
 class SingularConfiguration(Urs6Error):
     """The configuration is (numerically) singular: a K_ii or det J is zero,
     so the requested velocity or force mapping does not exist."""
+
+
+class SimulationDiverged(Urs6Error):
+    """The simulator could not keep a physical state: a non-finite or runaway
+    velocity, or a loop closure it could not restore (``cause`` says which;
+    ``time`` is the simulated time, s)."""
+
+    def __init__(self, message: str, cause: str = "", time: float = float("nan")):
+        self.cause = cause
+        self.time = time
+        super().__init__(message)

@@ -7,14 +7,14 @@ solves on the constraint Jacobian, ``pin.rnea``, a 24x24 solve of
 faster: the tree state in closed form, one ``pin.rnea`` and one 6x6 solve.
 
 Notation, leg ``i`` (base frame): ``A, B, C`` its motor, elbow and ball points,
-``u`` the motor axis, ``n`` the twist axis (``B - A = |B - A| n``), ``w, e0``
+``u`` the motor axis, ``n`` the spin axis (``B - A = |B - A| n``), ``w, e0``
 the rest of the yoke-frame triad turned by theta (``e0`` is the elbow axis at
-zero twist, ``n x e0 = w``), ``e`` the elbow axis, ``d = C - B`` the distal link
+zero spin, ``n x e0 = w``), ``e`` the elbow axis, ``d = C - B`` the distal link
 (``|d| = h``) and ``ub = u x (B - A)``.  Components of ``d``: ``tr, tw, te``
 along ``n, w, e0``; ``rho = hypot(tw, te) = h sin(elbow interior angle)``.
 
 Tree state (analytic)
-    theta by the IKP; twist and elbow angles in closed form (as
+    theta by the IKP; spin and elbow angles in closed form (as
     :meth:`ClosedLoopModel.passive_angles`).  The tip-velocity columns of the
     three joints are ``a0 = u x (C - A)``, ``g = n x d = te w - tw e0 = rho e``
     and ``k / rho`` with ``k = rho (e x d) = tr d - h^2 n``; ``d, g, k`` are
@@ -27,7 +27,7 @@ Tree state (analytic)
 
     The accelerations follow from ``d . dddot = -|ddot|^2`` (theta_ddot) and
     from ``alpha_distal x d = dddot - omega_distal x ddot`` projected on ``g``
-    and ``k`` (twist and elbow).  Every cross product reduces to dot products of
+    and ``k`` (spin and elbow).  Every cross product reduces to dot products of
     ``d, Cdot, Cddot`` with ``d, n, w, e0, ub, u, Cdot`` (one batched Gram
     product per call) and constants (``u . n``, ``u . w``, ``u . e0`` do not
     change as the leg turns about ``u``); the per-leg scalar algebra is plain
@@ -36,8 +36,8 @@ Tree state (analytic)
     ``a = R^T pddot - w x v``, ``alpha = R^T omegadot``.
 
 Torques by virtual power (no 24x24 solve)
-    ``tau_tree = rnea(q, v, a)`` (the model's gravity, read at each call; rotor
-    inertia as armature).  On the loop ``v = G theta_dot`` with ``G = G_x J^-1 K``
+    ``tau_tree = rnea(q, v, a)`` (this object's gravity; rotor inertia as
+    armature).  On the loop ``v = G theta_dot`` with ``G = G_x J^-1 K``
     (``G_x = dv/dxdot``, the rate formulas above; ``K theta_dot = J xdot``).
     Multiplying the reference's ``[S^T Jc^T] [tau; lambda] = tau_tree - J_P^T
     w_ext`` by ``G^T`` (``S G = I``, ``Jc G = 0``) eliminates the 18 closure
@@ -61,8 +61,23 @@ Torques by virtual power (no 24x24 solve)
     lambda_p,i + mu_i d_i``, and the six free-flyer rows give ``mu``: the same
     6x6 system.)
 
+Stages (each a method, each tested against the reference path)
+    1. :meth:`Feedforward.leg_angles`: the IKP of the working mode (the root of
+       :mod:`urs6_pin.legs`), with cos and sin of each angle in closed form;
+    2. :meth:`Feedforward.tree_state`: per-leg joint rates and accelerations,
+       i.e. the tree's ``q, v, a``, and the map ``Q`` of tree torques to a
+       platform wrench;
+    3. :meth:`Feedforward.virtual_power`: ``rnea`` and the 6x6 solve.
+
+    :meth:`Feedforward.torques` runs the three; :meth:`Feedforward.mass_matrix`
+    uses the first two and ``crba``: ``M = A^-1 (Q M_tree Q^T) A^-T``.
+
+Gravity (3,), m/s^2, base frame: the one given (``Feedforward(design,
+gravity=...)`` or the :attr:`Feedforward.gravity` setter), held on the
+object's own copy of the tree model.  Friction: :func:`urs6_pin.friction.motor_friction`.
+
 Use one :class:`Feedforward` per control loop: it owns preallocated buffers and
-its own ``pin.Data`` (not thread-safe).
+its own model and ``pin.Data`` (not thread-safe).
 """
 from __future__ import annotations
 
@@ -72,11 +87,13 @@ import numpy as np
 import pinocchio as pin
 from scipy.linalg.lapack import dgesv
 
-from .closed_loop import ClosedLoopModel
-from .conventions import N_LEGS
+from .closed_loop import ClosedLoopModel, gravity_motion
+from .conventions import GRAVITY_DOWN, N_LEGS, leg_label
 from .design import Design
 from .exceptions import InvalidInput, SingularConfiguration
-from .kinematics import SINGULAR_TOL, _check_rp, _kin, _unreachable, as_pose
+from .friction import motor_friction
+from .inputs import as_pose, check_rotation_translation
+from .legs import SINGULAR_TOL, ikp_root_terms, unreachable_error
 from .rotations import ORTHONORMAL_TOL
 
 __all__ = ["Feedforward"]
@@ -92,21 +109,53 @@ def _skew(x) -> np.ndarray:
     return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]])
 
 
+def _vec6(x, name) -> list:
+    """Validated (6,) vector as a list of floats; None is zero."""
+    if x is None:
+        return [0.0] * 6
+    try:
+        x = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be 6 numbers ordered [linear, angular], got {x!r}") from None
+    if x.shape != (6,):
+        raise InvalidInput(f"{name} must have shape (6,) ordered [linear, angular], got {x.shape}")
+    lst = x.tolist()
+    if not math.isfinite(sum(lst)):
+        raise InvalidInput(f"{name} contains NaN or inf")
+    return lst
+
+
+def _checked_homogeneous(pose) -> tuple:
+    """(H (4, 4), its first three rows as a list of lists) of a validated pose."""
+    if not isinstance(pose, pin.SE3):
+        pose = as_pose(pose)
+    H = pose.homogeneous
+    rows = H.tolist()
+    (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = rows
+    if not (max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
+                abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
+                abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22)) < ORTHONORMAL_TOL
+            and r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20) > 0
+            and math.isfinite(ox + oy + oz)):
+        check_rotation_translation(pose.rotation, pose.translation)      # raises the detailed InvalidInput
+    return pose, H, rows
+
+
 class Feedforward:
     """Inverse dynamics to the six motors, for the position controller's feedforward.
 
     ``torques(pose, twist, twist_dot, external_wrench=None, friction=True)``
-    returns what ``MotorDynamics(design).inverse_dynamics(...).torques``
-    returns (to rounding).  Gravity is the one set on the
-    :class:`ClosedLoopModel` (``closed_loop.set_gravity``), read at each call.
+    returns what ``MotorDynamics(design, gravity=g).inverse_dynamics(...).torques``
+    returns (to rounding), with this object's gravity ``g`` (3,), m/s^2,
+    base frame (default: along -z).
     """
 
-    def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None):
+    def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None, gravity=GRAVITY_DOWN):
         self.design = design
         self.clm = clm = closed_loop or ClosedLoopModel(design)
-        self.model = clm.model
-        self.data = clm.model.createData()          # our own: calls on clm.data do not interfere
-        k = self._k = _kin(design)
+        self.model = clm.dynamics_model(gravity)    # our own copy: its gravity is ours
+        self.data = self.model.createData()         # our own: calls on clm.data do not interfere
+        k = self._k = design.legs
         n6 = N_LEGS
         nq, nv = self.model.nq, self.model.nv
         u = np.asarray(design.u, dtype=float)
@@ -139,10 +188,11 @@ class Feedforward:
         self._sign = k.mode_sign.tolist()
 
         # ---- vectors that turn with the motor: X(theta) = P + cos(theta) Q + sin(theta) S
-        F = clm._F
-        n0 = np.einsum("nij,nj->ni", F, clm._nr)    # twist axis at theta = 0 (base frame)
-        w0 = np.einsum("nij,nj->ni", F, clm._w)     # n x e0
-        e0 = np.einsum("nij,nj->ni", F, clm._e)     # elbow axis at zero twist
+        jf = clm.joint_frames
+        F = jf.motor_frame
+        n0 = np.einsum("nij,nj->ni", F, jf.spin_axis)     # spin axis at theta = 0 (base frame)
+        w0 = np.einsum("nij,nj->ni", F, jf.spin_normal)   # n x e0
+        e0 = np.einsum("nij,nj->ni", F, jf.elbow_axis)    # elbow axis at zero spin
 
         def turning(x):
             par = (x * u).sum(1, keepdims=True) * u
@@ -183,9 +233,7 @@ class Feedforward:
         bl = k.blen
         self._legs = list(zip(*[x.tolist() for x in (
             k.h2, 1.0 / k.h2, un, uw, ue, -bl * ue, bl * uw, bl, bl * un, bl * (1.0 - un * un),
-            bl ** 2 * (1.0 - un * un), k.h2 * un, clm._phi0, SINGULAR_TOL * k.norm_k)]))
-        self._viscous = float(design.motor.viscous_friction)
-        self._coulomb = float(design.motor.coulomb_friction)
+            bl ** 2 * (1.0 - un * un), k.h2 * un, jf.phi0, SINGULAR_TOL * k.norm_k)]))
 
         # ---- Pluecker coordinates in platform axes: [x; c_i x x] = Gp3[i] @ x, summed over legs by Gp
         self._Gp3 = np.array([np.vstack([np.eye(3), _skew(c)]) for c in cp])   # (6, 6, 3)
@@ -196,10 +244,10 @@ class Feedforward:
         self._Q_legs = self._Q[:, :3 * n6].reshape(6, n6, 3).transpose(1, 0, 2)   # (legs, 6, joints) view
         self._A = self._Q[:, 0:3 * n6:3]            # motor columns: J_l^T K^-1 (view)
 
-        # ---- layout: canonical [leg i: motor, twist, elbow] * 6 + platform, for q and for v
-        jq = np.concatenate([np.column_stack([clm.motor_q, clm.twist_q, clm.elbow_q]).ravel(),
+        # ---- layout: canonical [leg i: motor, spin, elbow] * 6 + platform, for q and for v
+        jq = np.concatenate([np.column_stack([clm.motor_q, clm.spin_q, clm.elbow_q]).ravel(),
                              np.arange(nq)[clm.platform_q]])
-        jv = np.concatenate([np.column_stack([clm.motor_v, clm.twist_v, clm.elbow_v]).ravel(),
+        jv = np.concatenate([np.column_stack([clm.motor_v, clm.spin_v, clm.elbow_v]).ravel(),
                              np.arange(nv)[clm.platform_v]])
         if sorted(jq) != list(range(nq)) or sorted(jv) != list(range(nv)):
             raise InvalidInput("unexpected joint layout of the Pinocchio model")  # pragma: no cover
@@ -207,42 +255,45 @@ class Feedforward:
         self._q_take = np.argsort(jq)               # q = q_canonical[_q_take]
         self._v_take = np.argsort(jv)
         self._v_from_tree = jv                      # tau_canonical = tau_tree[jv]
-        # the tree state buffer [q, v, a, motor friction] written once per call from a list
-        self._qva = np.zeros(nq + 2 * nv + n6)
-        self._q, self._v, self._a = self._qva[:nq], self._qva[nq:nq + nv], self._qva[nq + nv:nq + 2 * nv]
-        self._fric = self._qva[nq + 2 * nv:]
+        # the tree state buffer [q, v, a] written once per call from a list
+        self._qva = np.zeros(nq + 2 * nv)
+        self._q, self._v, self._a = self._qva[:nq], self._qva[nq:nq + nv], self._qva[nq + nv:]
+        self._motor_rates = [0.0] * n6              # theta_dot of the last tree_state
+        self._R = [0.0] * 9                         # rotation of the last tree_state, row major
         # d(joint rates)/d(C_dot) per leg on the basis [d, n, w, e0]: rows motor [1/K, 0, 0, 0],
         # twist [., 0, ., .], elbow [., ., 0, 0]; the six non-zero entries per leg are scattered from a list
         self._C4 = np.zeros((n6, 3, 4))
         self._C4_idx = np.array([12 * i + j for i in range(n6) for j in (0, 4, 6, 7, 8, 9)])
         self._C4_flat = self._C4.reshape(-1)
 
+    # ------------------------------------------------------------------ gravity
+    @property
+    def gravity(self) -> np.ndarray:
+        """Gravity (3,), m/s^2, base frame, of this object's dynamics."""
+        return self.model.gravity.linear.copy()
+
+    @gravity.setter
+    def gravity(self, g) -> None:
+        self.model.gravity = gravity_motion(g)
+
     # ---------------------------------------------------------------- main call
     def torques(self, pose, twist, twist_dot, external_wrench=None, friction: bool = True) -> np.ndarray:
         """Motor torques (6,), Nm, that make the platform follow ``pose``
         (``pin.SE3`` or 4x4), ``twist = [pdot, omega]`` and ``twist_dot =
-        [pddot, omegadot]`` (base frame; None for zero) under the model's
+        [pddot, omegadot]`` (base frame; None for zero) under this object's
         gravity and an optional ``external_wrench = [force, moment about P]``
-        (base frame) applied on the platform by its environment; motor friction
-        included unless ``friction=False``.  Raises :class:`InvalidInput`,
-        :class:`UnreachablePose` or :class:`SingularConfiguration` as the
-        reference does."""
-        if not isinstance(pose, pin.SE3):
-            pose = as_pose(pose)
-        H = pose.homogeneous
-        (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = H.tolist()
-        if not (max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-                    abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
-                    abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22)) < ORTHONORMAL_TOL
-                and r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20) > 0
-                and math.isfinite(ox + oy + oz)):
-            _check_rp(pose.rotation, pose.translation)                   # raises the detailed InvalidInput
-        px, py, pz, wx, wy, wz = _vec6(twist, "twist")
-        ax, ay, az, bx, by, bz = _vec6(twist_dot, "twist_dot")
-        if external_wrench is not None:
-            fx, fy, fz, mx, my, mz = _vec6(external_wrench, "external_wrench")
+        (base frame): the environment's wrench on the platform; motor
+        friction included unless ``friction=False``.  Raises
+        :class:`InvalidInput`, :class:`UnreachablePose` or
+        :class:`SingularConfiguration` as the reference does."""
+        self.tree_state(pose, twist, twist_dot)
+        return self.virtual_power(self.rnea(), external_wrench, friction)
 
-        # ---- IKP (working mode) as kinematics.inverse_kinematics; cos and sin of theta in closed form
+    # ------------------------------------------------------------ stage 1: IKP
+    def _ikp(self, H: np.ndarray, rows) -> tuple[list, list]:
+        """Angles (list of 6) and [cos..., sin...] (list of 12) of the working
+        mode at the validated pose of homogeneous matrix ``H``."""
+        (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = rows
         np.matmul(self._cp_aug, H[:3].T, out=self._c)                     # C_i
         self._rtp[:] = (r00 * ox + r10 * oy + r20 * oz, r01 * ox + r11 * oy + r21 * oz,
                         r02 * ox + r12 * oy + r22 * oz)
@@ -257,14 +308,30 @@ class Feedforward:
             disc = l2m2 - K * K
             if not disc >= 0.0:
                 kk = np.array(klm[:6]) - pp
-                raise _unreachable(np.array(klm[6:12]) ** 2 + np.array(klm[12:]) ** 2 - kk * kk, self._k)
-            sq = sg * _sqrt(disc)
-            X = M * sq - L * K                                            # cos(theta) (L^2 + M^2)
-            Y = -M * K - L * sq                                           # sin(theta) (L^2 + M^2)
+                raise unreachable_error(np.array(klm[6:12]) ** 2 + np.array(klm[12:]) ** 2 - kk * kk, self._k)
+            X, Y = ikp_root_terms(K, L, M, sg * _sqrt(disc))             # (L^2 + M^2) (cos, sin) theta
             th.append(_atan2(Y, X))
             cs.append(X / l2m2)
             sn.append(Y / l2m2)
-        cs += sn
+        return th, cs + sn
+
+    def leg_angles(self, pose) -> np.ndarray:
+        """Stage 1: the working-mode motor angles (6,), rad, at ``pose``."""
+        _, H, rows = _checked_homogeneous(pose)
+        return np.array(self._ikp(H, rows)[0])
+
+    # ------------------------------------------------- stage 2: the tree state
+    def tree_state(self, pose, twist, twist_dot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Stages 1 and 2: the tree's ``q`` (nq,), ``v``, ``a`` (nv,) on the
+        closed loop for the platform motion (Pinocchio's layout; views of
+        this object's buffers, valid until the next call), and the map from
+        tree torques to the platform wrench that :meth:`virtual_power` uses."""
+        pose, H, rows = _checked_homogeneous(pose)
+        px, py, pz, wx, wy, wz = _vec6(twist, "twist")
+        ax, ay, az, bx, by, bz = _vec6(twist_dot, "twist_dot")
+        th, cs = self._ikp(H, rows)
+        (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = rows
+        self._R[:] = (r00, r01, r02, r10, r11, r12, r20, r21, r22)
 
         # ---- the vector stack and its Gram product
         # [C, 1] times M2 gives Cddot = pddot + Lambda (C - P) and Cdot = pdot + omega x (C - P),
@@ -282,22 +349,19 @@ class Feedforward:
         np.matmul(self._Wt, self._U40, out=self._turn_out)
         np.matmul(self._c_aug, self._M2, out=self._cc_out)
         np.matmul(self._gram_rows, self._gram_cols, out=self._gram)
-        rows = self._gram_flat.tolist()
+        rows_g = self._gram_flat.tolist()
 
         # ---- per leg, scalar algebra: joint rates and accelerations
         qva = []
         va = []
         aa = []
         coef = []
-        fric = []
-        visc, coul = self._viscous, self._coulomb
-        for (_, cdd_d, cdd_n, cdd_w, cdd_e, _, _,
-             cd_cd, cd_d, cd_n, cd_w, cd_e, cd_ub, _,
-             _, _, tr, tw, te, K, u_d), theta, (h2, ih2, un, uw, ue, ub_w, ub_e, bl, cw, bpn, ub2, h2un,
-                                                phi0, ktol) in zip(rows, th, self._legs):
+        for i, ((_, cdd_d, cdd_n, cdd_w, cdd_e, _, _,
+                 cd_cd, cd_d, cd_n, cd_w, cd_e, cd_ub, _,
+                 _, _, tr, tw, te, K, u_d), theta, (h2, ih2, un, uw, ue, ub_w, ub_e, bl, cw, bpn, ub2, h2un,
+                                                    phi0, ktol)) in enumerate(zip(rows_g, th, self._legs)):
             if not abs(K) >= ktol:
-                i = len(fric)
-                raise SingularConfiguration(f"leg {i} is at a serial singularity (K_{i}{i} = {K:.3g}): "
+                raise SingularConfiguration(f"{leg_label(i)} is at a serial singularity (K_ii = {K:.3g}): "
                                             "its motor cannot move the distal link")
             rho2 = tw * tw + te * te
             ir2 = 1.0 / rho2
@@ -327,16 +391,16 @@ class Feedforward:
             qva += (theta, _atan2(te, -tw), _atan2(rho, tr) - phi0)
             va += (thd, psd, bed)
             aa += (thdd, (z_e + x_a) * ir, z_a * ih2 - x_e)
-            fric.append(visc * thd + (coul if thd > 0.0 else -coul if thd < 0.0 else 0.0))
             # d(thetadot, psidot, betadot)/d(C_dot) on the basis [d, n, w, e0]
             coef += (iK, -ab1 * iK, te * ir2, -tw * ir2, -u_g * ir * iK, -ir)
+        self._motor_rates[:] = va[0::3]
 
         # ---- the map v -> twist, transposed (tau_tree -> wrench), in platform axes: Q (6, 24)
         self._C4_flat[self._C4_idx] = coef
         X = self._C4 @ self._basis                                          # d(joint rates)/d(C_dot) per leg
         np.matmul(self._Gp3, (X @ H[:3, :3]).transpose(0, 2, 1), out=self._Q_legs)  # their Pluecker coordinates
 
-        # ---- free flyer (LOCAL velocity) and rnea
+        # ---- free flyer (LOCAL velocity)
         vx, vy, vz = r00 * px + r10 * py + r20 * pz, r01 * px + r11 * py + r21 * pz, r02 * px + r12 * py + r22 * pz
         lx, ly, lz = r00 * wx + r10 * wy + r20 * wz, r01 * wx + r11 * wy + r21 * wz, r02 * wx + r12 * wy + r22 * wz
         qva += pin.SE3ToXYZQUAT(pose).tolist()
@@ -347,36 +411,52 @@ class Feedforward:
                 r01 * ax + r11 * ay + r21 * az - (lz * vx - lx * vz),
                 r02 * ax + r12 * ay + r22 * az - (lx * vy - ly * vx),
                 r00 * bx + r10 * by + r20 * bz, r01 * bx + r11 * by + r21 * bz, r02 * bx + r12 * by + r22 * bz)
-        qva += fric
         self._qva[:] = qva
+        if self._identity:
+            return self._q, self._v, self._a
+        return self._q[self._q_take], self._v[self._v_take], self._a[self._v_take]   # pragma: no cover
+
+    # --------------------------------------------------- stage 3: virtual power
+    def rnea(self) -> np.ndarray:
+        """``rnea(q, v, a)`` of the last :meth:`tree_state` (this object's
+        gravity), in the canonical [motor, spin, elbow] * 6 + platform order."""
         q, v, a = self._q, self._v, self._a
         if self._identity:
-            tau_tree = pin.rnea(self.model, self.data, q, v, a)
-        else:                                                               # pragma: no cover
-            tau_tree = pin.rnea(self.model, self.data, q[self._q_take], v[self._v_take],
-                                a[self._v_take])[self._v_from_tree]
+            return pin.rnea(self.model, self.data, q, v, a)
+        return pin.rnea(self.model, self.data, q[self._q_take], v[self._v_take],   # pragma: no cover
+                        a[self._v_take])[self._v_from_tree]
 
-        # ---- virtual power: tau = K J^-T (G_x^T tau_tree), i.e. (J_l^T K^-1) (tau - friction) = Q tau_tree
+    def virtual_power(self, tau_tree, external_wrench=None, friction: bool = True) -> np.ndarray:
+        """Stage 3: motor torques (6,), Nm, from tree torques ``tau_tree`` (canonical
+        order, see :meth:`rnea`) at the last :meth:`tree_state`, by virtual
+        power: ``(J_l^T K^-1) (tau - friction) = Q tau_tree - R^T external_wrench``."""
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = self._R
         wrench = self._Q @ tau_tree
         if external_wrench is not None:
+            fx, fy, fz, mx, my, mz = _vec6(external_wrench, "external_wrench")
             wrench -= (r00 * fx + r10 * fy + r20 * fz, r01 * fx + r11 * fy + r21 * fz, r02 * fx + r12 * fy + r22 * fz,
                        r00 * mx + r10 * my + r20 * mz, r01 * mx + r11 * my + r21 * mz, r02 * mx + r12 * my + r22 * mz)
         _, _, tau, info = dgesv(self._A, wrench, overwrite_a=0, overwrite_b=1)   # A = J_l^T K^-1: Q's motor columns
         if info != 0:
             raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
         if friction:
-            tau += self._fric
+            tau += motor_friction(self.design.motor, self._motor_rates)
         return tau
 
-
-def _vec6(x, name) -> list:
-    """Validated (6,) vector as a list of floats; None is zero."""
-    if x is None:
-        return [0.0] * 6
-    x = np.asarray(x, dtype=float)
-    if x.shape != (6,):
-        raise InvalidInput(f"{name} must have shape (6,) ordered [linear, angular], got {x.shape}")
-    lst = x.tolist()
-    if not math.isfinite(sum(lst)):
-        raise InvalidInput(f"{name} contains NaN or inf")
-    return lst
+    # ------------------------------------------------------------ mass matrix
+    def mass_matrix(self, pose) -> np.ndarray:
+        """M(theta) (6, 6), kg m^2, at ``pose`` (rotor inertia included): what
+        :meth:`urs6_pin.dynamics.MotorDynamics.mass_matrix` returns, from stages
+        1-2 and one ``crba``: ``M = A^-1 (Q M_tree Q^T) A^-T``."""
+        self.tree_state(pose, None, None)
+        q = self._q if self._identity else self._q[self._q_take]
+        Mt = pin.crba(self.model, self.data, q)
+        Mt = np.triu(Mt) + np.triu(Mt, 1).T
+        if not self._identity:                                               # pragma: no cover
+            Mt = Mt[np.ix_(self._v_from_tree, self._v_from_tree)]
+        QM = self._Q @ Mt @ self._Q.T
+        _, _, Y, info = dgesv(self._A, QM, overwrite_a=0, overwrite_b=1)
+        if info != 0:
+            raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
+        _, _, M, _ = dgesv(self._A, Y.T.copy(), overwrite_a=0, overwrite_b=1)
+        return 0.5 * (M + M.T)

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
+from . import workspace as ws
 from .design import Design
 from .rotations import tilt_torsion_to_rotation
-from . import workspace as ws
 
 __all__ = ["workspace_3d", "det_sign_slice", "load_torques", "force_ratio_slice", "orientation_map",
            "orientation_failures", "force_map", "all_figures"]

@@ -1,7 +1,8 @@
 """Force capability of the platform (paper section 5, eqs. 30-32).
 
-With ``tau = A f``, ``A = K J^-T`` (eq. 30, wrench ``f = [force, moment about
-P]`` exerted by the platform, base frame) and every motor limited to
+With ``tau = A f``, ``A = K J^-T`` (eq. 30, ``f = [force, moment about P]``
+the actuation wrench the motors apply to the platform, i.e. the wrench the
+platform exerts on its environment; base frame) and every motor limited to
 ``|tau_i| <= tau_max``:
 
 * the force the platform can exert in the unit direction ``d`` (no moment) is
@@ -23,7 +24,8 @@ import numpy as np
 
 from .design import Design
 from .exceptions import InvalidInput, SingularConfiguration
-from .kinematics import _vec6, jacobians, jacobians_batch
+from .inputs import vector6
+from .kinematics import jacobians, jacobians_batch
 
 __all__ = ["ForceCapability", "force_capability", "force_capability_batch", "force_ratio", "force_ratio_batch"]
 
@@ -70,7 +72,7 @@ def force_ratio(design: Design, pose, direction) -> float:
     ``direction`` (normalised here), that one unit of motor torque (1 Nm on the
     most loaded motor) produces; times the motor's torque it is the largest
     wrench in that direction."""
-    f = _vec6(direction, "direction")
+    f = vector6(direction, "direction")
     n = np.linalg.norm(f)
     if n == 0:
         raise InvalidInput("direction must be non-zero")
@@ -82,7 +84,7 @@ def force_ratio(design: Design, pose, direction) -> float:
 def force_ratio_batch(design: Design, rotations, positions, direction) -> np.ndarray:
     """:func:`force_ratio` for N poses (working-mode IKP), (N,); poses where J
     is singular get 0."""
-    f = _vec6(direction, "direction")
+    f = vector6(direction, "direction")
     n = np.linalg.norm(f)
     if n == 0:
         raise InvalidInput("direction must be non-zero")

@@ -23,8 +23,8 @@ and one for all: ``home_height``, z of P at home (P at the platform centre).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, asdict, fields, replace
 import math
+from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 import pinocchio as pin
@@ -150,14 +150,14 @@ def symmetric_legs(g: SymmetricGeometry):
     return leg_points(g)
 
 
-def build_design(g, template, *, name: str | None = None, ball_axes=None, source: str = "<geometry>"):
+def build_design(g, template, *, name: str | None = None, ball_axis=None, source: str = "<geometry>"):
     """A validated Design with the geometry ``g`` and every other field
     (limits, masses, motors, shapes) from ``template``, with what depends on
     the geometry rescaled: the links' transverse inertias with the square of
     their mean lengths, the base plate radius to max |A_i| + 5 cm, the
     platform disc to max |C_i| + 1 cm (its inertia that of a disc).  The home
     orientation is the base's, the working mode the branch with theta = 0 at
-    home, and ``ball_axes`` (6, 3), platform frame, the ball-joint socket
+    home, and ``ball_axis`` (6, 3), platform frame, the ball-joint socket
     axes (None: the home distal directions).  Raises DesignError for a
     degenerate geometry (home on a leg's reach boundary, zero-length links)."""
     a, u, b0, c, home = leg_points(g)
@@ -186,4 +186,4 @@ def build_design(g, template, *, name: str | None = None, ball_axes=None, source
                      c_platform=fixed(c), home=pin.SE3(np.eye(3), home), working_mode=wm,
                      proximal=proximal, distal=distal, shapes=shapes, platform_inertia=fixed(inertia),
                      platform_com=fixed(np.zeros(3)),
-                     ball_axes=None if ball_axes is None else fixed(ball_axes), source=source)
+                     ball_axis=None if ball_axis is None else fixed(ball_axis), source=source)

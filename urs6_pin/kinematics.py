@@ -6,9 +6,9 @@ column blocks swapped.  Leg ``i`` is 0-based.
 
 Inverse kinematics
     Each leg obeys eq. 3, ``K_i + L_i cos(theta_i) + M_i sin(theta_i) = 0``
-    (eqs. 4-6).  Writing ``L cos + M sin = R cos(theta - phi)`` with
-    ``phi = atan2(M, L)`` gives the two roots without the division by
-    ``K_i - L_i`` of eqs. 10-11::
+    (eqs. 4-6; the coefficients and the root live in :mod:`urs6_pin.legs`).
+    Writing ``L cos + M sin = R cos(theta - phi)`` with ``phi = atan2(M, L)``
+    gives the two roots without the division by ``K_i - L_i`` of eqs. 10-11::
 
         theta = atan2(M, L) -+ atan2(sqrt(D), -K),   D = L^2 + M^2 - K^2
 
@@ -37,112 +37,28 @@ from scipy.linalg.lapack import dgesv
 
 from .conventions import N_LEGS
 from .design import Design
-from .exceptions import InvalidInput, NoConvergence, SingularConfiguration, UnreachablePose
-from .rotations import ORTHONORMAL_TOL
+from .exceptions import InvalidInput, NoConvergence, UnreachablePose
+from .inputs import angles6, as_pose, check_rotation_translation, vector6
+from .legs import (
+    SINGULAR_TOL,
+    check_serial_singularity,
+    elbow_points,
+    ikp_coefficients,
+    ikp_root,
+    leg_branch_angles,
+    leg_jacobian_rows,
+    stretch_margin,
+    unreachable_error,
+)
 
 __all__ = [
-    "as_pose", "platform_points", "proximal_points", "ikp_coefficients", "leg_branch_angles",
+    "as_pose", "platform_points", "proximal_points",
     "inverse_kinematics", "inverse_kinematics_all", "inverse_kinematics_batch", "reachability",
     "forward_kinematics", "assembly_modes", "DKPSolver", "dkp_residual",
-    "jacobians", "jacobian_derivatives", "joint_velocities", "joint_accelerations",
+    "jacobians", "jacobians_diag", "jacobian_derivatives", "joint_velocities", "joint_accelerations",
     "singularity_measures", "SingularityMeasures", "Reachability", "branch_bits",
-    "jacobians_batch", "singularity_measures_batch",
+    "jacobians_batch", "singularity_measures_batch", "dimensionless_jacobian", "SINGULAR_TOL",
 ]
-
-_EYE3 = np.eye(3)
-
-
-# ------------------------------------------------------------------------ helpers
-class _Leg:
-    """Per-design constants of the kinematics, computed once and cached on the
-    design (``design._cache['kin']``)."""
-
-    def __init__(self, d: Design):
-        r = d.b0 - d.a                                   # b_i0 - a_i
-        self.a = d.a
-        self.u = d.u
-        self.w = (r * d.u).sum(1, keepdims=True) * d.u   # u u^T (b0 - a)
-        self.v = r - self.w                              # (I - u u^T)(b0 - a)
-        self.m = np.cross(d.u, r)                        # [u]x (b0 - a)
-        self.blen = np.linalg.norm(r, axis=1)
-        self.h = d.h
-        self.h2 = d.h ** 2
-        self.k0 = self.h2 - self.blen ** 2               # h^2 - b^2 of eq. 4
-        self.klm = 2.0 * np.stack([self.w, self.v, self.m])   # (3, 6, 3)
-        # the same as one (18, 18) map of ca.ravel(): rows k*6 + i, columns 3 i .. 3 i + 2
-        self.klm_flat = np.zeros((18, 18))
-        for kk in range(3):
-            for i in range(N_LEGS):
-                self.klm_flat[kk * 6 + i, 3 * i:3 * i + 3] = self.klm[kk, i]
-        self.base_b = self.a + self.w                    # b_i = base_b + cos v + sin m
-        self.cp = d.c_platform
-        # (6, 4): c = r_aug @ X with the DKP's internal X = [q1; q2; q3; p] (rows), i.e.
-        # X = pose.homogeneous[:3].T; the public s keeps the paper's order [p, q1, q2, q3]
-        self.r_aug = np.hstack([d.c_platform, np.ones((N_LEGS, 1))])
-        self.r_aug2 = 2.0 * self.r_aug
-        self.mode_sign = np.where(d.working_mode == 0, 1.0, -1.0)
-        self.char_length = float(np.linalg.norm(d.c_platform, axis=1).mean())
-        self.norm_k = self.blen * d.h                    # |K_ii| <= b_i h_i
-
-
-def _kin(design: Design) -> _Leg:
-    k = design._cache.get("kin")
-    if k is None:
-        k = design._cache["kin"] = _Leg(design)
-    return k
-
-
-def as_pose(pose) -> pin.SE3:
-    """Return ``pose`` as a validated ``pin.SE3``; accepts an SE3 or a 4x4
-    homogeneous matrix.  Raises :class:`InvalidInput` on NaN/inf, a
-    non-orthonormal rotation, a reflection or a wrong shape."""
-    if isinstance(pose, pin.SE3):
-        R, p = pose.rotation, pose.translation
-    else:
-        T = np.asarray(pose, dtype=float)
-        if T.shape != (4, 4):
-            raise InvalidInput(f"a pose must be a pinocchio.SE3 or a 4x4 matrix, got shape {T.shape}")
-        if not np.isfinite(T).all() or np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-12:
-            raise InvalidInput("4x4 pose must be finite with last row [0, 0, 0, 1]")
-        R, p = T[:3, :3], T[:3, 3]
-    _check_rp(R, p)
-    return pose if isinstance(pose, pin.SE3) else pin.SE3(R.copy(), p.copy())
-
-
-def _check_rp(R: np.ndarray, p: np.ndarray) -> None:
-    """Raise InvalidInput unless R is a finite proper rotation (to
-    ORTHONORMAL_TOL) and p finite.  Scalar Python: cheaper than numpy at 3x3."""
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = R.ravel().tolist()
-    err = max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-              abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
-              abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22))
-    if not err < ORTHONORMAL_TOL:                  # also catches NaN (comparisons with NaN are False)
-        if not np.isfinite(R).all():
-            raise InvalidInput("pose rotation contains NaN or inf")
-        raise InvalidInput(f"pose rotation is not orthonormal (max |R^T R - I| = {err:.3g})")
-    if r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20) < 0:
-        raise InvalidInput("pose rotation is a reflection (det = -1)")
-    x, y, z = p.tolist()
-    if not math.isfinite(x + y + z):
-        raise InvalidInput("pose translation contains NaN or inf")
-
-
-def _theta6(theta, name="theta") -> np.ndarray:
-    th = np.asarray(theta, dtype=float)
-    if th.shape != (N_LEGS,):
-        raise InvalidInput(f"{name} must have shape (6,), got {th.shape}")
-    if not math.isfinite(th @ th):
-        raise InvalidInput(f"{name} contains NaN or inf")
-    return th
-
-
-def _vec6(x, name) -> np.ndarray:
-    x = np.asarray(x, dtype=float)
-    if x.shape != (6,):
-        raise InvalidInput(f"{name} must have shape (6,) ordered [linear, angular], got {x.shape}")
-    if not math.isfinite(x.sum()):
-        raise InvalidInput(f"{name} contains NaN or inf")
-    return x
 
 
 def branch_bits(branch) -> np.ndarray:
@@ -167,35 +83,7 @@ def platform_points(design: Design, pose) -> np.ndarray:
 def proximal_points(design: Design, theta) -> np.ndarray:
     """Elbow points B_i (6, 3) in the base frame for actuated angles theta
     (rad); ``theta`` may also be (N, 6), giving (N, 6, 3)."""
-    k = _kin(design)
-    th = np.asarray(theta, dtype=float)[..., None]
-    b = np.cos(th) * k.v
-    b += np.sin(th) * k.m
-    b += k.base_b
-    return b
-
-
-def ikp_coefficients(design: Design, c: np.ndarray):
-    """K, L, M of eqs. 4-6, each (N, 6), for C points ``c`` (N, 6, 3) in the
-    base frame."""
-    k = _kin(design)
-    ca = c - k.a
-    klm = np.einsum("nij,kij->kni", ca, k.klm)
-    K = klm[0] + k.k0 - (ca * ca).sum(-1)
-    return K, klm[1], klm[2]
-
-
-def _root(K, L, M, s_sqrt_disc):
-    """theta = atan2(M, L) - s atan2(sqrt(D), -K) as one atan2 of its sine and
-    cosine (times L^2 + M^2): in (-pi, pi] with no wrapping and no division."""
-    return np.arctan2(-M * K - L * s_sqrt_disc, M * s_sqrt_disc - L * K)
-
-
-def leg_branch_angles(K, L, M, disc):
-    """Both IKP roots (N, 2, 6) in (-pi, pi] from eq. 3's coefficients and the
-    discriminant ``disc = L^2 + M^2 - K^2`` (which must be >= 0)."""
-    sq = np.sqrt(np.maximum(disc, 0.0))
-    return np.stack([_root(K, L, M, sq), _root(K, L, M, -sq)], axis=-2)
+    return elbow_points(design.legs, theta)
 
 
 class Reachability(NamedTuple):
@@ -211,17 +99,9 @@ class Reachability(NamedTuple):
 def reachability(design: Design, pose) -> Reachability:
     """Which legs can reach a pose, and by how much (eq. 25)."""
     c = platform_points(design, pose)[None]
-    K, L, M = ikp_coefficients(design, c)
+    K, L, M = ikp_coefficients(design.legs, c)
     disc = (L * L + M * M - K * K)[0]
-    k = _kin(design)
-    return Reachability(disc, disc >= 0, disc / (2 * k.norm_k) ** 2)
-
-
-def _unreachable(disc, k, where=""):
-    bad = np.flatnonzero(disc < 0)
-    margin = disc / (2 * k.norm_k) ** 2
-    detail = ", ".join(f"leg {i}: discriminant {disc[i]:.3g} m^4 (normalised {margin[i]:.3g})" for i in bad)
-    return UnreachablePose(f"pose{where} is out of reach of {len(bad)} leg(s): {detail}", bad, disc)
+    return Reachability(disc, disc >= 0, stretch_margin(disc, design.legs))
 
 
 def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
@@ -234,11 +114,11 @@ def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
     """
     if isinstance(pose, pin.SE3):
         R, p = pose.rotation, pose.translation
-        _check_rp(R, p)
+        check_rotation_translation(R, p)
     else:
         pose = as_pose(pose)                           # validates
         R, p = pose.rotation, pose.translation
-    k = _kin(design)
+    k = design.legs
     ca = k.cp @ R.T
     ca += p - k.a
     klm = k.klm_flat @ ca.ravel()                     # [2 w.ca, 2 v.ca, 2 m.ca], (18,)
@@ -246,20 +126,20 @@ def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
     K -= np.einsum("ij,ij->i", ca, ca)
     L, M = klm[6:12], klm[12:]
     disc = L * L + M * M - K * K
-    if disc.min() < 0:
-        raise _unreachable(disc, k)
+    if not disc.min() >= 0:
+        raise unreachable_error(disc, k)
     s = k.mode_sign if branch is None else 1.0 - 2.0 * branch_bits(branch)
-    return _root(K, L, M, s * np.sqrt(disc))
+    return ikp_root(K, L, M, s * np.sqrt(disc))
 
 
 def inverse_kinematics_all(design: Design, pose) -> np.ndarray:
     """All 64 IKP solutions (64, 6); row k has leg i on branch (k >> i) & 1."""
     pose = as_pose(pose)
     c = platform_points(design, pose)[None]
-    K, L, M = ikp_coefficients(design, c)
+    K, L, M = ikp_coefficients(design.legs, c)
     disc = L * L + M * M - K * K
     if disc.min() < 0:
-        raise _unreachable(disc[0], _kin(design))
+        raise unreachable_error(disc[0], design.legs)
     both = leg_branch_angles(K, L, M, disc)[0]          # (2, 6)
     bits = (np.arange(64)[:, None] >> np.arange(N_LEGS)) & 1
     return both[bits, np.arange(N_LEGS)]
@@ -277,13 +157,8 @@ def inverse_kinematics_batch(design: Design, rotations, positions, branch=None, 
     checked for orthonormality here (the caller builds them); non-finite
     inputs raise :class:`InvalidInput`.
     """
-    R = np.asarray(rotations, dtype=float)
-    P = np.asarray(positions, dtype=float)
-    if R.ndim != 3 or R.shape[1:] != (3, 3) or P.shape != (R.shape[0], 3):
-        raise InvalidInput(f"expected rotations (N, 3, 3) and positions (N, 3), got {R.shape} and {P.shape}")
-    if not (np.isfinite(R).all() and np.isfinite(P).all()):
-        raise InvalidInput("rotations or positions contain NaN or inf")
-    k = _kin(design)
+    R, P = _batch(rotations, positions)
+    k = design.legs
     sign = k.mode_sign if branch is None else 1.0 - 2.0 * branch_bits(branch)
     n = R.shape[0]
     theta = np.empty((n, N_LEGS))
@@ -306,7 +181,7 @@ def inverse_kinematics_batch(design: Design, rotations, positions, branch=None, 
         np.maximum(disc, 0.0, out=disc)
         np.sqrt(disc, out=disc)
         disc *= sign
-        theta[s:e] = _root(K, L, M, disc)
+        theta[s:e] = ikp_root(K, L, M, disc)
     if not ok.all():
         if not return_mask:
             i = int(np.flatnonzero(~ok)[0])
@@ -321,23 +196,35 @@ def inverse_kinematics_batch(design: Design, rotations, positions, branch=None, 
 
 
 # ------------------------------------------------------------------ Jacobians
+def _batch(rotations, positions):
+    """Validated float arrays (N, 3, 3) and (N, 3) of a batch of poses."""
+    try:
+        R = np.asarray(rotations, dtype=float)
+        P = np.asarray(positions, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput("rotations and positions must be arrays of numbers") from None
+    if R.ndim != 3 or R.shape[1:] != (3, 3) or P.shape != (R.shape[0], 3):
+        raise InvalidInput(f"expected rotations (N, 3, 3) and positions (N, 3), got {R.shape} and {P.shape}")
+    if not (np.isfinite(R).all() and np.isfinite(P).all()):
+        raise InvalidInput("rotations or positions contain NaN or inf")
+    return R, P
+
+
 def _legs_state(design: Design, pose, theta):
+    """(p, c, b, theta) of a pose: platform point, ball centres, elbows, angles."""
     pose = as_pose(pose)
     R, p = pose.rotation, pose.translation
-    th = inverse_kinematics(design, pose) if theta is None else _theta6(theta)
+    th = inverse_kinematics(design, pose) if theta is None else angles6(theta)
     c = design.c_platform @ R.T + p
-    b = proximal_points(design, th)
+    b = elbow_points(design.legs, th)
     return p, c, b, th
 
 
-def _kj(k: _Leg, p, c, b):
-    d = c - b
-    cp = c - p
-    ba = b - k.a
-    ca = c - k.a
-    Kd = (np.cross(ba, ca) * k.u).sum(1)
-    J = np.hstack([d, np.cross(cp, d)])
-    return Kd, J
+def jacobians_diag(design: Design, pose, theta=None):
+    """K's diagonal (6,) and J (6, 6) of eqs. 22-24 (see :func:`jacobians`):
+    the form the controllers and statics use."""
+    p, c, b, _ = _legs_state(design, pose, theta)
+    return leg_jacobian_rows(design.legs, p, c, b)
 
 
 def jacobians(design: Design, pose, theta=None):
@@ -346,9 +233,7 @@ def jacobians(design: Design, pose, theta=None):
     ``[(c_i - b_i)^T, ((c_i - p) x (c_i - b_i))^T]``; ``K_ii = ((b_i - a_i) x
     (c_i - a_i)) . u_i``.  ``theta`` defaults to the working-mode IKP; pass it
     to evaluate another branch (it must be consistent with the pose)."""
-    k = _kin(design)
-    p, c, b, _ = _legs_state(design, pose, theta)
-    Kd, J = _kj(k, p, c, b)
+    Kd, J = jacobians_diag(design, pose, theta)
     return np.diag(Kd), J
 
 
@@ -356,55 +241,41 @@ def jacobian_derivatives(design: Design, pose, twist, theta=None, theta_dot=None
     """Time derivatives (Kdot, Jdot) along a motion with twist ``[pdot, omega]``
     (eqs. 35-36 with eq. 19 corrected: bdot_i = thetadot_i u_i x (b_i - a_i)).
     ``theta_dot`` defaults to ``K^-1 J twist``."""
-    k = _kin(design)
+    k = design.legs
     p, c, b, th = _legs_state(design, pose, theta)
-    xd = _vec6(twist, "twist")
+    xd = vector6(twist, "twist")
     pd, w = xd[:3], xd[3:]
-    Kd, J = _kj(k, p, c, b)
+    Kd, J = leg_jacobian_rows(k, p, c, b)
     if theta_dot is None:
-        _check_k(Kd, k)
+        check_serial_singularity(Kd, k)
         thd = (J @ xd) / Kd
     else:
-        thd = _theta6(theta_dot, "theta_dot")
-    ba, ca, cp, d = b - k.a, c - k.a, c - p, c - b
+        thd = angles6(theta_dot, "theta_dot")
+    ba, ca, cp, cb = b - k.a, c - k.a, c - p, c - b
     bd = thd[:, None] * np.cross(k.u, ba)
     cd = pd + np.cross(w, cp)
     Kdot = (np.cross(bd, ca) + np.cross(ba, cd)) * k.u
-    dd = cd - bd
-    Jdot = np.hstack([dd, np.cross(cd - pd, d) + np.cross(cp, dd)])
+    cbd = cd - bd
+    Jdot = np.hstack([cbd, np.cross(cd - pd, cb) + np.cross(cp, cbd)])
     return np.diag(Kdot.sum(1)), Jdot
-
-
-SINGULAR_TOL = 1e-7   # |K_ii| / (b_i h_i), and sigma_min of the dimensionless J, below which we refuse
-
-
-def _check_k(Kd, k: _Leg):
-    nk = np.abs(Kd) / k.norm_k
-    if nk.min() < SINGULAR_TOL:
-        i = int(np.argmin(nk))
-        raise SingularConfiguration(f"leg {i} is at a serial singularity (K_{i}{i} = {Kd[i]:.3g}): "
-                                    "its motor cannot move the distal link")
 
 
 def joint_velocities(design: Design, pose, twist, theta=None) -> np.ndarray:
     """theta_dot = K^-1 J xdot (the paper's eq. 33), rad/s."""
-    k = _kin(design)
-    p, c, b, _ = _legs_state(design, pose, theta)
-    Kd, J = _kj(k, p, c, b)
-    _check_k(Kd, k)
-    return (J @ _vec6(twist, "twist")) / Kd
+    Kd, J = jacobians_diag(design, pose, theta)
+    check_serial_singularity(Kd, design.legs)
+    return (J @ vector6(twist, "twist")) / Kd
 
 
 def joint_accelerations(design: Design, pose, twist, twist_dot, theta=None):
     """(theta_dot, theta_ddot) from eq. 34:
     ``theta_ddot = K^-1 (J xddot + Jdot xdot - Kdot theta_dot)`` with
     ``xddot = [pddot, omegadot]`` (rad/s, rad/s^2)."""
-    k = _kin(design)
     p, c, b, th = _legs_state(design, pose, theta)
-    xd = _vec6(twist, "twist")
-    xdd = _vec6(twist_dot, "twist_dot")
-    Kd, J = _kj(k, p, c, b)
-    _check_k(Kd, k)
+    xd = vector6(twist, "twist")
+    xdd = vector6(twist_dot, "twist_dot")
+    Kd, J = leg_jacobian_rows(design.legs, p, c, b)
+    check_serial_singularity(Kd, design.legs)
     thd = (J @ xd) / Kd
     Kdot, Jdot = jacobian_derivatives(design, pose, xd, th, thd)
     thdd = (J @ xdd + Jdot @ xd - np.diag(Kdot) * thd) / Kd
@@ -428,40 +299,43 @@ class SingularityMeasures(NamedTuple):
 
 def singularity_measures(design: Design, pose, theta=None) -> SingularityMeasures:
     """Singularity measures of a pose (see :class:`SingularityMeasures`)."""
-    k = _kin(design)
-    p, c, b, _ = _legs_state(design, pose, theta)
-    Kd, J = _kj(k, p, c, b)
-    Jn = J / k.h[:, None]
-    Jn[:, 3:] /= k.char_length
-    s = np.linalg.svd(Jn, compute_uv=False)
+    k = design.legs
+    Kd, J = jacobians_diag(design, pose, theta)
+    s = np.linalg.svd(dimensionless_jacobian(design, J), compute_uv=False)
     return SingularityMeasures(float(np.linalg.det(J)), float(s[-1]),
                                float((np.abs(Kd) / k.norm_k).min()),
                                float(s[0] / s[-1]) if s[-1] > 0 else math.inf)
+
+
+def dimensionless_jacobian(design: Design, J: np.ndarray) -> np.ndarray:
+    """J (..., 6, 6) made dimensionless: rows divided by h_i, angular columns
+    by the characteristic length mean |c_i^P| (a new array)."""
+    k = design.legs
+    Jn = J / k.h[:, None]
+    Jn[..., 3:] /= k.char_length
+    return Jn
 
 
 def jacobians_batch(design: Design, rotations, positions, theta=None):
     """K diagonals (N, 6) and J (N, 6, 6) for N poses (working-mode IKP unless
     ``theta`` (N, 6) is given).  Raises :class:`UnreachablePose` like
     :func:`inverse_kinematics_batch`."""
-    k = _kin(design)
-    R = np.asarray(rotations, dtype=float)
-    P = np.asarray(positions, dtype=float)
+    k = design.legs
+    R, P = _batch(rotations, positions)
     th = inverse_kinematics_batch(design, R, P) if theta is None else np.asarray(theta, dtype=float)
     c = np.einsum("njk,ik->nij", R, k.cp) + P[:, None, :]
-    b = proximal_points(design, th)
-    d = c - b
+    b = elbow_points(k, th)
+    cb = c - b
     Kd = (np.cross(b - k.a, c - k.a) * k.u).sum(-1)
-    J = np.concatenate([d, np.cross(c - P[:, None, :], d)], axis=-1)
+    J = np.concatenate([cb, np.cross(c - P[:, None, :], cb)], axis=-1)
     return Kd, J
 
 
 def singularity_measures_batch(design: Design, rotations, positions, theta=None) -> SingularityMeasures:
     """:class:`SingularityMeasures` of N poses, each field an (N,) array."""
-    k = _kin(design)
+    k = design.legs
     Kd, J = jacobians_batch(design, rotations, positions, theta)
-    Jn = J / k.h[:, None]
-    Jn[..., 3:] /= k.char_length
-    s = np.linalg.svd(Jn, compute_uv=False)
+    s = np.linalg.svd(dimensionless_jacobian(design, J), compute_uv=False)
     with np.errstate(divide="ignore"):
         cond = np.where(s[:, -1] > 0, s[:, 0] / np.where(s[:, -1] > 0, s[:, -1], 1.0), np.inf)
     return SingularityMeasures(np.linalg.det(J), s[:, -1], (np.abs(Kd) / k.norm_k).min(-1), cond)
@@ -471,18 +345,41 @@ def singularity_measures_batch(design: Design, rotations, positions, theta=None)
 def dkp_residual(design: Design, s: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Eq. 13: the 12 DKP equations at ``s = [p, q1, q2, q3]`` (columns of Q)
     for elbow points ``b`` (6, 3).  Reference implementation for tests."""
-    k = _kin(design)
+    k = design.legs
     s = np.asarray(s, dtype=float)
     p, q1, q2, q3 = s[:3], s[3:6], s[6:9], s[9:12]
-    d = k.cp[:, :1] * q1 + k.cp[:, 1:2] * q2 + k.cp[:, 2:] * q3 + p - b
+    cb = k.cp[:, :1] * q1 + k.cp[:, 1:2] * q2 + k.cp[:, 2:] * q3 + p - b
     Q = np.column_stack([q1, q2, q3])
-    return np.concatenate([(d * d).sum(1) - k.h2,
+    return np.concatenate([(cb * cb).sum(1) - k.h2,
                            [q1 @ q2, q1 @ q3, q2 @ q3, q1 @ q1 - 1, q2 @ q2 - 1, np.linalg.det(Q) - 1]])
+
+
+def _orthonormality_map() -> np.ndarray:
+    """(45, 9): the 5 orthonormality rows of eq. 13's Jacobian are linear in
+    q = [q1, q2, q3]: ``J[6 + r, 3 a + j] = sum_v T[9 r + 3 a + j, v] q_v``."""
+    T = np.zeros((5, 9, 9))
+    for r, pairs in enumerate([((0, 1), (1, 0)), ((0, 2), (2, 0)), ((1, 2), (2, 1)), ((0, 0, 2.0),), ((1, 1, 2.0),)]):
+        for pr in pairs:
+            blk, src, w = pr[0], pr[1], (pr[2] if len(pr) > 2 else 1.0)   # d/d q_blk of (q_blk . q_src)
+            for j in range(3):
+                T[r, 3 * blk + j, 3 * src + j] = w
+    T = T.reshape(45, 9)
+    T.setflags(write=False)
+    return T
+
+
+_T_ORTH = _orthonormality_map()
 
 
 class DKPSolver:
     """The paper's 12-unknown Newton-Raphson (eqs. 12-15) with preallocated
-    buffers, for one design.  Reuse one instance in a control loop.
+    buffers, for one design.  Reuse one instance in a control loop; an
+    instance is scratch space: do not share it between threads.
+
+    Internally the unknowns are ``X`` (4, 3) with rows ``[q1; q2; q3; p]``
+    (``X = pose.homogeneous[:3].T``, so that ``C = r_aug @ X``); the public
+    :func:`dkp_residual` and :meth:`jacobian` keep the paper's order
+    ``s = [p, q1, q2, q3]``.
 
     ``tol`` is on the leg-length error |c_i - b_i| - h_i (m) and on the
     orthonormality equations; ``max_iter`` caps the iterations of one solve.
@@ -490,35 +387,21 @@ class DKPSolver:
 
     def __init__(self, design: Design, tol: float = 1e-12, max_iter: int = 25, step_tol: float = 1e-7):
         self.design = design
-        self.k = _kin(design)
+        self.k = design.legs
         self.tol = tol
         self.step_tol = step_tol
         self.max_iter = max_iter
         self._J = np.zeros((12, 12))                         # C order: the top rows are written in place
         self._top = self._J[:6].reshape(6, 4, 3)             # a view of J's six leg rows
-        self._r_aug2_3d = self.k.r_aug2[:, :, None]
-        # the 5 orthonormality rows of eq. 13's Jacobian are linear in q = [q1, q2, q3]:
-        # J[6 + r, 3 a + j] = sum_v T[9 r + 3 a + j, v] q_v
-        T = np.zeros((5, 9, 9))
-        for r, pairs in enumerate([((0, 1), (1, 0)), ((0, 2), (2, 0)), ((1, 2), (2, 1)), ((0, 0, 2.0),), ((1, 1, 2.0),)]):
-            for pr in pairs:
-                blk, src, w = pr[0], pr[1], (pr[2] if len(pr) > 2 else 1.0)   # d/d q_blk of (q_blk . q_src)
-                for j in range(3):
-                    T[r, 3 * blk + j, 3 * src + j] = w
-        self._T_orth = T.reshape(45, 9)
-        # b_i = base_b_i + cos(theta_i) v_i + sin(theta_i) m_i as one (18, 12) map of the
-        # interleaved [cos th_0, sin th_0, cos th_1, ...] = exp(1j theta).view(float)
-        self._W = np.zeros((18, 12))
-        for i in range(N_LEGS):
-            self._W[3 * i:3 * i + 3, 2 * i] = self.k.v[i]
-            self._W[3 * i:3 * i + 3, 2 * i + 1] = self.k.m[i]
+        self._r_aug2_3d = 2.0 * self.k.r_aug[:, :, None]
         self._inv_ftol = (1.0 / (tol * 2.0 * self.k.h)).tolist()   # |f_i| = ||d|^2 - h^2| ~ 2 h err
         self.iterations = 0
         self.residual = math.inf
 
     # -- one Newton solve from s (modified in place) --------------------------
     def newton(self, X: np.ndarray, b: np.ndarray, max_iter: int | None = None) -> bool:
-        """Newton iterations on X (4, 3) = [p; q1; q2; q3] in place; True if converged.
+        """Newton iterations on X (4, 3) = [q1; q2; q3; p] (rows) in place for
+        elbow points ``b`` (6, 3); True if converged.
 
         Converged means every leg-length error |c_i - b_i| - h_i below ``tol``
         (m) and every orthonormality equation below ``tol``; or a last step
@@ -529,13 +412,13 @@ class DKPSolver:
         J, top = self._J, self._top
         tol, step_tol2 = self.tol, self.step_tol ** 2
         inv_ftol = self._inv_ftol
-        r_aug, r_aug2, h2, T_orth = k.r_aug, self._r_aug2_3d, k.h2, self._T_orth
+        r_aug, r_aug2, h2, T_orth = k.r_aug, self._r_aug2_3d, k.h2, _T_ORTH
         max_iter = self.max_iter if max_iter is None else max_iter
         Xf = X.reshape(12)                                     # a view: X is C-contiguous
         for it in range(max_iter + 1):
-            d = r_aug @ X
-            d -= b
-            f6 = np.vecdot(d, d)
+            cb = r_aug @ X
+            cb -= b
+            f6 = np.vecdot(cb, cb)
             f6 -= h2
             l0, l1, l2, l3, l4, l5 = fl = f6.tolist()
             x1, x2, x3, y1, y2, y3, z1, z2, z3, _, _, _ = X.ravel().tolist()   # q1 = x, q2 = y, q3 = z
@@ -554,7 +437,7 @@ class DKPSolver:
                 return False
             c31 = (z2 * x3 - z3 * x2, z3 * x1 - z1 * x3, z1 * x2 - z2 * x1)   # q3 x q1
             c12 = (x2 * y3 - x3 * y2, x3 * y1 - x1 * y3, x1 * y2 - x2 * y1)   # q1 x q2
-            np.multiply(r_aug2, d[:, None, :], out=top)           # rows 0-5: 2 r_aug[i, k] d_i
+            np.multiply(r_aug2, cb[:, None, :], out=top)          # rows 0-5: 2 r_aug[i, k] (c_i - b_i)
             J[6:11, :9] = (T_orth @ Xf[:9]).reshape(5, 9)     # rows of q1.q2, q1.q3, q2.q3, |q1|^2, |q2|^2
             J[11, :9] = (c23[0], c23[1], c23[2], c31[0], c31[1], c31[2], c12[0], c12[1], c12[2])   # det Q
             _, _, step, info = dgesv(J, fl + list(g), overwrite_a=0, overwrite_b=1)
@@ -576,15 +459,17 @@ class DKPSolver:
         return np.roll(np.asarray(self._J), 3, axis=1)  # columns [q1 q2 q3 p] -> [p q1 q2 q3]
 
     @staticmethod
-    def _to_pose(X: np.ndarray) -> pin.SE3:
-        """Pose of a converged s: Q (orthonormal to the solver tolerance) is
-        made an exact proper rotation through its unit quaternion."""
+    def pose_from_unknowns(X: np.ndarray) -> pin.SE3:
+        """Pose of converged unknowns X (4, 3) = [q1; q2; q3; p]: Q
+        (orthonormal to the solver tolerance) is made an exact proper
+        rotation through its unit quaternion."""
         q = pin.Quaternion(X[:3].T)
         q.normalize()
         return pin.SE3(q.matrix(), X[3].copy())
 
     @staticmethod
-    def _from_pose(pose: pin.SE3) -> np.ndarray:
+    def unknowns_from_pose(pose: pin.SE3) -> np.ndarray:
+        """The unknowns X (4, 3) = [q1; q2; q3; p] of a pose (a new array)."""
         return pose.homogeneous[:3].T.copy()
 
     def solve(self, theta, guess=None) -> pin.SE3:
@@ -595,37 +480,38 @@ class DKPSolver:
         keeps the assembly mode connected to home.  Raises
         :class:`NoConvergence` with the iteration count and residual.
         """
-        th = _theta6(theta)
+        th = angles6(theta)
         if guess is None:
             return self._continuation(th)
-        if isinstance(guess, pin.SE3):         # only a seed: Newton copes with a poor one, NaN fails below
+        if isinstance(guess, pin.SE3):         # only a seed: Newton copes with a poor one
             X = guess.homogeneous[:3].T.copy()
+            if not math.isfinite(X.sum()):
+                raise InvalidInput(f"guess contains NaN or inf: {guess}")
         else:
-            X = self._from_pose(as_pose(guess))
-        b = (self._W @ np.exp(1j * th).view(np.float64)).reshape(6, 3)
+            X = self.unknowns_from_pose(as_pose(guess, "guess"))
+        b = (self.k.elbow_map @ np.exp(1j * th).view(np.float64)).reshape(6, 3)
         b += self.k.base_b
         if not self.newton(X, b):
             raise NoConvergence(f"DKP Newton did not converge from the given guess in {self.iterations} "
                                 f"iterations (residual {self.residual:.3g}); theta may be unreachable "
                                 "or the guess in another assembly mode: retry without a guess",
                                 self.iterations, self.residual)
-        return self._to_pose(X)
+        return self.pose_from_unknowns(X)
 
     def _continuation(self, th: np.ndarray) -> pin.SE3:
         """Predictor-corrector from home (theta = 0) to ``th``."""
-        d = self.design
         k = self.k
-        X = self._from_pose(d.home)
+        X = self.unknowns_from_pose(self.design.home)
         t, dt = 0.0, 1.0
         total_iter = 0
         while t < 1.0:
             dt = min(dt, 1.0 - t)
             t1 = t + dt
             # predictor: first-order step along the tangent (K dtheta = J dx)
-            b = proximal_points(d, t * th)
+            b = elbow_points(k, t * th)
             c = k.r_aug @ X
             p = X[3]
-            Kd, J = _kj(k, p, c, b)
+            Kd, J = leg_jacobian_rows(k, p, c, b)
             try:
                 dx = np.linalg.solve(J, Kd * (dt * th))
             except np.linalg.LinAlgError:
@@ -635,7 +521,7 @@ class DKPSolver:
             Xp[3] += dx[:3]
             Xp[:3] = (pin.exp3(dx[3:]) @ X[:3].T).T
             Xc = Xp.copy()
-            b1 = proximal_points(d, t1 * th)
+            b1 = elbow_points(k, t1 * th)
             ok = self.newton(Xc, b1, max_iter=6)
             total_iter += self.iterations
             if ok:
@@ -652,14 +538,7 @@ class DKPSolver:
                                         f"(step {dt:.2g}): theta is out of the workspace or the path "
                                         "crosses a singularity", total_iter, self.residual)
         self.iterations = total_iter
-        return self._to_pose(X)
-
-
-def _solver(design: Design) -> DKPSolver:
-    s = design._cache.get("dkp")
-    if s is None:
-        s = design._cache["dkp"] = DKPSolver(design)
-    return s
+        return self.pose_from_unknowns(X)
 
 
 def forward_kinematics(design: Design, theta, guess=None, *, tol: float | None = None,
@@ -669,11 +548,11 @@ def forward_kinematics(design: Design, theta, guess=None, *, tol: float | None =
     ``guess``: a pose to start Newton from (e.g. the previous control tick's
     pose); None for a cold start by continuation from home.  ``tol`` (m, on
     the leg lengths; default 1e-12) and ``max_iter`` (default 25) as in
-    :class:`DKPSolver`; in a loop, keep one ``DKPSolver`` instead.  Raises
-    :class:`NoConvergence`.
+    :class:`DKPSolver`; in a loop, keep one ``DKPSolver`` instead (this
+    function makes one per call, so calls from several threads are
+    independent).  Raises :class:`NoConvergence`, and :class:`InvalidInput`
+    for a bad theta or guess.
     """
-    if tol is None and max_iter is None:
-        return _solver(design).solve(theta, guess)
     return DKPSolver(design, tol=1e-12 if tol is None else tol,
                      max_iter=25 if max_iter is None else max_iter).solve(theta, guess)
 
@@ -684,11 +563,11 @@ def assembly_modes(design: Design, theta, n_starts: int = 500, seed: int = 0,
     from ``n_starts`` random poses (positions uniform in a ball of ``radius``
     around home, default the reach h + b of the legs; orientations uniform).
     Sorted by distance to the home pose."""
-    th = _theta6(theta)
-    k = _kin(design)
+    th = angles6(theta)
+    k = design.legs
     rng = np.random.default_rng(seed)
     radius = float((k.h + k.blen).max()) if radius is None else radius
-    b = proximal_points(design, th)
+    b = elbow_points(k, th)
     solver = DKPSolver(design, max_iter=40)
     found: list[np.ndarray] = []
     home = design.home
@@ -697,10 +576,10 @@ def assembly_modes(design: Design, theta, n_starts: int = 500, seed: int = 0,
         pos = home.translation + radius * rng.random() ** (1 / 3) * v / np.linalg.norm(v)
         q = rng.normal(size=4)
         q /= np.linalg.norm(q)
-        X = DKPSolver._from_pose(pin.SE3(pin.Quaternion(q[3], q[0], q[1], q[2]).toRotationMatrix(), pos))
+        X = DKPSolver.unknowns_from_pose(pin.SE3(pin.Quaternion(q[3], q[0], q[1], q[2]).toRotationMatrix(), pos))
         if not solver.newton(X, b):
             continue
         if not any(np.abs(X - Y).max() < dedupe_tol for Y in found):
             found.append(X.copy())
-    poses = [DKPSolver._to_pose(X) for X in found]
+    poses = [DKPSolver.pose_from_unknowns(X) for X in found]
     return sorted(poses, key=lambda M: np.linalg.norm(pin.log6(home.actInv(M)).vector))

@@ -8,7 +8,7 @@ rigid-body system::
       platform  (freejoint platform_free; body frame = platform frame P, placed at
                  the home pose, so qpos0 is home; sites legN_ball at C_i)
       legN_yoke     (at A_i, axes F_i of urdf.leg_joint_geometry; hinge legN_motor about z)
-        legN_proximal (hinge legN_twist about A_i B_i)
+        legN_proximal (hinge legN_spin about A_i B_i)
           legN_distal   (at B_i; hinge legN_elbow about the home leg-plane normal;
                          site legN_tip at the distal tip)
     equality  connect legN_ball_joint: body1 legN_distal, anchor = tip; body2 platform
@@ -52,10 +52,9 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .closed_loop import STANDARD_GRAVITY
-from .conventions import N_LEGS
+from .conventions import N_LEGS, STANDARD_GRAVITY
 from .design import Design
-from .urdf import _slender_inertia, elbow_joint_limits, leg_joint_geometry, leg_names
+from .urdf import elbow_joint_limits, leg_joint_geometry, leg_names, slender_inertia
 
 __all__ = ["mjcf_string", "write_mjcf", "StateMap", "MJCF_NAME", "DEFAULT_TIMESTEP", "DEFAULT_EQ_SOLREF",
            "DEFAULT_EQ_SOLIMP", "equality_names"]
@@ -148,7 +147,7 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
         n = leg_names(i)
         F, r_loc, nr, d_loc, nd, e = leg_joint_geometry(design, i)
         lo, hi = design.limits.theta[i]
-        tlo, thi = design.limits.twist
+        slo, shi = design.limits.spin
         elo, ehi = elbow_joint_limits(design, i)
         rng = (lambda a, b: f' range="{_g(a)} {_g(b)}"') if limits else (lambda a, b: '')
         pr, di = design.proximal, design.distal
@@ -158,13 +157,13 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
             f'      <joint name="{n["motor"]}" type="hinge" axis="0 0 1"{rng(lo, hi)} armature="{_g(arm)}"{fr}/>\n'
             + _inertial(design.yoke.mass, np.zeros(3), design.yoke.transverse * np.eye(3), "      ")
             + f'      <body name="{n["proximal"]}">\n'
-            f'        <joint name="{n["twist"]}" type="hinge" axis="{_fmt(nr)}"{rng(tlo, thi)}/>\n'
-            + _inertial(pr.mass, pr.com_fraction * r_loc, _slender_inertia(pr, nr), "        ")
+            f'        <joint name="{n["spin"]}" type="hinge" axis="{_fmt(nr)}"{rng(slo, shi)}/>\n'
+            + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr), "        ")
             + f'        <geom name="{n["proximal"]}" type="capsule" size="{_g(sh.proximal_radius)}" '
             f'fromto="0 0 0 {_fmt(r_loc)}"/>\n'
             f'        <body name="{n["distal"]}" pos="{_fmt(r_loc)}">\n'
             f'          <joint name="{n["elbow"]}" type="hinge" axis="{_fmt(e)}"{rng(elo, ehi)}/>\n'
-            + _inertial(di.mass, di.com_fraction * d_loc, _slender_inertia(di, nd), "          ")
+            + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd), "          ")
             + f'          <geom name="{n["distal"]}" type="capsule" size="{_g(sh.distal_radius)}" '
             f'fromto="0 0 0 {_fmt(d_loc)}"/>\n'
             f'          <site name="{n["tip"]}" pos="{_fmt(d_loc)}"/>\n'
@@ -173,7 +172,7 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
     sref, simp = _fmt(eq_solref), _fmt(eq_solimp)
     for i in range(N_LEGS):
         n = leg_names(i)
-        d_loc = leg_joint_geometry(design, i)[3]
+        d_loc = leg_joint_geometry(design, i).distal
         # anchor in body1 (distal) coordinates; MuJoCo puts body2's anchor where the
         # point is at qpos0 (home), i.e. at C_i on the platform
         out.append(f'    <connect name="{equality_names(i)}" body1="{n["distal"]}" body2="platform" '
@@ -214,7 +213,7 @@ class StateMap:
         pin_q, pin_v, mj_q, mj_v = [], [], [], []
         for i in range(N_LEGS):
             n = leg_names(i)
-            for key in ("motor", "twist", "elbow"):
+            for key in ("motor", "spin", "elbow"):
                 jp = pm.joints[pm.getJointId(n[key])]
                 jm = mj_model.joint(n[key])
                 pin_q.append(jp.idx_q)
@@ -236,11 +235,13 @@ class StateMap:
         self.actuators = np.array([mj_model.actuator(leg_names(i)["motor"]).id for i in range(N_LEGS)])
 
     # ------------------------------------------------------------- helpers
-    def _rotation_pin(self, q) -> np.ndarray:
+    def platform_rotation_pin(self, q) -> np.ndarray:
+        """Platform rotation (3, 3) in a Pinocchio q."""
         x, y, z, w = np.asarray(q)[self.pin_quat]
         return pin.Quaternion(w, x, y, z).normalized().toRotationMatrix()
 
-    def _rotation_mj(self, qpos) -> np.ndarray:
+    def platform_rotation_mj(self, qpos) -> np.ndarray:
+        """Platform rotation (3, 3) in a MuJoCo qpos."""
         w, x, y, z = np.asarray(qpos)[self.mj_quat]
         return pin.Quaternion(w, x, y, z).normalized().toRotationMatrix()
 
@@ -258,7 +259,7 @@ class StateMap:
         v = np.asarray(v, dtype=float)
         qvel = np.zeros(self.nv)
         qvel[self.mj_v] = v[self.pin_v]
-        qvel[self.mj_lin] = self._rotation_pin(q) @ v[self.pin_lin]
+        qvel[self.mj_lin] = self.platform_rotation_pin(q) @ v[self.pin_lin]
         qvel[self.mj_ang] = v[self.pin_ang]
         return qvel
 
@@ -266,7 +267,7 @@ class StateMap:
         v, a = np.asarray(v, dtype=float), np.asarray(a, dtype=float)
         qacc = np.zeros(self.nv)
         qacc[self.mj_v] = a[self.pin_v]
-        qacc[self.mj_lin] = self._rotation_pin(q) @ (a[self.pin_lin] + np.cross(v[self.pin_ang], v[self.pin_lin]))
+        qacc[self.mj_lin] = self.platform_rotation_pin(q) @ (a[self.pin_lin] + np.cross(v[self.pin_ang], v[self.pin_lin]))
         qacc[self.mj_ang] = a[self.pin_ang]
         return qacc
 
@@ -284,13 +285,13 @@ class StateMap:
         qvel = np.asarray(qvel, dtype=float)
         v = np.zeros(self.clm.model.nv)
         v[self.pin_v] = qvel[self.mj_v]
-        v[self.pin_lin] = self._rotation_mj(qpos).T @ qvel[self.mj_lin]
+        v[self.pin_lin] = self.platform_rotation_mj(qpos).T @ qvel[self.mj_lin]
         v[self.pin_ang] = qvel[self.mj_ang]
         return v
 
     def a_from_qacc(self, qpos, qvel, qacc) -> np.ndarray:
         qvel, qacc = np.asarray(qvel, dtype=float), np.asarray(qacc, dtype=float)
-        R = self._rotation_mj(qpos)
+        R = self.platform_rotation_mj(qpos)
         a = np.zeros(self.clm.model.nv)
         a[self.pin_v] = qacc[self.mj_v]
         w = qvel[self.mj_ang]

@@ -1,8 +1,12 @@
 """Statics of the platform (paper section 5, eqs. 26-32).
 
-``tau = K^T J^-T f`` (eq. 30) gives the motor torques (Nm) that balance a
-wrench ``f = [force, moment about P]`` (base frame, see conventions) applied by
-the platform on its environment; ``f = J^T K^-T tau`` (eq. 32) is the inverse.
+Wrenches are ``[force, moment about P]`` acting on the platform, base frame
+(:mod:`urs6_pin.conventions`).  The motors, through the legs, apply the
+*actuation* wrench ``w = J^T K^-1 tau`` (eq. 32) to the platform for motor
+torques ``tau`` (Nm), and ``tau = K J^-T w`` (eq. 30) gives the torques for a
+wanted actuation wrench.  In static balance without gravity the actuation
+wrench balances the external one (``w = -external_wrench``), and it is the
+wrench the platform exerts on its environment: the paper's ``f``.
 """
 from __future__ import annotations
 
@@ -10,32 +14,30 @@ import numpy as np
 
 from .design import Design
 from .exceptions import SingularConfiguration
-from .kinematics import _kin, _check_k, _kj, _legs_state, _vec6, _theta6, SINGULAR_TOL
+from .inputs import angles6, vector6
+from .kinematics import dimensionless_jacobian, jacobians_diag
+from .legs import SINGULAR_TOL, check_serial_singularity
 
-__all__ = ["joint_torques", "platform_wrench"]
+__all__ = ["joint_torques", "platform_wrench", "load_torques_along_vertical", "AXIS_DIRECTIONS"]
 
 
 def joint_torques(design: Design, pose, wrench, theta=None) -> np.ndarray:
-    """Motor torques (6,), Nm, for the platform to exert ``wrench`` (eq. 30).
+    """Motor torques (6,), Nm, whose actuation wrench on the platform is
+    ``wrench`` (eq. 30): what the platform then exerts on its environment.
     Raises :class:`SingularConfiguration` where J is singular."""
-    k = _kin(design)
-    p, c, b, _ = _legs_state(design, pose, theta)
-    Kd, J = _kj(k, p, c, b)
-    Jn = J / k.h[:, None]
-    Jn[:, 3:] /= k.char_length
-    if np.linalg.svd(Jn, compute_uv=False)[-1] < SINGULAR_TOL:
+    Kd, J = jacobians_diag(design, pose, theta)
+    if np.linalg.svd(dimensionless_jacobian(design, J), compute_uv=False)[-1] < SINGULAR_TOL:
         raise SingularConfiguration("J is singular at this pose (parallel singularity): "
                                     "no motor torques balance a general wrench")
-    return Kd * np.linalg.solve(J.T, _vec6(wrench, "wrench"))
+    return Kd * np.linalg.solve(J.T, vector6(wrench, "wrench"))
 
 
 def platform_wrench(design: Design, pose, torques, theta=None) -> np.ndarray:
-    """Wrench (6,) ``[force, moment]`` the platform exerts for motor torques (eq. 32)."""
-    k = _kin(design)
-    p, c, b, _ = _legs_state(design, pose, theta)
-    Kd, J = _kj(k, p, c, b)
-    _check_k(Kd, k)
-    return J.T @ (_theta6(torques, "torques") / Kd)
+    """The actuation wrench (6,) ``[force, moment]`` the motor ``torques`` (Nm)
+    apply to the platform (eq. 32)."""
+    Kd, J = jacobians_diag(design, pose, theta)
+    check_serial_singularity(Kd, design.legs)
+    return J.T @ (angles6(torques, "torques") / Kd)
 
 
 AXIS_DIRECTIONS = {"+X": (1, 0, 0), "-X": (-1, 0, 0), "+Y": (0, 1, 0), "-Y": (0, -1, 0),
@@ -50,8 +52,9 @@ def load_torques_along_vertical(design: Design, load: float = 3.0, span: float =
     force direction.
 
     Returns ``z`` (n,) (m, relative to home) and a dict direction name ->
-    torques (n, 6).  The motors hold the load: the platform exerts ``-load``
-    on its environment, ``tau = K^T J^-T (-w)`` (eq. 30)."""
+    torques (n, 6).  The motors hold the load: the load is an external
+    wrench ``w`` on the platform, the actuation wrench balances it,
+    ``tau = K J^-T (-w)`` (eq. 30)."""
     z = np.linspace(-span, span, n)
     out = {}
     for name, d in directions.items():

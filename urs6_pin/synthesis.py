@@ -33,30 +33,45 @@ dense grids, coal for interference): :func:`verify_design`.
 """
 from __future__ import annotations
 
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field, asdict
 import json
 import math
 import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
+from .clearance import clearances
 from .design import Design
 from .design_writer import write_design
-from .exceptions import DesignError, InvalidInput
+from .exceptions import DesignError, InvalidInput, Urs6Error
 from .geometry import LegGeometry, SymmetricGeometry, build_design
-from .workspace import (TargetWorkspace, WorkspaceClassification, _state, _dimensionless, _force_moment,
-                        _home_det_sign, ball_grid, classify, interference_free, largest_orientation_sphere,
-                        orientation_set_holds, pose_measures, tilt_torsion_set, useful_region)
-from .clearance import clearances
-from .kinematics import _kin
+from .kinematics import dimensionless_jacobian
+from .workspace import (
+    TargetWorkspace,
+    WorkspaceClassification,
+    ball_grid,
+    classify,
+    guaranteed_force_moment,
+    interference_free,
+    largest_orientation_sphere,
+    leg_state_batch,
+    orientation_set_holds,
+    pose_measures,
+    tilt_torsion_set,
+    useful_region,
+)
 
 __all__ = ["SymmetricGeometry", "Targets", "Problem", "synthesise", "SynthesisResult", "verify_design", "Verification",
-           "SerialEvaluator", "ProcessEvaluator", "DaskEvaluator", "write_outputs"]
+           "SerialEvaluator", "ProcessEvaluator", "DaskEvaluator", "SchedulerUnreachable", "write_outputs"]
 
 BAD = 100.0        # cost of a degenerate candidate (no valid design)
+
+
+class SchedulerUnreachable(Urs6Error):
+    """The Dask scheduler given to :class:`DaskEvaluator` did not answer."""
 
 # bounds of SymmetricGeometry's fields (m, rad)
 SYMMETRIC_BOUNDS = np.array([(0.08, 0.22), (math.radians(5), math.radians(55)), (-math.pi, math.pi), (-1.2, 1.2),
@@ -197,14 +212,15 @@ class Problem:
                                 np.tile(rot, (len(Po), 1, 1))])
             P = np.concatenate([Ph[inside], np.repeat(Po, len(rot), axis=0)])
         else:
-            R, P = self._poses(d)
-        s = _state(d, R, P)
-        dl = -np.einsum("nji,nkj->nki", R, s.d)                          # C -> B in the platform frame
+            R, P = self.poses(d)
+        s = leg_state_batch(d, R, P)
+        dl = -np.einsum("nji,nkj->nki", R, s.cmb)                        # C -> B in the platform frame
         dl /= np.linalg.norm(dl, axis=-1, keepdims=True)
         reach = s.reach_margin >= 0
-        return d.replace(ball_axes=_frozen(socket_axes(dl[reach] if reach.any() else dl)))
+        return d.replace(ball_axis=_frozen(socket_axes(dl[reach] if reach.any() else dl)))
 
-    def _poses(self, d: Design, names=("home", "orient")):
+    def poses(self, d: Design, names=("home", "orient")):
+        """Rotations (N, 3, 3) and positions (N, 3), base frame, of the named sample sets for design ``d``."""
         R = np.concatenate([self.samples[k][0] for k in names])
         P = np.concatenate([self.samples[k][1] for k in names]) + d.home.translation
         return d.home.rotation @ R, P
@@ -221,7 +237,7 @@ class Problem:
         terms = []
         lim = d.limits
         for name in ("home", "orient", "goal"):
-            R, P = self._poses(d, (name,))
+            R, P = self.poses(d, (name,))
             m = _criteria(d, R, P, need_force=(name == "home"), need_clearance=(name != "goal"))
             if name == "goal":
                 ok = ((m["k_signed"] > t.k_threshold) & (m["sigma_signed"] > t.sigma_threshold)
@@ -283,28 +299,28 @@ def _frozen(x):
 
 def _criteria(d: Design, R, P, *, need_force: bool, need_clearance: bool) -> dict:
     """Per-pose continuous criteria of a sample block (arrays (N,))."""
-    s = _state(d, R, P)
-    k = _kin(d)
+    s = leg_state_batch(d, R, P)
+    k = d.legs
     m = s.reach_margin
     out = {"k_signed": np.sign(m) * np.sqrt(np.abs(m))}
-    sig = np.linalg.svd(_dimensionless(d, s.J), compute_uv=False)[:, -1]
+    sig = np.linalg.svd(dimensionless_jacobian(d, s.J), compute_uv=False)[:, -1]
     det = np.linalg.det(s.J)
-    out["sigma_signed"] = np.where(np.sign(det) == _home_det_sign(d), sig, -sig)
+    out["sigma_signed"] = np.where(np.sign(det) == k.home_det_sign, sig, -sig)
     out["theta_max"] = np.abs(s.theta).max(1)
-    cos_el = np.clip(-np.einsum("nij,nij->ni", s.bma, s.d) / (k.blen * k.h), -1, 1)
+    cos_el = np.clip(-np.einsum("nij,nij->ni", s.bma, s.cmb) / (k.blen * k.h), -1, 1)
     out["elbow_min"], out["elbow_max"] = np.arccos(cos_el.max(1)), np.arccos(cos_el.min(1))
-    cc = np.clip(-np.einsum("nij,nij->ni", s.Rax, s.d) / k.h, -1, 1)
+    cc = np.clip(-np.einsum("nij,nij->ni", s.Rax, s.cmb) / k.h, -1, 1)
     out["cone"] = np.arccos(cc.min(1))
     if need_clearance:
         b = d.a + s.bma
-        c = b + s.d
+        c = b + s.cmb
         cl = clearances(d, b, c, P, R)
         out["clearance"] = np.minimum.reduce([cl["links"], cl["link_motor"], cl["base_plate"],
                                               cl["platform_tool"], np.full(len(P), cl["motors"])])
     if need_force:
         with np.errstate(all="ignore"):
             try:
-                out["force"] = _force_moment(d, s, d.motor.continuous_torque)[0]
+                out["force"] = guaranteed_force_moment(s, d.motor.continuous_torque)[0]
             except np.linalg.LinAlgError:
                 out["force"] = np.zeros(len(P))
         out["force"] = np.where(m >= 0, out["force"], 0.0)
@@ -347,8 +363,8 @@ class ProcessEvaluator:
 
     def __init__(self, problem: Problem, workers: int | None = None):
         self.problem = problem
-        self.pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
-                                        initializer=_init_worker, initargs=(problem,))
+        self.workers = int(workers or os.cpu_count() or 1)
+        self.pool = ProcessPoolExecutor(max_workers=self.workers, initializer=_init_worker, initargs=(problem,))
 
     def map(self, Z) -> list[float]:
         return list(self.pool.map(_worker_cost, [np.asarray(z) for z in Z], chunksize=1))
@@ -362,11 +378,19 @@ class DaskEvaluator:
     scheduler (e.g. ``tcp://127.0.0.1:8786``) or a ``distributed.Client``.
     The problem is scattered to every worker once."""
 
-    def __init__(self, problem: Problem, address):
+    def __init__(self, problem: Problem, address, timeout: float = 10.0):
         from distributed import Client
         self.problem = problem
         self._own = not isinstance(address, Client)
-        self.client = Client(address) if self._own else address
+        if self._own:
+            try:
+                self.client = Client(address, timeout=timeout)
+            except (OSError, TimeoutError) as e:
+                raise SchedulerUnreachable(f"cannot reach the Dask scheduler at {address} within {timeout:g} s "
+                                           f"({type(e).__name__}: {e}); start it (dask scheduler) or check "
+                                           "the address, or use the local process pool") from None
+        else:
+            self.client = address
         self._problem_future = self.client.scatter(problem, broadcast=True)
 
     def map(self, Z) -> list[float]:

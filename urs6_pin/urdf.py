@@ -5,7 +5,7 @@ The URDF is the robot opened into a tree: the platform hangs from the base on a
 ``revolute`` joints::
 
     base --legN_motor (axis u_i, at A_i)--> legN_yoke
-         --legN_twist (axis A_i B_i)------> legN_proximal
+         --legN_spin (axis A_i B_i)-------> legN_proximal
          --legN_elbow (at B_i, axis normal to the home leg plane)--> legN_distal
          --legN_tip_fixed-----------------> legN_tip   (distal tip, |B_i tip| = h_i)
     platform --legN_ball_fixed------------> legN_ball  (C_i on the platform)
@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import yaml
@@ -29,7 +30,7 @@ from .conventions import N_LEGS
 from .design import Design, LinkInertia
 
 __all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names", "leg_joint_geometry",
-           "elbow_joint_limits", "URDF_NAME", "CLOSURES_NAME"]
+           "LegJointGeometry", "elbow_joint_limits", "slender_inertia", "URDF_NAME", "CLOSURES_NAME"]
 
 URDF_NAME = "urs6.urdf"
 CLOSURES_NAME = "urs6_closures.yaml"
@@ -39,7 +40,7 @@ MAX_JOINT_VELOCITY = 20.0   # rad/s, a URDF attribute only: the robot is slow by
 def leg_names(i: int) -> dict:
     """Joint and frame names of leg i (0-based)."""
     n = f"leg{i + 1}"
-    return dict(motor=f"{n}_motor", twist=f"{n}_twist", elbow=f"{n}_elbow", yoke=f"{n}_yoke",
+    return dict(motor=f"{n}_motor", spin=f"{n}_spin", elbow=f"{n}_elbow", yoke=f"{n}_yoke",
                 proximal=f"{n}_proximal", distal=f"{n}_distal", tip=f"{n}_tip", ball=f"{n}_ball")
 
 
@@ -59,13 +60,23 @@ def _leg_frame(u: np.ndarray, r: np.ndarray) -> np.ndarray:
     return np.column_stack([x, np.cross(u, x), u])
 
 
-def leg_joint_geometry(design: Design, i: int):
-    """Joint frames of leg i as the URDF has them (all zero at home):
+class LegJointGeometry(NamedTuple):
+    """Joint frames of one leg as the URDF has them (all joint angles zero at
+    home).  ``motor_frame`` (3, 3): rotation of the motor joint frame at A_i
+    in the base frame (z = u_i); in that frame: ``crank`` = B_i - A_i at
+    home, ``spin_axis`` its unit vector (the U joint's second axis),
+    ``distal`` = C_i - B_i at home, ``distal_axis`` its unit vector, and
+    ``elbow_axis`` = spin_axis x distal_axis normalised (the elbow's axis)."""
+    motor_frame: np.ndarray
+    crank: np.ndarray
+    spin_axis: np.ndarray
+    distal: np.ndarray
+    distal_axis: np.ndarray
+    elbow_axis: np.ndarray
 
-    ``F`` rotation of the motor joint frame at A_i in the base frame (z = u_i);
-    in that frame: ``r_loc`` = B_i - A_i at home, ``nr`` its unit vector (the
-    twist axis), ``d_loc`` = C_i - B_i at home, ``nd`` its unit vector, and
-    ``e`` = nr x nd normalised (the elbow axis)."""
+
+def leg_joint_geometry(design: Design, i: int) -> LegJointGeometry:
+    """The :class:`LegJointGeometry` of leg i (0-based)."""
     c_home = design.home.act(design.c_platform[i])
     r = design.b0[i] - design.a[i]
     F = _leg_frame(design.u[i], r)
@@ -75,10 +86,12 @@ def leg_joint_geometry(design: Design, i: int):
     nd = d_loc / np.linalg.norm(d_loc)
     e = np.cross(nr, nd)
     e /= np.linalg.norm(e)
-    return F, r_loc, nr, d_loc, nd, e
+    return LegJointGeometry(F, r_loc, nr, d_loc, nd, e)
 
 
-def _slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
+def slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
+    """Inertia tensor (3, 3) about the centre of mass of a slender link along
+    the unit vector ``n``, kg m^2."""
     return link.transverse * (np.eye(3) - np.outer(n, n)) + link.axial * np.outer(n, n)
 
 
@@ -116,7 +129,7 @@ def urdf_string(design: Design) -> str:
         a = design.a[i]
         F, r_loc, nr, d_loc, nd, e = leg_joint_geometry(design, i)
         lo, hi = design.limits.theta[i]
-        tlo, thi = design.limits.twist
+        slo, shi = design.limits.spin
         elo, ehi = elbow_joint_limits(design, i)
         out.append(f'  <!-- leg {i + 1} -->\n')
         out.append(f'  <joint name="{n["motor"]}" type="revolute">\n    <parent link="base"/>\n'
@@ -125,20 +138,20 @@ def urdf_string(design: Design) -> str:
                    f'effort="{effort:.17g}" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
         Iy = design.yoke.transverse * np.eye(3)
         out.append(f'  <link name="{n["yoke"]}">\n' + _inertial(design.yoke.mass, np.zeros(3), Iy) + '  </link>\n')
-        out.append(f'  <joint name="{n["twist"]}" type="revolute">\n    <parent link="{n["yoke"]}"/>\n'
+        out.append(f'  <joint name="{n["spin"]}" type="revolute">\n    <parent link="{n["yoke"]}"/>\n'
                    f'    <child link="{n["proximal"]}"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n'
-                   f'    <axis xyz="{_fmt(nr)}"/>\n    <limit lower="{tlo:.17g}" upper="{thi:.17g}" '
+                   f'    <axis xyz="{_fmt(nr)}"/>\n    <limit lower="{slo:.17g}" upper="{shi:.17g}" '
                    f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
         pr = design.proximal
         out.append(f'  <link name="{n["proximal"]}">\n'
-                   + _inertial(pr.mass, pr.com_fraction * r_loc, _slender_inertia(pr, nr)) + '  </link>\n')
+                   + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr)) + '  </link>\n')
         out.append(f'  <joint name="{n["elbow"]}" type="revolute">\n    <parent link="{n["proximal"]}"/>\n'
                    f'    <child link="{n["distal"]}"/>\n    <origin xyz="{_fmt(r_loc)}" rpy="0 0 0"/>\n'
                    f'    <axis xyz="{_fmt(e)}"/>\n    <limit lower="{elo:.17g}" upper="{ehi:.17g}" '
                    f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
         di = design.distal
         out.append(f'  <link name="{n["distal"]}">\n'
-                   + _inertial(di.mass, di.com_fraction * d_loc, _slender_inertia(di, nd)) + '  </link>\n')
+                   + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd)) + '  </link>\n')
         out.append(f'  <joint name="{n["tip"]}_fixed" type="fixed">\n    <parent link="{n["distal"]}"/>\n'
                    f'    <child link="{n["tip"]}"/>\n    <origin xyz="{_fmt(d_loc)}" rpy="0 0 0"/>\n  </joint>\n'
                    f'  <link name="{n["tip"]}"/>\n')

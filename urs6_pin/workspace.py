@@ -23,10 +23,10 @@ urs6_pin.rotations).  Positions in m, base frame; angles in rad.
 """
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
 import math
 import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -34,10 +34,12 @@ import pinocchio as pin
 
 from .design import Design
 from .exceptions import InvalidInput
-from .kinematics import _kin, _root, singularity_measures
+from .kinematics import dimensionless_jacobian
+from .legs import ikp_root
 from .rotations import tilt_torsion_to_rotation
 
-__all__ = ["TargetWorkspace", "WorkspaceClassification", "PoseMeasures", "classify", "pose_measures",
+__all__ = ["TargetWorkspace", "VERIFIED_WORKSPACE", "LegStateBatch", "leg_state_batch", "guaranteed_force_moment",
+           "WorkspaceClassification", "PoseMeasures", "classify", "pose_measures",
            "ball_grid", "plane_slice", "useful_region", "interference_free", "shutdown_pools", "tilt_torsion_set",
            "OrientationRange", "orientation_ranges", "orientation_set_holds", "largest_orientation_sphere"]
 
@@ -84,6 +86,14 @@ class TargetWorkspace:
         return [pin.SE3(R[i], p[i]) for i in range(n)]
 
 
+VERIFIED_WORKSPACE = TargetWorkspace(radius=0.05)
+"""The 6D set the shipped design is verified to reach (its synthesis report,
+``robot_description/synthesis/report.md``): tilt up to 30 deg at any azimuth
+with torsion up to +-60 deg throughout the 10 cm sphere around home.  Tests
+and benchmarks sample it; the 12 cm sphere of :class:`TargetWorkspace`'s
+default is the stretch goal, reached only at the home orientation."""
+
+
 # ------------------------------------------------------------------ shared leg state
 def _as_poses(rotations, positions):
     P = np.asarray(positions, dtype=float)
@@ -99,26 +109,27 @@ def _as_poses(rotations, positions):
     return R, P
 
 
-class _State(NamedTuple):
+class LegStateBatch(NamedTuple):
+    """The legs at a block of m poses (working mode), each quantity computed
+    once: base frame, metres."""
     reach_margin: np.ndarray     # (m,) min normalised discriminant (< 0: a leg cannot reach)
-    theta: np.ndarray            # (m, 6)
-    cos_t: np.ndarray
-    sin_t: np.ndarray
+    theta: np.ndarray            # (m, 6) motor angles, rad
+    cos_t: np.ndarray            # (m, 6)
+    sin_t: np.ndarray            # (m, 6)
     bma: np.ndarray              # (m, 6, 3) b - a
-    d: np.ndarray                # (m, 6, 3) c - b
+    cmb: np.ndarray              # (m, 6, 3) c - b, the distal links
     Kd: np.ndarray               # (m, 6) K_ii
     J: np.ndarray                # (m, 6, 6)
     Rax: np.ndarray              # (m, 6, 3) socket axes in the base frame
 
 
-def _state(design: Design, R: np.ndarray, P: np.ndarray) -> _State:
-    """IKP in the working mode and the Jacobians of one block of poses, each
-    quantity computed once (the same formulas as kinematics.jacobians_batch)."""
-    k = _kin(design)
+def leg_state_batch(design: Design, R: np.ndarray, P: np.ndarray) -> LegStateBatch:
+    """IKP in the working mode and the Jacobians of one block of poses
+    (rotations (m, 3, 3), positions (m, 3); the formulas of
+    urs6_pin.legs, as kinematics.jacobians_batch, fused).  The values of
+    unreachable poses are those of the clamped IKP and mean nothing."""
+    k = design.legs
     m = len(P)
-    if "ws_uxvm" not in design._cache:                              # u x v, u x m: K_ii = cos (ca.uxv) + sin (ca.uxm)
-        design._cache["ws_uxvm"] = (np.cross(k.u, k.v), np.cross(k.u, k.m))
-    uxv, uxm = design._cache["ws_uxvm"]
     Rf = np.ascontiguousarray(R).reshape(3 * m, 3)
     cp = (Rf @ k.cp.T).reshape(m, 3, 6).transpose(0, 2, 1)           # R c_i^P
     Rax = (Rf @ design.ball_axis.T).reshape(m, 3, 6).transpose(0, 2, 1)
@@ -129,33 +140,19 @@ def _state(design: Design, R: np.ndarray, P: np.ndarray) -> _State:
     disc = L * L + M * M - K * K
     margin = (disc / (2 * k.norm_k) ** 2).min(1)
     sq = np.sqrt(np.maximum(disc, 0.0)) * k.mode_sign
-    th = _root(K, L, M, sq)
+    th = ikp_root(K, L, M, sq)
     cs, sn = np.cos(th), np.sin(th)
     bma = k.w + cs[..., None] * k.v + sn[..., None] * k.m
-    d = ca - bma
-    Kd = cs * np.einsum("nij,ij->ni", ca, uxv) + sn * np.einsum("nij,ij->ni", ca, uxm)
+    cmb = ca - bma
+    Kd = cs * np.einsum("nij,ij->ni", ca, k.uxv) + sn * np.einsum("nij,ij->ni", ca, k.uxm)
     J = np.empty((m, 6, 6))
-    J[..., :3] = d
+    J[..., :3] = cmb
     x, y, z = cp[..., 0], cp[..., 1], cp[..., 2]
-    dx, dy, dz = d[..., 0], d[..., 1], d[..., 2]
+    dx, dy, dz = cmb[..., 0], cmb[..., 1], cmb[..., 2]
     J[..., 3] = y * dz - z * dy
     J[..., 4] = z * dx - x * dz
     J[..., 5] = x * dy - y * dx
-    return _State(margin, th, cs, sn, bma, d, Kd, J, Rax)
-
-
-def _home_det_sign(design: Design) -> float:
-    s = design._cache.get("ws_home_sign")
-    if s is None:
-        s = design._cache["ws_home_sign"] = float(np.sign(singularity_measures(design, design.home).det_J))
-    return s
-
-
-def _dimensionless(design: Design, J: np.ndarray) -> np.ndarray:
-    k = _kin(design)
-    Jn = J / k.h[:, None]
-    Jn[..., 3:] /= k.char_length
-    return Jn
+    return LegStateBatch(margin, th, cs, sn, bma, cmb, Kd, J, Rax)
 
 
 def _smallest_singular_above(Jn: np.ndarray, t: float) -> np.ndarray:
@@ -215,9 +212,10 @@ def _gram_inverse(Jn: np.ndarray, t: float):
     return pd, sigma_ok, np.einsum("rkn,ckn->rcn", H[:3], JnT)
 
 
-def _force_moment(design: Design, s: _State, tau_max: float):
-    """Guaranteed force and moment (urs6_pin.force) of a block: row i of
-    A = K J^-T is K_ii times column i of J^-1."""
+def guaranteed_force_moment(s: LegStateBatch, tau_max: float):
+    """Guaranteed force (m,) and moment (m,) (urs6_pin.force) of a block of
+    poses with every motor limited to ``tau_max`` (Nm): row i of A = K J^-T is
+    K_ii times column i of J^-1."""
     Jinv = np.linalg.inv(s.J)
     rf = np.abs(s.Kd) * np.sqrt(np.einsum("nki,nki->ni", Jinv[:, :3, :], Jinv[:, :3, :]))
     rm = np.abs(s.Kd) * np.sqrt(np.einsum("nki,nki->ni", Jinv[:, 3:, :], Jinv[:, 3:, :]))
@@ -280,9 +278,6 @@ def classify(design: Design, rotations, positions, *, sigma_threshold: float = 0
     tau_max = design.motor.continuous_torque if tau_max is None else float(tau_max)
     out = {f: np.zeros(n, bool) for f in ("reachable", "theta_ok", "elbow_ok", "cone_ok", "regular", "strong")}
     vals = {f: np.zeros(n) for f in ("det_sign", "k_min", "force")}
-    _home_det_sign(design)
-    _kin(design)
-    _state(design, R[:1], P[:1])                  # fills the design's caches before the threads share it
     blocks = [(s0, min(n, s0 + CHUNK)) for s0 in range(0, n, CHUNK)]
     run = lambda blk: _classify_block(design, R, P, blk, out, vals, sigma_threshold, k_threshold,  # noqa: E731
                                       force_threshold, tau_max)
@@ -334,26 +329,26 @@ def _classify_in_processes(design, rotations, positions, n, kw) -> WorkspaceClas
 
 def _classify_block(design, R, P, blk, out, vals, sigma_threshold, k_threshold, force_threshold, tau_max):
     s0, e = blk
-    k = _kin(design)
+    k = design.legs
     lo, hi = design.limits.theta[:, 0], design.limits.theta[:, 1]
     cos_el_hi, cos_el_lo = math.cos(design.limits.elbow[0]), math.cos(design.limits.elbow[1])
-    s = _state(design, R[s0:e], P[s0:e])
+    s = leg_state_batch(design, R[s0:e], P[s0:e])
     reach = s.reach_margin >= 0
     out["reachable"][s0:e] = reach
     out["theta_ok"][s0:e] = reach & ((s.theta >= lo) & (s.theta <= hi)).all(1)
-    cos_el = -np.einsum("nij,nij->ni", s.bma, s.d) / (k.blen * k.h)
+    cos_el = -np.einsum("nij,nij->ni", s.bma, s.cmb) / (k.blen * k.h)
     out["elbow_ok"][s0:e] = reach & ((cos_el <= cos_el_hi) & (cos_el >= cos_el_lo)).all(1)
-    cc = -np.einsum("nij,nij->ni", s.Rax, s.d) / k.h
+    cc = -np.einsum("nij,nij->ni", s.Rax, s.cmb) / k.h
     out["cone_ok"][s0:e] = reach & (cc >= math.cos(design.limits.ball_cone)).all(1)
     ds = np.sign(np.linalg.det(s.J))
     km = (np.abs(s.Kd) / k.norm_k).min(1)
-    reg = reach & (ds == _home_det_sign(design)) & (km > k_threshold)
+    reg = reach & (ds == k.home_det_sign) & (km > k_threshold)
     vals["det_sign"][s0:e] = np.where(reach, ds, 0.0)
     vals["k_min"][s0:e] = np.where(reach, km, 0.0)
     if force_threshold is None:
         if reg.any():
             idx = np.flatnonzero(reg)
-            reg[idx] = _smallest_singular_above(_dimensionless(design, s.J[idx]), sigma_threshold)
+            reg[idx] = _smallest_singular_above(dimensionless_jacobian(design, s.J[idx]), sigma_threshold)
         out["regular"][s0:e] = reg
         out["strong"][s0:e] = reach
         return
@@ -362,7 +357,7 @@ def _classify_block(design, R, P, blk, out, vals, sigma_threshold, k_threshold, 
     good = reach & (ds != 0)
     if good.any():
         idx = np.flatnonzero(good)
-        pd, sig_ok, X = _gram_inverse(_dimensionless(design, s.J[idx]), sigma_threshold)
+        pd, sig_ok, X = _gram_inverse(dimensionless_jacobian(design, s.J[idx]), sigma_threshold)
         reg[idx] &= sig_ok
         col = np.sqrt(np.einsum("rcn,rcn->nc", X, X)) / k.h              # |(J^-1)[:3, i]|
         f[idx] = np.where(pd, tau_max / (np.abs(s.Kd[idx]) * col).max(1), 0.0)
@@ -398,23 +393,23 @@ def pose_measures(design: Design, rotations, positions, *, tau_max: float | None
     """:class:`PoseMeasures` of N poses (rotations (N, 3, 3) or (3, 3))."""
     R, P = _as_poses(rotations, positions)
     tau_max = design.motor.continuous_torque if tau_max is None else float(tau_max)
-    k = _kin(design)
+    k = design.legs
     parts = []
     for s0 in range(0, len(P), CHUNK):
         e = min(len(P), s0 + CHUNK)
-        s = _state(design, R[s0:e], P[s0:e])
-        cos_el = np.clip(-np.einsum("nij,nij->ni", s.bma, s.d) / (k.blen * k.h), -1, 1)
-        cc = np.clip(-np.einsum("nij,nij->ni", s.Rax, s.d) / k.h, -1, 1)
-        sig = np.linalg.svd(_dimensionless(design, s.J), compute_uv=False)[:, -1]
+        s = leg_state_batch(design, R[s0:e], P[s0:e])
+        cos_el = np.clip(-np.einsum("nij,nij->ni", s.bma, s.cmb) / (k.blen * k.h), -1, 1)
+        cc = np.clip(-np.einsum("nij,nij->ni", s.Rax, s.cmb) / k.h, -1, 1)
+        sig = np.linalg.svd(dimensionless_jacobian(design, s.J), compute_uv=False)[:, -1]
         with np.errstate(divide="ignore", invalid="ignore"):
             try:
-                f, mo = _force_moment(design, s, tau_max)
+                f, mo = guaranteed_force_moment(s, tau_max)
             except np.linalg.LinAlgError:         # an exactly singular J in the block: one by one
                 f, mo = np.zeros(len(s.J)), np.zeros(len(s.J))
                 for i in range(len(s.J)):
                     try:
-                        f[i], mo[i] = (x[0] for x in _force_moment(
-                            design, s._replace(J=s.J[i:i + 1], Kd=s.Kd[i:i + 1]), tau_max))
+                        f[i], mo[i] = (x[0] for x in guaranteed_force_moment(
+                            s._replace(J=s.J[i:i + 1], Kd=s.Kd[i:i + 1]), tau_max))
                     except np.linalg.LinAlgError:
                         pass
         parts.append((s.reach_margin, np.abs(s.theta).max(1), np.arccos(cos_el.max(1)), np.arccos(cos_el.min(1)),

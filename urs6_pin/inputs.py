@@ -1,0 +1,115 @@
+"""Checks of the arguments that cross the public edges of urs6_pin.
+
+Every function here either returns its argument as the type the package works
+with (a float array of the expected shape, a ``pinocchio.SE3``) or raises
+:class:`~urs6_pin.exceptions.InvalidInput` naming the argument and saying what
+was expected: wrong types (a string, None), wrong shapes, NaN or inf, a
+rotation that is not a proper orthonormal matrix.  They are written for the
+1 kHz loop: the accepting path is a handful of cheap operations.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+
+from .exceptions import InvalidInput
+from .rotations import ORTHONORMAL_TOL
+
+__all__ = ["as_float_array", "vector6", "angles6", "finite_number", "check_rotation_translation", "as_pose"]
+
+
+def as_float_array(x, name: str, shape: tuple | None = None, what: str = "numbers") -> np.ndarray:
+    """``x`` as a float array (of ``shape`` if given), finite; else InvalidInput."""
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be {what}, got {x!r}") from None
+    if shape is not None and a.shape != shape:
+        raise InvalidInput(f"{name} must have shape {shape} ({what}), got shape {a.shape}")
+    if not np.isfinite(a).all():
+        raise InvalidInput(f"{name} contains NaN or inf: {x!r}")
+    return a
+
+
+def vector6(x, name: str) -> np.ndarray:
+    """A twist or wrench argument: 6 finite numbers ordered [linear, angular]."""
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be 6 numbers ordered [linear, angular], got {x!r}") from None
+    if a.shape != (6,):
+        raise InvalidInput(f"{name} must have shape (6,) ordered [linear, angular], got shape {a.shape}")
+    if not math.isfinite(a.sum()):
+        raise InvalidInput(f"{name} contains NaN or inf: {x!r}")
+    return a
+
+
+def angles6(theta, name: str = "theta") -> np.ndarray:
+    """Six finite motor angles (rad), or per-motor values (torques, rates)."""
+    try:
+        th = np.asarray(theta, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be 6 numbers (one per motor), got {theta!r}") from None
+    if th.shape != (6,):
+        raise InvalidInput(f"{name} must have shape (6,) (one value per motor), got shape {th.shape}")
+    if not math.isfinite(th @ th):
+        raise InvalidInput(f"{name} contains NaN or inf: {theta!r}")
+    return th
+
+
+def finite_number(x, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
+    """A finite real scalar (bools refused), optionally > 0 or >= 0."""
+    if isinstance(x, (bool, np.bool_)) or isinstance(x, str):
+        raise InvalidInput(f"{name} must be a number, got {x!r}")
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be a number, got {x!r}") from None
+    if not math.isfinite(v):
+        raise InvalidInput(f"{name} must be finite, got {v}")
+    if positive and not v > 0:
+        raise InvalidInput(f"{name} must be > 0, got {v}")
+    if nonnegative and v < 0:
+        raise InvalidInput(f"{name} must be >= 0, got {v}")
+    return v
+
+
+def check_rotation_translation(R: np.ndarray, p: np.ndarray, name: str = "pose") -> None:
+    """Raise InvalidInput unless R (3, 3) is a finite proper rotation (to
+    ``rotations.ORTHONORMAL_TOL``) and p (3,) finite.  Scalar Python: cheaper
+    than numpy on 3x3."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = R.ravel().tolist()
+    err = max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
+              abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
+              abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22))
+    if not err < ORTHONORMAL_TOL:                  # also catches NaN (comparisons with NaN are False)
+        if not np.isfinite(R).all():
+            raise InvalidInput(f"{name} rotation contains NaN or inf")
+        raise InvalidInput(f"{name} rotation is not orthonormal (max |R^T R - I| = {err:.3g})")
+    if r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20) < 0:
+        raise InvalidInput(f"{name} rotation is a reflection (det = -1)")
+    x, y, z = p.tolist()
+    if not math.isfinite(x + y + z):
+        raise InvalidInput(f"{name} translation contains NaN or inf")
+
+
+def as_pose(pose, name: str = "pose") -> pin.SE3:
+    """``pose`` as a validated ``pin.SE3``; accepts an SE3 or a 4x4
+    homogeneous matrix.  Raises InvalidInput on a wrong type or shape, NaN or
+    inf, a non-orthonormal rotation or a reflection."""
+    if isinstance(pose, pin.SE3):
+        check_rotation_translation(pose.rotation, pose.translation, name)
+        return pose
+    try:
+        T = np.asarray(pose, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be a pinocchio.SE3 or a 4x4 homogeneous matrix, got {pose!r}") from None
+    if T.shape != (4, 4):
+        raise InvalidInput(f"{name} must be a pinocchio.SE3 or a 4x4 homogeneous matrix, got shape {T.shape}")
+    if not np.isfinite(T).all() or np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-12:
+        raise InvalidInput(f"{name}: a 4x4 pose must be finite with last row [0, 0, 0, 1]")
+    R, p = T[:3, :3], T[:3, 3]
+    check_rotation_translation(R, p, name)
+    return pin.SE3(R.copy(), p.copy())
