@@ -116,13 +116,13 @@ def test_gravity_follows_the_moving_base(design):
     tilt = lambda t: pin.SE3(pin.exp3(np.array([0.5 * t, 0.0, 0.0])), np.zeros(3))  # noqa: E731
     sim = Simulator(design, base_motion=BaseMotion(tilt))
     sim.advance(0.5)
-    R = pin.exp3(np.array([0.5 * (sim.time - sim.h), 0.0, 0.0]))     # gravity of the last step's start
-    assert np.allclose(sim.clm.gravity, R.T @ np.array([0, 0, -9.80665]), atol=1e-9)
+    R = pin.exp3(np.array([0.5 * (sim.time - sim.physics_dt), 0.0, 0.0]))     # gravity of the last step's start
+    assert np.allclose(sim.gravity, R.T @ np.array([0, 0, -9.80665]), atol=1e-9)
     # a base accelerating upwards at 2 m/s^2 weighs the robot more
     lift = lambda t: pin.SE3(np.eye(3), np.array([0.0, 0.0, t * t]))  # noqa: E731
     sim = Simulator(design, base_motion=BaseMotion(lift))
     sim.advance(0.01)
-    assert np.allclose(sim.clm.gravity, [0, 0, -9.80665 - 2.0], atol=1e-6)
+    assert np.allclose(sim.gravity, [0, 0, -9.80665 - 2.0], atol=1e-6)
 
 
 def test_simulation_is_deterministic(design):
@@ -136,3 +136,79 @@ def test_simulation_is_deterministic(design):
         return np.array(out), sim.q
     (c1, q1), (c2, q2) = run(3), run(3)
     assert (c1 == c2).all() and (q1 == q2).all()
+
+
+# ------------------------------------------------------------------ end stops and the closure guard
+def test_unpowered_robot_comes_to_rest_on_its_stops_with_the_loop_closed(design):
+    """Zero current from home for 3 s: the cranks fall (at about 8 rad/s) onto
+    their lower stops and stay there, inside the motor range, every ball
+    joint closed to 1e-5 m at every tick; the stops are flagged."""
+    sim = Simulator(design, dt=1e-3)
+    lo, hi = design.limits.theta[:, 0], design.limits.theta[:, 1]
+    worst_gap, worst_out, fastest = 0.0, -np.inf, 0.0
+    sim.command_currents(np.zeros(6))
+    for _ in range(3000):
+        sim.advance()
+        worst_gap = max(worst_gap, sim.constraint_residual())
+        worst_out = max(worst_out, float(np.max(np.maximum(lo - sim.theta, sim.theta - hi))))
+        fastest = max(fastest, float(np.abs(sim.theta_dot).max()))
+    assert fastest > 5.0                                    # a real fall, not a creep
+    assert worst_gap <= 1e-5
+    assert worst_out <= 1e-9                                # never past a stop
+    assert np.allclose(sim.theta, lo, atol=1e-9)            # resting on the lower stops
+    assert np.abs(sim.theta_dot).max() < 1e-9 and sim.at_stop.all()
+    assert (sim.stop_torques > 0).all()                     # the stops hold the weight, pushing up
+    # no stop without need: at home with gravity compensation, none touched
+    still = Simulator(design)
+    still.command_currents(MotorDynamics(design).gravity_torques(still.q) / design.motor.torque_constant)
+    still.advance(0.05)
+    assert not still.at_stop.any()
+
+
+@pytest.mark.parametrize("signs", [(1, 1, 1, 1, 1, 1), (-1, -1, -1, -1, -1, -1), (1, -1, -1, -1, -1, 1)])
+def test_a_huge_current_demand_saturates_and_no_state_leaves_the_limits(design, signs):
+    """1e6 A demanded on every motor: the drives saturate (flagged), the motors
+    make at most their peak torque, the cranks are stopped at their limits
+    and the loop stays closed; no divergence."""
+    sim = Simulator(design, dt=1e-3)
+    lo, hi = design.limits.theta[:, 0], design.limits.theta[:, 1]
+    worst_gap, worst_out = 0.0, -np.inf
+    for _ in range(400):
+        sim.command_currents(1e6 * np.array(signs, dtype=float))
+        assert sim.saturated.all()
+        sim.advance()
+        assert np.abs(sim.motor_torques).max() <= design.motor.peak_torque
+        worst_gap = max(worst_gap, sim.constraint_residual())
+        worst_out = max(worst_out, float(np.max(np.maximum(lo - sim.theta, sim.theta - hi))))
+    assert worst_gap <= 1e-5 and worst_out <= 1e-9
+    assert sim.at_stop.any()
+    assert np.isfinite(sim.q).all() and np.isfinite(sim.v).all()
+
+
+def test_the_closure_guard_projects_when_the_gap_exceeds_its_bound(design):
+    """Without Baumgarte stabilisation the closures drift in a fast motion; the
+    guard puts the state back whenever the gap exceeds its bound, so the gap
+    seen after every tick stays below it, and the projection is counted."""
+    sim = Simulator(design, dt=1e-3, baumgarte=(0.0, 0.0), world_gravity=(0, 0, 0), closure_tolerance=1e-7,
+                    stops=False)
+    sim.reset(design.home, twist=5 * TWIST)
+    for _ in range(200):
+        sim.advance()
+        assert sim.constraint_residual() <= 1e-7
+    assert sim.projections > 0 and sim.max_closure_gap > 1e-7
+    # and with the guard off (an infinite bound) the same run drifts past it
+    free = Simulator(design, dt=1e-3, baumgarte=(0.0, 0.0), world_gravity=(0, 0, 0), closure_tolerance=np.inf,
+                     stops=False)
+    free.reset(design.home, twist=5 * TWIST)
+    free.advance(0.2)
+    assert free.constraint_residual() > 1e-7 and free.projections == 0
+
+
+def test_a_broken_state_raises_simulation_diverged_naming_the_cause(design):
+    sim = Simulator(design)
+    sim.q = sim.q.copy()
+    sim.q[sim.clm.motor_q[0]] += 2.5            # one crank turned by 143 deg alone: no assembly near
+    sim.clm.project = lambda *a, **k: (_ for _ in ()).throw(u.NoConvergence("stalled", 20, 0.1))
+    with pytest.raises(u.SimulationDiverged) as e:
+        sim.advance()
+    assert e.value.cause == "closure" and "ball joint" in str(e.value)

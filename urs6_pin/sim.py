@@ -1,22 +1,37 @@
-"""Simulator of the robot with its motors, drives and encoders.
+"""Simulator of the robot with its motors, drives, encoders and end stops.
 
 Physics: Pinocchio's constrained forward dynamics (``constraintDynamics``) on
-the closed-loop model, semi-implicit Euler at ``dt / substeps``, Baumgarte
-stabilisation of the six ball-joint closures and, optionally, an exact
-projection of (q, v) back onto the loop every ``project_every`` physics steps.
+the closed-loop model, semi-implicit Euler at ``dt / substeps`` (the physics
+step ``physics_dt``), Baumgarte stabilisation of the six ball-joint closures,
+and a *closure guard*: after every physics step the largest ball-joint gap is
+measured, and whenever it exceeds ``closure_tolerance`` (default 1e-6 m) the
+state is projected back onto the loop (DKP from the motor angles, warm from
+the current pose; passive angles in closed form; ``v = G theta_dot``).  If the
+projection fails (the motor angles have no assembly near the current pose: a
+singularity was crossed) the simulator raises :class:`SimulationDiverged`
+naming the cause.  ``project_every`` > 0 also projects every that many steps.
 
 Actuation: each drive is a current loop (ideal: the current follows the
 set-point) saturated at the drive's peak current; the motor makes
 ``torque_constant * current``, limited to the motor's peak torque; friction
-(viscous, and Coulomb smoothed as ``coulomb * tanh(theta_dot / 0.05 rad/s)``
-so that the explicit integrator stays stable) opposes the motion.  Encoders
-count ``counts_per_turn`` per turn, zeroed at home, with optional Gaussian
-noise (in counts) from a seeded generator: runs are deterministic per seed.
+(:func:`urs6_pin.friction.motor_friction`) opposes the motion.  Encoders count
+``counts_per_turn`` per turn, zeroed at home, with optional Gaussian noise (in
+counts) from a seeded generator: runs are deterministic per seed.
 
-Environment: an external wrench on the platform (``external_wrench``, e.g. a
-person pushing it) and contact models (objects with ``wrench(sim) -> (6,)``,
-see :mod:`urs6_pin.contact`) add wrenches on the platform, all as
-``[force, moment about P]`` in the base frame.
+End stops: every motor has a rigid mechanical stop at each end of its range
+(the design's ``limits.theta``), a unilateral constraint: when a step would
+carry a motor past a stop, the stops touched push back with the torques
+(>= 0 inwards, found by a small complementarity solve on the motor-space
+inverse inertia) that put each of them exactly on its stop at the end of the
+step: a perfectly inelastic impact, then contact for as long as the motor
+is pushed outwards.  ``at_stop`` (6,) flags the motors that touched a stop
+during the last :meth:`Simulator.advance`; ``stop_torques`` are the stops'
+torques of the last physics step (Nm).
+
+Environment: an ``external_wrench`` (the environment's wrench on the
+platform, e.g. a person pushing it) and contact models (objects with
+``wrench(sim) -> (6,)``, see :mod:`urs6_pin.contact`) add wrenches on the
+platform, all as ``[force, moment about P]`` in the base frame.
 
 Moving base: the base pose in the world follows ``base_motion`` (the passive
 arm moved by a person).  The simulation runs in the base frame with the
@@ -34,66 +49,76 @@ from typing import Callable, Sequence
 import numpy as np
 import pinocchio as pin
 
-from .closed_loop import ClosedLoopModel, STANDARD_GRAVITY
+from .closed_loop import ClosedLoopModel, gravity_motion
+from .conventions import GRAVITY_DOWN, leg_label
 from .design import Design
-from .exceptions import InvalidInput, Urs6Error
-from .kinematics import as_pose
+from .exceptions import InvalidInput, NoConvergence, SimulationDiverged
+from .friction import motor_friction
+from .inputs import angles6, as_float_array, as_pose, finite_number
 from .robot import Robot
 
-__all__ = ["Simulator", "BaseMotion", "SimulationDiverged"]
+__all__ = ["Simulator", "BaseMotion", "SimulationDiverged", "MAX_SUBDIVISIONS"]
 
-COULOMB_SMOOTHING = 0.05   # rad/s
-
-
-class SimulationDiverged(Urs6Error):
-    """The physics produced a non-finite state (e.g. a singular configuration)."""
+MAX_SUBDIVISIONS = 50        # parts a physics step may be split in (see Simulator._step)
 
 
 @dataclass
 class BaseMotion:
     """Pose of the base frame in the world, ``pose(t) -> pin.SE3``; its
-    acceleration is taken by central differences over ``h`` seconds."""
+    acceleration is taken by central differences over ``fd_step`` seconds."""
     pose: Callable[[float], pin.SE3] = field(default=lambda t: pin.SE3.Identity())
-    h: float = 1e-3
+    fd_step: float = 1e-3
 
     def acceleration(self, t: float) -> np.ndarray:
         """Acceleration (3,) of the base origin in the world frame, m/s^2."""
-        p = [self.pose(t + k * self.h).translation for k in (-1, 0, 1)]
-        return (p[2] - 2 * p[1] + p[0]) / self.h ** 2
+        p = [self.pose(t + k * self.fd_step).translation for k in (-1, 0, 1)]
+        return (p[2] - 2 * p[1] + p[0]) / self.fd_step ** 2
 
 
 class Simulator(Robot):
     """The robot, simulated.  Implements :class:`urs6_pin.robot.Robot`."""
 
     def __init__(self, design: Design, dt: float = 1e-3, substeps: int = 1, *,
-                 world_gravity=(0.0, 0.0, -STANDARD_GRAVITY), base_motion: BaseMotion | None = None,
+                 world_gravity=GRAVITY_DOWN, base_motion: BaseMotion | None = None,
                  encoder_noise: float = 0.0, seed: int = 0, baumgarte=(400.0, 40.0),
-                 project_every: int = 0, initial_pose=None, friction: bool = True,
-                 environment: Sequence = ()):
-        if not (dt > 0 and substeps >= 1):
-            raise InvalidInput("dt must be > 0 and substeps >= 1")
+                 project_every: int = 0, closure_tolerance: float = 1e-6, initial_pose=None,
+                 friction: bool = True, environment: Sequence = (), stops: bool = True,
+                 max_step_angle: float = 0.01):
+        dt = finite_number(dt, "dt", positive=True)
+        if not (isinstance(substeps, (int, np.integer)) and substeps >= 1):
+            raise InvalidInput(f"substeps must be an integer >= 1, got {substeps!r}")
         self.design = design
-        self.dt = float(dt)
+        self.dt = dt
         self.substeps = int(substeps)
-        self.h = self.dt / self.substeps
+        self.physics_dt = self.dt / self.substeps
         self.counts_per_turn = design.motor.encoder_counts
         self.clm = ClosedLoopModel(design)
-        self.model = self.clm.model
+        self.world_gravity = as_float_array(world_gravity, "world_gravity", (3,), "3 numbers (m/s^2)")
+        self.model = self.clm.dynamics_model(self.world_gravity)    # our own: its gravity follows the base
         self.data = self.model.createData()
         self.clm.set_baumgarte(*baumgarte)
         pin.initConstraintDynamics(self.model, self.data, self.clm.constraint_models, self.clm.constraint_datas)
-        self.world_gravity = np.asarray(world_gravity, dtype=float)
         self.base_motion = base_motion or BaseMotion()
-        self.encoder_noise = float(encoder_noise)
+        self.encoder_noise = finite_number(encoder_noise, "encoder_noise", nonnegative=True)
         self.rng = np.random.default_rng(seed)
         self.project_every = int(project_every)
+        ct = math.inf if closure_tolerance == math.inf else finite_number(closure_tolerance, "closure_tolerance",
+                                                                           positive=True)
+        self.closure_tolerance = ct                # m; math.inf turns the closure guard off
         self.friction = friction
         self.environment = list(environment)
         self.external_wrench = np.zeros(6)
+        self.stops = bool(stops)
+        self.max_step_angle = finite_number(max_step_angle, "max_step_angle", positive=True)
+        self._stop_lo, self._stop_hi = design.limits.theta[:, 0].copy(), design.limits.theta[:, 1].copy()
         self._kt = design.motor.torque_constant
         self._i_max = design.drive.peak_current
         self._tau_max = design.motor.peak_torque
         self._tau = np.zeros(self.model.nv)
+        #: number of projections the closure guard made since the last reset
+        self.projections = 0
+        #: largest ball-joint gap seen since the last reset (before the guard's projections), m
+        self.max_closure_gap = 0.0
         self.reset(design.home if initial_pose is None else initial_pose)
 
     # ------------------------------------------------------------- state
@@ -105,8 +130,12 @@ class Simulator(Robot):
         self._steps = 0
         self.currents = np.zeros(6)
         self.motor_torques = np.zeros(6)
+        self.stop_torques = np.zeros(6)
         self._saturated = np.zeros(6, dtype=bool)
         self.torque_limited = np.zeros(6, dtype=bool)
+        self.at_stop = np.zeros(6, dtype=bool)
+        self.projections = 0
+        self.max_closure_gap = 0.0
         self._update_gravity()
 
     @property
@@ -116,6 +145,11 @@ class Simulator(Robot):
     @property
     def saturated(self) -> np.ndarray:
         return self._saturated.copy()
+
+    @property
+    def gravity(self) -> np.ndarray:
+        """Gravity (3,), m/s^2, in the base frame at the last physics step."""
+        return self.model.gravity.linear.copy()
 
     @property
     def theta(self) -> np.ndarray:
@@ -153,64 +187,140 @@ class Simulator(Robot):
         return np.floor(counts).astype(np.int64)
 
     def command_currents(self, currents) -> None:
-        i = np.asarray(currents, dtype=float)
-        if i.shape != (6,) or not np.isfinite(i).all():
-            raise InvalidInput(f"currents must be 6 finite numbers (A), got {currents!r}")
+        i = angles6(currents, "currents")
         self._saturated = np.abs(i) > self._i_max
         self.currents = np.clip(i, -self._i_max, self._i_max)
 
     def advance(self, dt: float | None = None) -> None:
-        n = self.substeps if dt is None else max(1, int(round(dt / self.h)))
+        if dt is None:
+            n = self.substeps
+        else:
+            dt = finite_number(dt, "dt", positive=True)
+            n = max(1, int(round(dt / self.physics_dt)))
+        self.at_stop[:] = False
         for _ in range(n):
             self._step()
+        gap = self.constraint_residual()           # the state handed back satisfies the closure bound
+        self.max_closure_gap = max(self.max_closure_gap, gap)
+        if gap > self.closure_tolerance:
+            self._project(gap)
 
     # ------------------------------------------------------------ physics
     def _update_gravity(self) -> None:
         Rb = self.base_motion.pose(self._t).rotation
         g = Rb.T @ (self.world_gravity - self.base_motion.acceleration(self._t))
-        self.clm.set_gravity(g)
+        self.model.gravity = gravity_motion(g)
 
     def _platform_wrench(self) -> np.ndarray:
-        w = self.external_wrench.copy()
+        w = np.array(self.external_wrench, dtype=float)
         for env in self.environment:
             w += env.wrench(self)
         return w
 
+    def _apply_stops(self, v: np.ndarray, h: float) -> np.ndarray:
+        """The velocity ``v`` after the step, corrected by the end stops: the
+        motors it would carry past a stop are put on it by stop torques
+        ``tau_s`` (lower stop >= 0, upper <= 0), ``theta_dot += h M^-1 tau_s``
+        on the loop (``M`` the motor-space inertia, ``v += h G M^-1 tau_s``)."""
+        clm = self.clm
+        th = self.q[clm.motor_q]
+        thd = v[clm.motor_v]
+        nxt = th + h * thd
+        engaged = (nxt < self._stop_lo) | (nxt > self._stop_hi)
+        self.stop_torques = np.zeros(6)
+        if not engaged.any():
+            return v
+        G = clm.velocity_map(self.q)
+        Mt = pin.crba(self.model, self.data, self.q)
+        Mt = np.triu(Mt) + np.triu(Mt, 1).T
+        Minv = np.linalg.inv(G.T @ Mt @ G)
+        upper = nxt > self._stop_hi
+        face = np.where(upper, self._stop_hi, self._stop_lo)
+        tau = np.zeros(6)
+        for _ in range(12):                      # active set on at most six motors
+            E = np.flatnonzero(engaged)
+            tau[:] = 0.0
+            if len(E):
+                target = (face[E] - th[E]) / h                                # land exactly on the stop
+                tau[E] = np.linalg.solve(h * Minv[np.ix_(E, E)], target - thd[E])
+            pulling = engaged & np.where(upper, tau > 0, tau < 0)            # a stop cannot pull
+            new = th + h * (thd + h * Minv @ tau)
+            crossing = ~engaged & ((new < self._stop_lo - 1e-12) | (new > self._stop_hi + 1e-12))
+            if not pulling.any() and not crossing.any():
+                break
+            engaged = (engaged & ~pulling) | crossing
+            upper = np.where(crossing, new > self._stop_hi, upper)
+            face = np.where(upper, self._stop_hi, self._stop_lo)
+        self.stop_torques = tau
+        self.at_stop |= tau != 0
+        return v + h * (G @ (Minv @ tau))
+
     def _step(self) -> None:
-        clm, h = self.clm, self.h
+        """One physics step of ``physics_dt``: the drive and motor torques are
+        held over it; it is integrated in as many equal parts as keep every
+        joint's turn per part below ``max_step_angle`` (fast motions: a stop
+        impact, a fall through the workspace), so that the closures stay
+        consistent."""
         tau_m = self._kt * self.currents
         self.torque_limited = np.abs(tau_m) > self._tau_max
         tau_m = np.clip(tau_m, -self._tau_max, self._tau_max)
         self.motor_torques = tau_m
-        thd = self.v[clm.motor_v]
+        if self.base_motion.pose is not BaseMotion.pose:
+            self._update_gravity()
+        n = min(MAX_SUBDIVISIONS, 1 + int(np.abs(self.v).max() * self.physics_dt / self.max_step_angle))
+        h = self.physics_dt / n
+        for _ in range(n):
+            self._integrate(h, tau_m)
+        self._steps += 1
+        if self.project_every and self._steps % self.project_every == 0:
+            self._project(self.constraint_residual())
+
+    def _integrate(self, h: float, tau_m: np.ndarray) -> None:
+        """Semi-implicit Euler over ``h`` with motor torques ``tau_m`` (6,), Nm,
+        friction, the environment's wrench, the end stops and the closure guard."""
+        clm = self.clm
         if self.friction:
-            m = self.design.motor
-            tau_m = tau_m - m.viscous_friction * thd - m.coulomb_friction * np.tanh(thd / COULOMB_SMOOTHING)
+            tau_m = tau_m - motor_friction(self.design.motor, self.v[clm.motor_v])
         tau = self._tau
         tau[:] = 0.0
         tau[clm.motor_v] = tau_m
         w = self._platform_wrench()
         if w.any():
-            R = pin.XYZQUATToSE3(self.q[clm.platform_q]).rotation      # free-flyer: LOCAL wrench about P
+            R = clm.platform_pose(self.q).rotation                   # free-flyer: LOCAL wrench about P
             tau[clm.platform_v] = np.concatenate([R.T @ w[:3], R.T @ w[3:]])
-        if self.base_motion.pose is not BaseMotion.pose:
-            self._update_gravity()
         a = pin.constraintDynamics(self.model, self.data, self.q, self.v, tau, clm.constraint_models,
                                    clm.constraint_datas)
+        # the closure gap of the state at the start of the step, computed by constraintDynamics
+        gap = max(abs(x) for cd in clm.constraint_data_list for x in cd.c1Mc2.translation.tolist())
+        if gap > self.max_closure_gap:
+            self.max_closure_gap = gap
+        if gap > self.closure_tolerance:
+            self._project(gap)
+            a = pin.constraintDynamics(self.model, self.data, self.q, self.v, tau, clm.constraint_models,
+                                       clm.constraint_datas)
         v = self.v + h * a
+        if self.stops and np.isfinite(v).all():
+            v = self._apply_stops(v, h)
         if not np.isfinite(v).all() or np.abs(v).max() > 1e4:
-            raise SimulationDiverged(f"simulation diverged at t = {self._t:.4f} s (non-finite or huge "
-                                     "velocity): a singular configuration or an unstable contact")
+            raise SimulationDiverged(f"simulation diverged at t = {self._t:.4f} s: non-finite or huge velocity "
+                                     f"(max |v| = {np.abs(v).max():.3g}); a singular configuration or an "
+                                     "unstable contact", cause="velocity", time=self._t)
         self.v = v
         self.q = pin.integrate(self.model, self.q, h * v)
         self._t += h
-        self._steps += 1
-        if self.project_every and self._steps % self.project_every == 0:
-            self._project()
 
-    def _project(self) -> None:
-        """Put (q, v) back on the loop: DKP from the motor angles (warm from the
-        current platform pose), closed-form passive angles, v = G theta_dot."""
-        pose = self.clm.platform_pose(self.q)
-        self.q = self.clm.q_from_theta(self.theta, pose)
-        self.v = self.clm.velocity_map(self.q) @ self.v[self.clm.motor_v]
+    def _project(self, gap: float) -> None:
+        """Put (q, v) back on the loop (:meth:`ClosedLoopModel.project`), the
+        motors on a stop held where they are."""
+        th = self.q[self.clm.motor_q]
+        on_stop = (th <= self._stop_lo) | (th >= self._stop_hi) if self.stops else np.zeros(6, dtype=bool)
+        try:
+            q, v = self.clm.project(self.q, self.v, locked=self.clm.motor_v[on_stop], tol=1e-12)
+        except NoConvergence as e:
+            worst = int(np.argmax(np.abs(self.clm.constraint_residual(self.q)).reshape(6, 3).max(1)))
+            raise SimulationDiverged(
+                f"closure guard at t = {self._t:.4f} s: a ball joint is open by {gap:.3g} m ({leg_label(worst)}) "
+                f"and the projection onto the loop failed ({e}): the robot is at a singularity",
+                cause="closure", time=self._t) from None
+        self.q, self.v = q, v
+        self.projections += 1
