@@ -27,6 +27,7 @@ def test_design_command_writes_a_design_a_report_and_figures(tmp_path, capsys):
 
 def test_design_command_on_a_dask_cluster_gives_the_pool_result(tmp_path, capsys):
     import json
+
     from distributed import LocalCluster
     args = ["design", "--evaluations", "12", "--restarts", "0", "--samples", "200"]
     with LocalCluster(n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster:
@@ -35,3 +36,104 @@ def test_design_command_on_a_dask_cluster_gives_the_pool_result(tmp_path, capsys
     dask, pool = (json.loads((tmp_path / k / "report.json").read_text()) for k in ("dask", "pool"))
     assert dask["x"] == pool["x"] and dask["history"] == pool["history"]
     assert "on Dask cluster at tcp://127.0.0.1:" in capsys.readouterr().out
+
+
+# ------------------------------------------------------------ user errors: one line each, before any work
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import yaml  # noqa: E402
+
+import urs6_pin as u  # noqa: E402
+from urs6_pin.design import default_design_path  # noqa: E402
+from urs6_pin.sim import Simulator  # noqa: E402
+
+
+def run_urs6(*args, timeout=60):
+    """The installed command in a subprocess: (exit status, stdout, stderr)."""
+    r = subprocess.run([sys.executable, "-m", "urs6_pin.cli", *args], capture_output=True, text=True,
+                       timeout=timeout)
+    return r.returncode, r.stdout, r.stderr
+
+
+@pytest.mark.parametrize("args, says", [
+    (["design", "--free-legs", "missing.json"], "missing.json: no such file"),
+    (["demo", "--plot", "/no/such/dir/x.png"], "folder /no/such/dir does not exist"),
+    (["workspace", "--out", "/proc/xx"], "cannot write into /proc/xx"),
+    (["design", "--evaluations", "0"], "must be at least 1, got 0"),
+    (["design", "--evaluations", "-5"], "must be at least 1, got -5"),
+    (["check-design", "/no/such/design.yaml"], "no such file"),
+])
+def test_a_user_error_is_one_line(args, says):
+    code, out, err = run_urs6(*args)
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and says in err and "Traceback" not in err
+
+
+def test_a_report_that_is_not_one_is_one_line(tmp_path):
+    bad = tmp_path / "report.json"
+    bad.write_text("{not json")
+    code, _, err = run_urs6("design", "--free-legs", str(bad), "--out", str(tmp_path / "o"))
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "not a report.json" in err
+
+
+def test_an_unreachable_scheduler_is_one_line_after_the_connect_timeout(tmp_path):
+    code, _, err = run_urs6("design", "--evaluations", "4", "--samples", "50", "--scheduler",
+                            "tcp://127.0.0.1:1", "--connect-timeout", "1", "--out", str(tmp_path / "o"))
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:1 within 1 s" in err
+
+
+def test_help_is_plain_text_and_every_option_says_what_it_is():
+    code, out, _ = run_urs6("--help")
+    assert code == 0 and "``" not in out
+    for cmd, options in (("design", ("--seed", "--name", "--connect-timeout")), ("demo", ("--design",)),
+                         ("check-design", ("FILE",))):
+        code, out, _ = run_urs6(cmd, "--help")
+        for opt in options:
+            line = next(line for line in out.splitlines() if line.strip().startswith(opt))
+            rest = line.strip()[len(opt):].strip()
+            if not rest or rest.isupper():              # "--seed SEED" with its help on the next line
+                rest = out.splitlines()[out.splitlines().index(line) + 1].strip()
+            assert len(rest) > 5 and not rest.startswith("-"), f"{cmd} {opt} has no help text"
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda d: u.inverse_kinematics(d, "abc"), "pose"),
+    (lambda d: u.forward_kinematics(d, "abc"), "theta"),
+    (lambda d: u.forward_kinematics(d, np.zeros(6), guess=pin_nan_pose()), "guess"),
+    (lambda d: Simulator(d).command_currents(["a"] * 6), "currents"),
+    (lambda d: Simulator(d).advance(float("nan")), "dt"),
+    (lambda d: Simulator(d).advance(-1), "dt"),
+    (lambda d: u.jacobians(d, d.home, theta="x"), "theta"),
+])
+def test_library_input_errors_are_invalid_input_naming_the_argument(design, call, name):
+    with pytest.raises(u.InvalidInput, match=name):
+        call(design)
+
+
+def pin_nan_pose():
+    import pinocchio as pin
+    return pin.SE3(np.eye(3), np.array([np.nan, 0.0, 0.5]))
+
+
+def test_a_misspelt_design_key_is_named_with_the_close_match(tmp_path):
+    data = yaml.safe_load(default_design_path().read_text())
+    data["working_mod"] = data.pop("working_mode")
+    f = tmp_path / "bad.yaml"
+    f.write_text(yaml.safe_dump(data))
+    with pytest.raises(u.DesignError) as e:
+        u.load_design(f)
+    assert e.value.field == "working_mod" and "did you mean 'working_mode'" in str(e.value)
+    data["working_mode"] = data.pop("working_mod")
+    data["motor"]["torque_constnt"] = data["motor"].pop("torque_constant")
+    f.write_text(yaml.safe_dump(data))
+    with pytest.raises(u.DesignError, match=r"motor.torque_constnt.*did you mean 'torque_constant'"):
+        u.load_design(f)
+    data["motor"]["torque_constant"] = data["motor"].pop("torque_constnt")
+    data["limits"]["twist_deg"] = data["limits"].pop("spin_deg")          # the old name of spin_deg
+    f.write_text(yaml.safe_dump(data))
+    with pytest.raises(u.DesignError, match=r"limits.twist_deg.*renamed to 'spin_deg'"):
+        u.load_design(f)

@@ -1,4 +1,4 @@
-"""The ``urs6`` command.
+"""The urs6 command.
 
     urs6 demo [--design FILE] [--plot FILE]   kinematics demo on a circle (main job for now)
     urs6 loads [--load N] [--plot FILE]       the paper's figure 6: torques for a load on the effector
@@ -8,22 +8,103 @@
                                               workspace figures and the targets of the design
     urs6 design [--seed N] [--evaluations N] [--workers N | --scheduler ADDR] [--free-legs REPORT]
                 [--out DIR] [--install]       design synthesis (CMA-ES), design file + report
+
+Every user error (a missing or unwritable file, a bad number, a scheduler
+that cannot be reached) is reported as one line on stderr, exit status 2,
+before any long work starts.
 """
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
-from .design import Design, load_design, ROBOT_DESCRIPTION
+from .conventions import STANDARD_GRAVITY
+from .design import ROBOT_DESCRIPTION, Design, load_design
 from .exceptions import Urs6Error
+
+
+class CommandError(Urs6Error):
+    """A user error of the command line (reported as one line, exit status 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its errors on one line (no usage block)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
 def _design(path) -> Design:
     return load_design(path) if path else Design.default()
+
+
+# -------------------------------------------------------- argument types (checked before any work)
+def _output_file(text: str) -> str:
+    """A file the command will write: its folder must exist and be writable."""
+    path = Path(text)
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise argparse.ArgumentTypeError(f"cannot write {text}: folder {folder} does not exist")
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"cannot write {text}: it is a folder")
+    if not os.access(folder, os.W_OK):
+        raise argparse.ArgumentTypeError(f"cannot write {text}: folder {folder} is not writable")
+    return text
+
+
+def _output_dir(text: str) -> str:
+    """A folder the command will write into: created now, and checked writable."""
+    path = Path(text)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        probe = path / f".urs6-write-test-{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise argparse.ArgumentTypeError(f"cannot write into {text}: {e.strerror or e}") from None
+    return text
+
+
+def _existing_file(text: str) -> str:
+    if not Path(text).is_file():
+        raise argparse.ArgumentTypeError(f"{text}: no such file")
+    return text
+
+
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {n}")
+    return n
+
+
+def _nonnegative_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"must be 0 or more, got {n}")
+    return n
+
+
+def _positive_float(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not x > 0 or x == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a positive finite number, got {text}")
+    return x
 
 
 def cmd_demo(args) -> int:
@@ -78,8 +159,8 @@ def cmd_loads(args) -> int:
     """The paper's figure 6 for our design: motor torques that hold a load on
     the effector along a vertical displacement, and the gravity torques of the
     moving parts themselves (Pinocchio model) along the same path."""
-    from .statics import load_torques_along_vertical, AXIS_DIRECTIONS
     from .dynamics import MotorDynamics
+    from .statics import AXIS_DIRECTIONS, load_torques_along_vertical
     d = _design(args.design)
     z, tau = load_torques_along_vertical(d, args.load, args.span)
     dyn = MotorDynamics(d)
@@ -89,7 +170,7 @@ def cmd_loads(args) -> int:
     g_worst = {}
     for name, t in tau.items():
         k = np.unravel_index(np.argmax(np.abs(t)), t.shape)
-        gvec = 9.80665 * np.array(AXIS_DIRECTIONS[name], dtype=float)
+        gvec = STANDARD_GRAVITY * np.array(AXIS_DIRECTIONS[name], dtype=float)
         g = np.array([dyn.gravity_torques(dyn.clm.q_from_pose(pin.SE3(d.home.rotation, d.home.translation
                                                                         + [0, 0, zi])), gvec) for zi in z])
         g_worst[name] = np.abs(g).max()
@@ -103,7 +184,6 @@ def cmd_loads(args) -> int:
 
 def _write_generated(d: Design, out) -> list:
     """The URDF, closures and MuJoCo twin of ``d`` into folder ``out``; their paths."""
-    from pathlib import Path
     from .mjcf import MJCF_NAME, write_mjcf
     from .urdf import write_robot_description
     return list(write_robot_description(d, out)) + [write_mjcf(d, Path(out) / MJCF_NAME)]
@@ -145,7 +225,7 @@ def cmd_workspace(args) -> int:
     """The paper's figures 3, 4, 6, 7, the orientation-workspace and force
     maps, and the design's targets (synthesis.verify_design)."""
     import math
-    from pathlib import Path
+
     from .figures import all_figures
     from .synthesis import verify_design
     d = _design(args.design)
@@ -165,13 +245,18 @@ def cmd_design(args) -> int:
     local process pool or on a Dask cluster; writes design.yaml and a report,
     checks the result with the full tools and draws its figures."""
     import json
-    from pathlib import Path
+
     from . import synthesis as syn
     from .figures import all_figures
     template = _design(args.template)
     start, symmetric = None, True
     if args.free_legs:
-        rep = json.loads(Path(args.free_legs).read_text())
+        try:
+            rep = json.loads(Path(args.free_legs).read_text())
+            rep["settings"]["symmetric"], rep["x"]
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            raise CommandError(f"--free-legs {args.free_legs}: not a report.json of urs6 design "
+                               f"({type(e).__name__}: {e})") from None
         if not rep["settings"]["symmetric"]:
             start = np.array(rep["x"])
         else:
@@ -182,13 +267,13 @@ def cmd_design(args) -> int:
     problem = syn.Problem(template, symmetric=symmetric, targets=targets, seed=args.seed, n_samples=args.samples,
                           start=start)
     if args.scheduler:
-        ev = syn.DaskEvaluator(problem, args.scheduler)
+        ev = syn.DaskEvaluator(problem, args.scheduler, timeout=args.connect_timeout)
         where = f"Dask cluster at {args.scheduler}"
     elif args.workers == 1:
         ev, where = syn.SerialEvaluator(problem), "this process"
     else:
         ev = syn.ProcessEvaluator(problem, args.workers)
-        where = f"a pool of {ev.pool._max_workers} processes"
+        where = f"a pool of {ev.workers} processes"
     print(f"design synthesis, seed {args.seed}, {problem.dimension} parameters, up to {args.evaluations} "
           f"evaluations on {where}")
     t0 = time.perf_counter()
@@ -216,46 +301,54 @@ def cmd_design(args) -> int:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="urs6", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = _Parser(prog="urs6", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
+    design_help = "design YAML file (default: the shipped robot_description/urs6.yaml)"
     p = sub.add_parser("demo", help="kinematics demo on a circle")
-    p.add_argument("--design", help="design YAML (default: the shipped one)")
-    p.add_argument("--plot", help="save a plot (PNG) of joint angles and margins")
+    p.add_argument("--design", type=_existing_file, help=design_help)
+    p.add_argument("--plot", type=_output_file, help="save a plot (PNG) of joint angles and margins")
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("loads", help="the paper's figure 6: torques for a load on the effector")
-    p.add_argument("--design")
-    p.add_argument("--load", type=float, default=3.0, help="N (default 3, the paper's)")
-    p.add_argument("--span", type=float, default=0.06, help="half range of the vertical displacement, m")
-    p.add_argument("--plot", help="save the -X curves (PNG)")
+    p.add_argument("--design", type=_existing_file, help=design_help)
+    p.add_argument("--load", type=_positive_float, default=3.0, help="N (default 3, the paper's)")
+    p.add_argument("--span", type=_positive_float, default=0.06, help="half range of the vertical displacement, m")
+    p.add_argument("--plot", type=_output_file, help="save the -X curves (PNG)")
     p.set_defaults(func=cmd_loads)
     p = sub.add_parser("urdf", help="regenerate robot_description/urs6.urdf, urs6_closures.yaml and urs6.xml")
-    p.add_argument("--design")
-    p.add_argument("--out", help="output folder (default: robot_description/)")
+    p.add_argument("--design", type=_existing_file, help=design_help)
+    p.add_argument("--out", type=_output_dir, help="output folder (default: robot_description/)")
     p.set_defaults(func=cmd_urdf)
     p = sub.add_parser("check-design", help="validate a design file")
-    p.add_argument("file", nargs="?")
+    p.add_argument("file", nargs="?", type=_existing_file, metavar="FILE",
+                   help="design YAML file to check (default: the shipped one)")
     p.set_defaults(func=cmd_check_design)
     p = sub.add_parser("workspace", help="workspace, singularity and force figures; the design's targets")
-    p.add_argument("--design")
-    p.add_argument("--out", default="workspace-figures", help="output folder (default: workspace-figures/)")
+    p.add_argument("--design", type=_existing_file, help=design_help)
+    p.add_argument("--out", type=_output_dir, default="workspace-figures",
+                   help="output folder (default: workspace-figures/)")
     p.add_argument("--torsion", type=float, default=80.0, help="torsion of figures 3, 4, 7, deg (paper: 80)")
     p.add_argument("--no-coal", action="store_true", help="skip the coal interference check of the targets")
     p.set_defaults(func=cmd_workspace)
     p = sub.add_parser("design", help="design synthesis: optimise the geometry (CMA-ES)")
-    p.add_argument("--template", help="design whose masses, motors and limits are kept (default: shipped)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--evaluations", type=int, default=6000, help="budget of candidate evaluations")
-    p.add_argument("--restarts", type=int, default=3, help="IPOP restarts within the budget")
-    p.add_argument("--samples", type=int, default=3000, help="pose samples per candidate")
-    p.add_argument("--sigma0", type=float, default=0.25, help="initial CMA step, share of each parameter's range "
-                   "(halved for the run from a start point)")
-    p.add_argument("--workers", type=int, default=None, help="local processes (default: CPUs; 1: no pool)")
+    p.add_argument("--template", type=_existing_file,
+                   help="design whose masses, motors and limits are kept (default: shipped)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the pose samples and of CMA-ES (default 0)")
+    p.add_argument("--evaluations", type=_positive_int, default=6000, help="budget of candidate evaluations")
+    p.add_argument("--restarts", type=_nonnegative_int, default=3, help="IPOP restarts within the budget")
+    p.add_argument("--samples", type=_positive_int, default=3000, help="pose samples per candidate")
+    p.add_argument("--sigma0", type=_positive_float, default=0.25,
+                   help="initial CMA step, share of each parameter's range (halved for the run from a start point)")
+    p.add_argument("--workers", type=_positive_int, default=None,
+                   help="local processes (default: CPUs; 1: no pool)")
     p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://127.0.0.1:8786 (instead of the pool)")
-    p.add_argument("--free-legs", metavar="REPORT", help="free per-leg search started from a report.json")
-    p.add_argument("--force", type=float, default=10.0, help="force target, N in every direction (default 10)")
-    p.add_argument("--max-height", type=float, default=0.50, help="home height beyond which size costs, m")
-    p.add_argument("--name", default="urs6-synthesised")
-    p.add_argument("--out", default="synthesis", help="output folder (default: synthesis/)")
+    p.add_argument("--connect-timeout", type=_positive_float, default=10.0,
+                   help="seconds to wait for the Dask scheduler (default 10)")
+    p.add_argument("--free-legs", metavar="REPORT", type=_existing_file,
+                   help="free per-leg search started from a report.json")
+    p.add_argument("--force", type=_positive_float, default=10.0, help="force target, N in every direction (default 10)")
+    p.add_argument("--max-height", type=_positive_float, default=0.50, help="home height beyond which size costs, m")
+    p.add_argument("--name", default="urs6-synthesised", help="name written in the design file")
+    p.add_argument("--out", type=_output_dir, default="synthesis", help="output folder (default: synthesis/)")
     p.add_argument("--install", action="store_true", help="also install the result as the shipped design")
     p.set_defaults(func=cmd_design)
     args = ap.parse_args(argv)
@@ -263,7 +356,8 @@ def main(argv=None) -> int:
     try:
         return args.func(args)
     except Urs6Error as e:
-        print(f"urs6: {type(e).__name__}: {e}", file=sys.stderr)
+        kind = "error" if isinstance(e, CommandError) else type(e).__name__
+        print(f"urs6 {args.cmd}: {kind}: {e}", file=sys.stderr)
         return 2
 
 
