@@ -1,6 +1,6 @@
 """Collision benchmark: one self-collision check (the signed distance of every
-checked pair, ``SelfCollisionChecker.check``) and one ``peg_contacts`` call,
-over random target-workspace configurations.
+checked pair, ``SelfCollisionChecker.check``) and one peg-block contact query
+(``PegContactModel.contacts``), over random target-workspace configurations.
 
     python benchmarks/bench_collision.py [--quick]
 
@@ -21,9 +21,10 @@ import pinocchio as pin
 
 import urs6_pin as u
 from urs6_pin.closed_loop import ClosedLoopModel
-from urs6_pin.collision import HoleBlock, PegContactModel, SelfCollisionChecker, peg_contacts
+from urs6_pin.collision import SelfCollisionChecker
+from urs6_pin.contact import HoleBlock, PegContactModel
 from urs6_pin.geometry import SymmetricGeometry, symmetric_legs
-from urs6_pin.workspace import TargetWorkspace
+from urs6_pin.workspace import VERIFIED_WORKSPACE
 
 
 def median_us(fn, args_list, repeat=3):
@@ -78,12 +79,12 @@ def main():
 
     cl = ClosedLoopModel(d)
     checker = SelfCollisionChecker(d, cl.model)
-    qs = [cl.q_from_pose(p) for p in TargetWorkspace().sample_poses(d, n, rng)]
+    qs = [cl.q_from_pose(p) for p in VERIFIED_WORKSPACE.sample_poses(d, n, rng)]
     med, p90 = median_us(checker.check, qs)
     reports = [checker.check(q) for q in qs]
     print(f"self-collision check, {len(checker.pairs)} pairs: median {med:.1f} us (p90 {p90:.1f}) over {len(qs)} "
           f"target-workspace poses; {sum(r.collides for r in reports)} of {len(qs)} collide (default design)")
-    med, _ = median_us(lambda pose: checker.check(cl.q_from_pose(pose)), TargetWorkspace().sample_poses(d, n // 3, rng))
+    med, _ = median_us(lambda pose: checker.check(cl.q_from_pose(pose)), VERIFIED_WORKSPACE.sample_poses(d, n // 3, rng))
     print(f"  with q built from the pose (ClosedLoopModel.q_from_pose + check): median {med:.1f} us")
 
     med, _ = median_us(checker.collides, qs)
@@ -91,7 +92,7 @@ def main():
     clear = clear_design(d)
     ccl, cchk = ClosedLoopModel(clear), SelfCollisionChecker(clear)
     cqs = []
-    for p in TargetWorkspace().sample_poses(clear, n, rng):
+    for p in VERIFIED_WORKSPACE.sample_poses(clear, n, rng):
         try:
             cqs.append(ccl.q_from_pose(p))
         except u.UnreachablePose:
@@ -114,8 +115,7 @@ def main():
                 med, p90 = median_us(model.contacts, ps)
                 print(f"PegContactModel.contacts, {label}, {sub} ({len(ps)} poses): "
                       f"median {med:.1f} us (p90 {p90:.1f})")
-        med, _ = median_us(lambda p: peg_contacts(d, p, block), poses)
-        print(f"  peg_contacts (cached model), {label}: median {med:.1f} us; contacts per touching pose: "
+        print(f"  contacts per touching pose ({label}): "
               f"median {statistics.median([c for c in counts if c]) if touching else 0}, max {max(counts)}")
 
 

@@ -14,12 +14,12 @@ import time
 
 import numpy as np
 import pinocchio as pin
+from timing import median_us
 
 import urs6_pin as u
-from timing import median_us
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.sim import Simulator
-from urs6_pin.workspace import TargetWorkspace
+from urs6_pin.workspace import VERIFIED_WORKSPACE
 
 
 def main():
@@ -30,7 +30,7 @@ def main():
     d = u.Design.default()
     rng = np.random.default_rng(0)
     print(f"# urs6 dynamics benchmark ({os.cpu_count()} cores, numpy {np.__version__}, pin {pin.__version__})")
-    poses = TargetWorkspace().sample_poses(d, n, rng)
+    poses = VERIFIED_WORKSPACE.sample_poses(d, n, rng)
     states = [(M, np.concatenate([rng.normal(0, 0.1, 3), rng.normal(0, 1, 3)]),
                np.concatenate([rng.normal(0, 1, 3), rng.normal(0, 10, 3)])) for M in poses]
     dyn = MotorDynamics(d)
@@ -49,7 +49,7 @@ def main():
     steps = 1000 if args.quick else 5000
     ts = []
     kt = d.motor.torque_constant
-    for k in range(steps):
+    for _ in range(steps):
         # a joint PD around a slow motion keeps the robot in its workspace (not timed)
         ref = 0.05 * np.sin(2 * np.pi * 0.5 * sim.time + np.arange(6))
         tau = 20.0 * (ref - sim.theta) - 0.5 * sim.theta_dot + dyn.gravity_torques(sim.q)
@@ -68,6 +68,7 @@ def main():
 
     if importlib.util.find_spec("mujoco") and importlib.util.find_spec("urs6_pin.mjcf"):
         import mujoco
+
         from urs6_pin.mjcf import mjcf_string
         mj = mujoco.MjModel.from_xml_string(mjcf_string(d))
         md = mujoco.MjData(mj)

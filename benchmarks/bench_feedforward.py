@@ -3,7 +3,7 @@ the reference ``MotorDynamics.inverse_dynamics(...).torques`` on the same
 target-workspace states (twists ~0.1 m/s and ~1 rad/s, accelerations ~1 m/s^2
 and ~10 rad/s^2, gravity along -z or tilted).
 
-    python benchmarks/bench_feedforward.py [--n 2000] [--passes 3] [--tilted]
+    python benchmarks/bench_feedforward.py [--n 2000] [--passes 3] [--tilted] [--quick]
 
 Each pass times every call: ``Feedforward.torques`` over the ``n`` states back
 to back, the reference over the same states, then both on each state in turn
@@ -26,14 +26,15 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
-from urs6_pin.closed_loop import STANDARD_GRAVITY, ClosedLoopModel
+from urs6_pin.closed_loop import ClosedLoopModel
+from urs6_pin.conventions import STANDARD_GRAVITY
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.feedforward import Feedforward
-from urs6_pin.workspace import TargetWorkspace
+from urs6_pin.workspace import VERIFIED_WORKSPACE
 
 
 def states(design, n, rng, wrench: bool):
-    poses = TargetWorkspace().sample_poses(design, n, rng, boundary_fraction=0.2)
+    poses = VERIFIED_WORKSPACE.sample_poses(design, n, rng, boundary_fraction=0.2)
     tw = np.concatenate([rng.normal(0, 0.1, (n, 3)), rng.normal(0, 1.0, (n, 3))], axis=1)
     twd = np.concatenate([rng.normal(0, 1.0, (n, 3)), rng.normal(0, 10.0, (n, 3))], axis=1)
     w = np.concatenate([rng.normal(0, 20.0, (n, 3)), rng.normal(0, 2.0, (n, 3))], axis=1) if wrench else [None] * n
@@ -74,19 +75,23 @@ def main():
     ap.add_argument("--n", type=int, default=2000, help="states per pass (default 2000)")
     ap.add_argument("--passes", type=int, default=3, help="timed passes (default 3)")
     ap.add_argument("--tilted", action="store_true", help="gravity tilted 37 deg from -z (default -z)")
+    ap.add_argument("--quick", action="store_true", help="200 states, one pass (smoke test)")
     args = ap.parse_args()
+    if args.quick:
+        args.n, args.passes = 200, 1
     d = u.Design.default()
     clm = ClosedLoopModel(d)
+    gravity = np.array([0.0, 0.0, -STANDARD_GRAVITY])
     if args.tilted:
         g = np.array([3.0, -4.0, -8.0])
-        clm.set_gravity(STANDARD_GRAVITY * g / np.linalg.norm(g))
-    ff = Feedforward(d, clm)
-    ref = MotorDynamics(d, clm)
+        gravity = STANDARD_GRAVITY * g / np.linalg.norm(g)
+    ff = Feedforward(d, clm, gravity=gravity)
+    ref = MotorDynamics(d, clm, gravity=gravity)
     rng = np.random.default_rng(0)
     print(f"# urs6 feedforward benchmark  ({platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}, numpy {np.__version__}, pin {pin.__version__}, "
           f"OPENBLAS_CORETYPE={os.environ.get('OPENBLAS_CORETYPE')})")
-    print(f"gravity {np.round(clm.gravity, 3).tolist()} m/s^2; load average before: "
+    print(f"gravity {np.round(ff.gravity, 3).tolist()} m/s^2; load average before: "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     fmt = lambda ts: ", ".join(f"{t:.1f}" for t in ts)              # noqa: E731
     for label, wrench in (("no external wrench", False), ("with an external wrench", True)):

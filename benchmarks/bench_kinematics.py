@@ -17,12 +17,12 @@ import time
 import numpy as np
 import pinocchio as pin
 from scipy.optimize import root
+from timing import median_us
 from tqdm import tqdm
 
 import urs6_pin as u
-from timing import median_us
 from urs6_pin import kinematics as kin
-from urs6_pin.workspace import TargetWorkspace
+from urs6_pin.workspace import VERIFIED_WORKSPACE
 
 
 def scipy_dkp(design, theta, guess: pin.SE3, analytic_jacobian: bool = False) -> pin.SE3:
@@ -42,7 +42,7 @@ def scipy_dkp(design, theta, guess: pin.SE3, analytic_jacobian: bool = False) ->
     r = root(fun, s0, jac=jac if analytic_jacobian else None, method="hybr", options={"xtol": 1e-13})
     if not r.success:
         raise RuntimeError(r.message)
-    return u.DKPSolver._to_pose(np.vstack([r.x[3:].reshape(3, 3), r.x[:3]]))
+    return u.DKPSolver.pose_from_unknowns(np.vstack([r.x[3:].reshape(3, 3), r.x[:3]]))
 
 
 def main():
@@ -53,7 +53,7 @@ def main():
     n_ticks = 500 if args.quick else 5000
     n_cold = 1000 if args.quick else 10_000
     d = u.Design.default()
-    tw = TargetWorkspace()
+    tw = VERIFIED_WORKSPACE
     rng = np.random.default_rng(0)
     print(f"# urs6 kinematics benchmark  ({platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"numpy {np.__version__}, pin {pin.__version__}, OPENBLAS_CORETYPE={os.environ.get('OPENBLAS_CORETYPE')})")
@@ -79,8 +79,9 @@ def main():
 
     # DKP warm-started from the previous 1 ms tick along a brisk trajectory
     t = np.arange(n_ticks) * 1e-3
-    traj_p = d.home.translation + 0.05 * np.column_stack([np.sin(2.0 * t), np.sin(3.1 * t + 1), np.sin(1.7 * t)])
-    traj_w = np.column_stack([0.4 * np.sin(1.3 * t), 0.4 * np.sin(2.3 * t + 2), 0.8 * np.sin(1.1 * t)])
+    # inside the verified set: within 4.1 cm of home, tilt <= 20 deg, torsion <= 46 deg; up to 0.2 m/s
+    traj_p = d.home.translation + 0.025 * np.column_stack([np.sin(4.0 * t), np.sin(6.2 * t + 1), np.sin(3.4 * t)])
+    traj_w = np.column_stack([0.25 * np.sin(2.6 * t), 0.25 * np.sin(4.6 * t + 2), 0.8 * np.sin(2.2 * t)])
     traj = [pin.SE3(d.home.rotation @ pin.exp3(w), pp) for w, pp in zip(traj_w, traj_p)]
     theta = [u.inverse_kinematics(d, M) for M in traj]
     speed = np.linalg.norm(np.diff(traj_p, axis=0), axis=1).max() / 1e-3

@@ -25,7 +25,7 @@ import urs6_pin as u
 from urs6_pin.closed_loop import ClosedLoopModel
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.mjcf import StateMap, mjcf_string
-from urs6_pin.workspace import TargetWorkspace
+from urs6_pin.workspace import VERIFIED_WORKSPACE
 
 
 def median_us(fn, reset, n):
@@ -48,7 +48,7 @@ def main():
     clm = ClosedLoopModel(design)
     md = MotorDynamics(design, clm)
     rng = np.random.default_rng(20261213)
-    pose = TargetWorkspace().sample_poses(design, 1, rng)[0]
+    pose = VERIFIED_WORKSPACE.sample_poses(design, 1, rng)[0]
     q = clm.q_from_pose(pose)
     v = clm.v_from_twist(q, np.concatenate([0.2 * rng.normal(size=3), rng.normal(size=3)]))
     tau = md.gravity_torques(q) + 0.2 * rng.normal(size=6)
@@ -69,13 +69,13 @@ def main():
         sm = StateMap(clm, m)
         qpos, qvel, ctrl = sm.qpos_from_q(q), sm.qvel_from_v(q, v), sm.ctrl_from_torques(tau)
 
-        def reset():
+        def reset(qpos=qpos, qvel=qvel, ctrl=ctrl, m=m, d=d):
             d.qpos[:], d.qvel[:], d.ctrl[:] = qpos, qvel, ctrl
 
         reset()
         mujoco.mj_forward(m, d)            # warm start of the solver from this state
-        t_step = median_us(lambda: mujoco.mj_step(m, d), reset, n)
-        t_fwd = median_us(lambda: mujoco.mj_forward(m, d), reset, n)
+        t_step = median_us(lambda m=m, d=d: mujoco.mj_step(m, d), reset, n)
+        t_fwd = median_us(lambda m=m, d=d: mujoco.mj_forward(m, d), reset, n)
         print(f"mujoco {integrator:12s} mj_step {t_step:8.2f} us  ({t_step / t_pin:5.2f} x constraintDynamics);"
               f"  mj_forward {t_fwd:8.2f} us  ({t_fwd / t_pin:5.2f} x)")
 

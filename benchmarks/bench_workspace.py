@@ -61,9 +61,9 @@ def main():
     t_base = best_of(lambda: baseline(d, R, P), rep)
     rows.append(("baseline: batched IKP + SVD + inverse (1 thread)", n / t_base))
     for workers in (1, os.cpu_count() or 1):
-        t = best_of(lambda: ws.classify(d, R, P, force_threshold=10.0, workers=workers), rep)
+        t = best_of(lambda workers=workers: ws.classify(d, R, P, force_threshold=10.0, workers=workers), rep)
         rows.append((f"classify, all criteria incl. force, {workers} thread(s)", n / t))
-        t = best_of(lambda: ws.classify(d, R, P, workers=workers), rep)
+        t = best_of(lambda workers=workers: ws.classify(d, R, P, workers=workers), rep)
         rows.append((f"classify, without the force criterion, {workers} thread(s)", n / t))
     ws.classify(d, R, P, force_threshold=10.0, processes=os.cpu_count())          # starts the pool
     t = best_of(lambda: ws.classify(d, R, P, force_threshold=10.0, processes=os.cpu_count()), rep)

@@ -1,0 +1,104 @@
+"""The conventions of urs6_pin.conventions hold across modules: one meaning of
+"wrench" (always on the platform; statics, inverse dynamics, feedforward and
+the simulator agree on it), and no module reaching into another's private
+names."""
+import ast
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import urs6_pin as u
+from urs6_pin.dynamics import MotorDynamics
+from urs6_pin.feedforward import Feedforward
+from urs6_pin.sim import Simulator
+from urs6_pin.statics import joint_torques, platform_wrench
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("urs6_pin", "controllers", "robot_description")
+SCANNED = [p for d in ("urs6_pin", "controllers", "benchmarks", "examples") for p in sorted((ROOT / d).rglob("*.py"))]
+
+
+def test_one_wrench_through_statics_inverse_dynamics_feedforward_and_the_simulator(design, target, rng):
+    """An external wrench w on the platform, gravity off: the motors hold it
+    with tau = K J^-T (-w) (statics: the actuation wrench balances it, and it
+    is what the platform pushes back with); the reference inverse dynamics
+    and the feedforward at rest give the same torques; in the simulator those
+    currents hold the platform still under w, and without them w pushes the
+    platform along its force."""
+    for pose in target.sample_poses(design, 3, rng):
+        w = np.concatenate([rng.normal(0, 3.0, 3), rng.normal(0, 0.1, 3)])
+        tau_statics = joint_torques(design, pose, -w)
+        assert np.allclose(platform_wrench(design, pose, tau_statics), -w, atol=1e-12)
+        tau_id = MotorDynamics(design, gravity=(0, 0, 0)).inverse_dynamics(pose, external_wrench=w,
+                                                                           friction=False).torques
+        tau_ff = Feedforward(design, gravity=(0, 0, 0)).torques(pose, None, None, w, friction=False)
+        scale = np.abs(tau_statics).max()
+        assert np.abs(tau_id - tau_statics).max() < 1e-10 * scale
+        assert np.abs(tau_ff - tau_statics).max() < 1e-10 * scale
+
+        sim = Simulator(design, world_gravity=(0, 0, 0), friction=False, initial_pose=pose)
+        sim.external_wrench = w
+        for _ in range(200):
+            sim.command_currents(tau_statics / design.motor.torque_constant)
+            sim.advance()
+        assert np.abs(sim.platform_pose.translation - pose.translation).max() < 1e-7
+        assert np.abs(pin.log3(pose.rotation.T @ sim.platform_pose.rotation)).max() < 1e-6
+        sim.reset(pose)
+        sim.external_wrench = np.concatenate([w[:3], np.zeros(3)])
+        sim.command_currents(np.zeros(6))
+        sim.advance(0.02)
+        moved = sim.platform_pose.translation - pose.translation
+        assert moved @ w[:3] > 0.5 * np.linalg.norm(moved) * np.linalg.norm(w[:3])   # along the push
+
+
+def _imported_private_names(path: Path):
+    """(line, module, name) of every underscore name this file imports from a
+    module of the project, and every access to a private attribute of an
+    object that is not ``self``/``cls``."""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            mod = node.module or ""
+            local = node.level > 0 or mod.split(".")[0] in PACKAGES
+            for a in node.names:
+                if local and a.name.startswith("_") and not a.name.startswith("__"):
+                    out.append((node.lineno, mod, a.name))
+        elif isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__"):
+            base = node.value
+            if isinstance(base, ast.Name) and base.id in ("self", "cls"):
+                continue
+            if node.attr in ("_replace", "_fields", "_asdict", "_make"):      # NamedTuple's public API
+                continue
+            out.append((node.lineno, ast.unparse(base), node.attr))
+    return out
+
+
+@pytest.mark.parametrize("path", SCANNED, ids=[str(p.relative_to(ROOT)) for p in SCANNED])
+def test_no_module_takes_another_modules_private_names(path):
+    bad = _imported_private_names(path)
+    assert not bad, f"{path.relative_to(ROOT)} uses private names of other modules: {bad}"
+
+
+def test_the_private_name_check_can_fail(tmp_path):
+    f = tmp_path / "m.py"
+    f.write_text("from urs6_pin.kinematics import _secret\nfrom .legs import fine\nx = other._hidden\n"
+                 "y = self._mine\n")
+    assert [(line, name) for line, _, name in _imported_private_names(f)] == [(1, "_secret"), (3, "_hidden")]
+
+
+def test_the_design_holds_no_mutable_state(design):
+    assert not hasattr(design, "_cache")
+    for name, value in vars(design).items():
+        assert not isinstance(value, (dict, list, set)), f"Design.{name} is a mutable {type(value).__name__}"
+        if isinstance(value, np.ndarray):
+            assert not value.flags.writeable, f"Design.{name} is writeable"
+
+
+def test_one_gravity_constant():
+    assert u.STANDARD_GRAVITY == 9.80665 and u.GRAVITY_DOWN == (0.0, 0.0, -9.80665)
+    hits = [p for p in ROOT.joinpath("urs6_pin").rglob("*.py") if "9.80665" in p.read_text() or "9.81" in
+            p.read_text()]
+    assert [p.name for p in hits] == ["conventions.py"]
