@@ -167,3 +167,53 @@ def test_unreachable_pose_names_the_legs(models, design):
         ref.inverse_dynamics(far, np.zeros(6), np.zeros(6))
     assert got.value.legs == want.value.legs
     assert np.allclose(got.value.discriminant, want.value.discriminant, rtol=1e-9, atol=1e-15)
+
+
+# ------------------------------------------------------------------ the stages, each against the reference path
+def test_stage_1_is_the_inverse_kinematics(models, design, target, rng):
+    _, _, ff = models
+    for pose in target.sample_poses(design, 20, rng, boundary_fraction=0.3):
+        assert np.abs(ff.leg_angles(pose) - u.inverse_kinematics(design, pose)).max() < 1e-12
+
+
+def test_stage_2_is_the_reference_tree_state(models, design, target, rng):
+    clm, ref, ff = models
+    for pose in target.sample_poses(design, 20, rng):
+        tw, twd = random_motion(rng)
+        q, v, a = ff.tree_state(pose, tw, twd)
+        q_ref, v_ref, a_ref = ref.tree_state(pose, tw, twd)
+        assert np.abs(q - q_ref).max() < 1e-12 or np.abs(pin.difference(clm.model, q, q_ref)).max() < 1e-12
+        assert np.abs(v - v_ref).max() < 1e-10 * max(1.0, np.abs(v_ref).max())
+        assert np.abs(a - a_ref).max() < 1e-9 * max(1.0, np.abs(a_ref).max())
+
+
+def test_stage_3_solves_the_reference_tree_torques(models, design, target, rng):
+    """From the reference's own tree state and rnea, virtual power gives the
+    reference's 24x24 solve."""
+    _, ref, ff = models
+    for pose in target.sample_poses(design, 20, rng):
+        tw, twd = random_motion(rng)
+        w = random_wrench(rng)
+        q, v, a = ref.tree_state(pose, tw, twd)
+        want = ref.inverse_dynamics_tree(q, v, a, external_wrench=w, friction=False).torques
+        ff.tree_state(pose, tw, twd)
+        tau_tree = pin.rnea(ref.model, ref.data, q, v, a)
+        got = ff.virtual_power(tau_tree, w, friction=False)
+        assert np.abs(got - want).max() < 1e-9 * max(1.0, np.abs(want).max())
+
+
+def test_fast_mass_matrix_is_the_reference(models, design, target, rng):
+    clm, ref, ff = models
+    for pose in target.sample_poses(design, 20, rng, boundary_fraction=0.3):
+        M = ff.mass_matrix(pose)
+        M_ref = ref.mass_matrix(clm.q_from_pose(pose))
+        assert np.abs(M - M_ref).max() < 1e-12 * np.abs(M_ref).max()
+        assert np.array_equal(M, M.T)
+    # and it is the inertia of the motion: tau = M theta_ddot + bias, bias from zero motor accelerations
+    pose = target.sample_poses(design, 1, rng)[0]
+    tw, twd = random_motion(rng)
+    _, v, a = ff.tree_state(pose, tw, twd)
+    thd, thdd = v[clm.motor_v].copy(), a[clm.motor_v].copy()      # views of ff's buffers: copy them
+    tau = ff.torques(pose, tw, twd, friction=False)
+    assert np.abs(ff.mass_matrix(pose) @ thdd + ref.bias_torques(clm.q_from_pose(pose), thd)
+                  - tau).max() < 1e-10 * max(1.0, np.abs(tau).max())

@@ -402,3 +402,33 @@ def test_default_design_covers_the_6d_target_workspace(design, target, rng):
     m = kin.singularity_measures_batch(design, R, P, theta)
     assert (np.sign(m.det_J) == np.sign(u.singularity_measures(design, design.home).det_J)).all()
     assert m.sigma_min.min() > 0.02 and m.k_min.min() > 0.15
+
+
+def test_forward_kinematics_from_two_threads_at_once(design, rng):
+    """forward_kinematics owns no shared scratch space: two threads solving
+    different poses at once both get their own right answers."""
+    import sys
+    import threading
+    poses = [random_pose(design, rng) for _ in range(40)]
+    thetas = [u.inverse_kinematics(design, p) for p in poses]
+    guesses = [pin.SE3(p.rotation, p.translation + 2e-3) for p in poses]
+    errors = [[], []]
+    barrier = threading.Barrier(2)
+
+    def work(k):
+        barrier.wait()
+        for _ in range(5):
+            for i in range(k, len(poses), 2):
+                got = u.forward_kinematics(design, thetas[i], guess=guesses[i])
+                errors[k].append(np.abs(got.homogeneous - poses[i].homogeneous).max())
+    threads = [threading.Thread(target=work, args=(k,)) for k in (0, 1)]
+    switch = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)               # switch threads as often as the interpreter can
+    try:
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:
+        sys.setswitchinterval(switch)
+    assert len(errors[0]) == len(errors[1]) == 100 and max(errors[0] + errors[1]) < 1e-10
