@@ -4,3 +4,6 @@ Controllers talk to the robot only through the ``Robot`` interface of
 ``urs6_pin.robot`` (encoder counts in, motor currents out); the simulator
 ``urs6_pin.sim.Simulator`` is one implementation of it.
 """
+from . import trajectory
+
+__all__ = ["trajectory"]
