@@ -54,7 +54,7 @@ from .legs import (
 __all__ = [
     "as_pose", "platform_points", "proximal_points",
     "inverse_kinematics", "inverse_kinematics_all", "inverse_kinematics_batch", "reachability",
-    "forward_kinematics", "assembly_modes", "DKPSolver", "dkp_residual",
+    "forward_kinematics", "assembly_modes", "DKPSolver", "FastDKP", "dkp_residual",
     "jacobians", "jacobians_diag", "jacobian_derivatives", "joint_velocities", "joint_accelerations",
     "singularity_measures", "SingularityMeasures", "Reachability", "branch_bits",
     "jacobians_batch", "singularity_measures_batch", "dimensionless_jacobian", "SINGULAR_TOL",
@@ -539,6 +539,111 @@ class DKPSolver:
                                         "crosses a singularity", total_iter, self.residual)
         self.iterations = total_iter
         return self.pose_from_unknowns(X)
+
+
+class FastDKP:
+    """Warm direct kinematics for the control loop: Newton on SE3 with six
+    unknowns, the platform twist ``dx = [dp, dw]`` of a correction, whose
+    Jacobian is the J of eq. 24.
+
+    The six leg equations ``f_i = |c_i - b_i|^2 - h_i^2`` (eq. 13, first rows)
+    change with a correction ``c_i -> c_i + dp + dw x (c_i - p)`` by
+    ``df_i = 2 J_i dx`` (``J_i = [(c_i - b_i)^T, ((c_i - p) x (c_i - b_i))^T]``),
+    so one iteration is one 6x6 solve ``J dx = -f / 2`` and the update
+    ``p += dp``, ``R = exp3(dw) R``: the rotation stays exactly orthonormal,
+    and no orthonormality equations are needed.  The paper's 12-unknown
+    :class:`DKPSolver` is the reference it is tested against.
+
+    After :meth:`solve`, ``J`` (6, 6) holds J of eq. 24 at the last iterate
+    (within the solver tolerance of the solution) and :meth:`k_diagonal`
+    gives K's diagonal there, so a control tick need not recompute them.
+    ``tol`` (m) bounds the leg-length errors |c_i - b_i| - h_i.  Scratch space
+    of one loop: do not share an instance between threads.
+    """
+
+    def __init__(self, design: Design, tol: float = 1e-11, max_iter: int = 10):
+        self.design = design
+        self.k = k = design.legs
+        self.tol = float(tol)
+        self.max_iter = int(max_iter)
+        self._inv_2h_tol = 1.0 / (2.0 * self.tol * k.h)        # |f_i| / (2 h_i) ~ leg-length error
+        self._cpT = np.ascontiguousarray(k.cp.T)                # (3, 6)
+        self._bT = np.zeros((3, 6))
+        self._JT = np.zeros((6, 6))                             # J transposed: rows are J's columns
+        self.J = self._JT.T                                     # a view
+        self._r5 = np.zeros((5, 6))                             # rows x y z x y of c - p: rolled views
+        self._c5 = np.zeros((5, 6))                             # the same of c - b
+        self._caT = np.zeros((3, 6))
+        self._uxvT = np.ascontiguousarray(k.uxv.T)
+        self._uxmT = np.ascontiguousarray(k.uxm.T)
+        self._aT = np.ascontiguousarray(k.a.T)
+        self._cs = np.zeros(12)
+        # a step below sqrt(tol * 1e-3 m) leaves an error of ~ step^2 / (h / 10) < tol: accepted without a check
+        self._accept_step2 = self.tol * 1e-3
+        self.iterations = 0
+        self.residual = math.inf
+
+    def solve(self, theta, guess: pin.SE3) -> pin.SE3:
+        """Platform pose for motor angles ``theta`` (6,), rad, by Newton from
+        the pose ``guess`` (the previous tick's); raises :class:`NoConvergence`
+        (then retry with :class:`DKPSolver` or a cold :func:`forward_kinematics`)."""
+        th = angles6(theta)
+        if not isinstance(guess, pin.SE3):
+            guess = as_pose(guess, "guess")
+        k = self.k
+        cs = self._cs
+        cs[:] = np.exp(1j * th).view(np.float64)              # [cos th_0, sin th_0, cos th_1, ...]
+        bT = self._bT
+        bT[:] = (k.elbow_map @ cs).reshape(6, 3).T
+        bT += k.base_b.T
+        R = guess.rotation
+        p = guess.translation.copy()
+        if not math.isfinite(R.sum() + p.sum()):
+            raise InvalidInput(f"guess contains NaN or inf: {guess}")
+        JT, cpT, h2, inv2ht = self._JT, self._cpT, k.h2, self._inv_2h_tol
+        r5, c5 = self._r5, self._c5
+        r, cbT = r5[:3], c5[:3]                                # c - p and c - b, (3, 6)
+        for it in range(self.max_iter + 1):
+            np.matmul(R, cpT, out=r)
+            np.subtract(p[:, None], bT, out=cbT)
+            cbT += r
+            f = np.vecdot(cbT, cbT, axis=0)
+            f -= h2
+            worst = float(np.abs(f * inv2ht).max())
+            self.iterations, self.residual = it, worst * self.tol
+            # J^T: rows [c - b; (c - p) x (c - b)], the cross product from the rolled rows
+            JT[:3] = cbT
+            r5[3:] = r5[:2]
+            c5[3:] = c5[:2]
+            np.multiply(r5[1:4], c5[2:5], out=JT[3:])
+            JT[3:] -= r5[2:5] * c5[1:4]
+            if worst < 1.0:
+                break
+            if it == self.max_iter or not worst < 1e12:
+                raise NoConvergence(f"warm DKP (Newton on SE3) did not converge from the guess in {it} iterations "
+                                    f"(leg-length error {self.residual:.3g} m): the motors moved too far since the "
+                                    "guess, or the robot is near a singularity; retry with a cold "
+                                    "forward_kinematics", it, self.residual)
+            f *= -0.5
+            _, _, step, info = dgesv(self.J, f, overwrite_a=0, overwrite_b=1)
+            if info != 0:
+                raise NoConvergence("warm DKP (Newton on SE3) met a singular J (parallel singularity)", it,
+                                    self.residual)
+            p += step[:3]
+            R = pin.exp3(step[3:]) @ R
+            if step @ step < self._accept_step2 and worst < 1e5:
+                # quadratic convergence: the error after this step is ~ |f''| |step|^2, far below tol
+                self.iterations = it + 1
+                break
+        return pin.SE3(R, p)
+
+    def k_diagonal(self) -> np.ndarray:
+        """K's diagonal (6,) at the last solve: ``K_ii = ca . (cos th u x v + sin th u x m)``."""
+        caT = self._caT
+        np.add(self.J.T[:3], self._bT, out=caT)               # c = (c - b) + b
+        caT -= self._aT
+        cs = self._cs
+        return cs[0::2] * np.vecdot(caT, self._uxvT, axis=0) + cs[1::2] * np.vecdot(caT, self._uxmT, axis=0)
 
 
 def forward_kinematics(design: Design, theta, guess=None, *, tol: float | None = None,
