@@ -1,0 +1,160 @@
+"""QP limit layer: each tick one small QP over the six motor torques turns
+what the control law wants into what the motors may do.
+
+    import controllers as ctl
+    qp = ctl.TorqueQP(design, solver="daqp")            # "osqp", "proxqp", "qpsolvers:<name>"
+    r = qp.solve_torques(tau_desired, theta_dot)        # r.torques, r.currents, r.saturated, r.fallback
+    r = qp.solve_wrench(wrench_desired, pose, theta, theta_dot)   # or jacobians=(K_diag, J)
+
+Composed the way mink and pink are: objectives (:mod:`.objectives`) each
+return ``(H, c)``, limits (:mod:`.limits`) each return bounds or ``(G, h)``,
+one function stacks each kind, backends (:mod:`.solvers`) share one signature,
+and :class:`TorqueQP` (:mod:`.torque_qp`) runs the tick.  A new limit is a
+new small :class:`~.limits.Limit` class.
+
+Conventions
+    Torques ``tau`` (6,) Nm, legs 0..5; currents ``i = tau / kt`` (A).  The
+    actuation wrench the motors apply to the platform through the legs is
+    ``w = J^T K^-1 tau`` ([force N, moment about P Nm], base axes), K
+    diagonal and J from ``urs6_pin.jacobians(design, pose, theta)``
+    (``K theta_dot = J xdot``); the torques for a wrench are
+    ``tau = K J^-T w`` (paper eqs. 30, 32).  In statics this is also the
+    wrench the platform exerts on what it pushes against.
+
+Solve path
+    Six motors and a 6x6 J: the unconstrained answer has a closed form (the
+    demand, or ``K J^-T w``).  If it satisfies every limit it is returned
+    unchanged, bit for bit, without a QP.  Otherwise the stacked QP goes to a
+    persistent, warm-started backend, and its answer is checked against
+    every limit before it is applied.
+
+Objectives
+    * torque tracking ``sum_i (tau_i - tau_d,i)^2`` (weights optional);
+    * wrench tracking ``(w(tau) - w_d)^T S (w(tau) - w_d)``, S = diag(1, 1, 1,
+      1/r^2, 1/r^2, 1/r^2) with r the platform radius (mean |c_platform|,
+      25.6 mm for the shipped design): under saturation the wrench keeps its
+      direction better than per-motor clipping would (tested: mean cosine);
+    * conditioning: ``lam/2 |tau - tau_u|^2`` with tau_u the unconstrained
+      answer and ``lam = max(0, 1e-10 e_max(H) - e_min(H))``: zero unless
+      cond(H) > 1e10, and it never moves the minimiser when nothing binds.
+      The objective is scaled to mean(diag H) = 1 so tolerances are unitless.
+
+Limits (absolute) and their defaults
+    * motor: continuous 1 Nm, peak 2.5 Nm (``design.motor``, kt 0.136 Nm/A:
+      7.35 A / 18.4 A) with an i^2 t budget ``(i_p^2 - i_c^2) t_peak``,
+      ``motor_peak_time`` = 2 s.  Choice: the 2.5 Nm peak is our software
+      limit; a motor's own overload time is set by its winding's thermal time
+      constant (tens of seconds for a motor of this size: check the
+      datasheet) and would allow longer, so 2 s, the drive's figure, is the
+      conservative choice;
+    * drive: 10 A continuous, 20 A peak (``design.drive``, AMC DZEANTU: peak
+      for 2 s), ``drive_peak_time`` = 2 s.  With the shipped data the motor
+      limits bind first (20 A = 2.72 Nm > 2.5 Nm);
+    * budget dynamics (:class:`~.limits.ThermalLimit`): ``E += (i^2 - i_c^2)
+      dt``, clipped at >= 0; the allowed current is the peak until all but the
+      last ``foldback`` = 10 % of the budget is used, then folds back to the
+      continuous current.  Proven there: the peak is never exceeded, the
+      continuous current is allowed indefinitely, E never exceeds the budget
+      (needs ``dt <= foldback t_peak``, checked), and the limit falls by at
+      most ``(tau_p - tau_c) dt / (foldback t_peak)`` per tick (7.5 mNm per
+      1 ms tick for the motor, 6.8 mNm for the drive, against the rate
+      limit's 500 mNm): the fold-back never conflicts with the rate limit.
+      Held at the limit from cold, the peak lasts 0.9 t_peak = 1.8 s, then
+      decays to continuous (time constant 0.2 s; tested by simulated ticks);
+    * voltage (optional, ``bus_voltage`` and ``winding_resistance``, default
+      off): ``R |i| + kt |theta_dot| <= V_bus`` (k_e = kt, SI brushless), the
+      one place ``theta_dot`` is used; it is otherwise accepted and reserved.
+      For this robot (no-load speed ~ V_bus / kt = 350 rad/s at 48 V, joint
+      speeds of a few rad/s) it hardly ever binds, hence off;
+    * collaborative force (``force_limit`` N, default None = off): the force
+      part F of w satisfies ``n_k . F <= F_max cos(alpha)`` over unit
+      directions n_k covering the sphere to the angle alpha, which implies
+      ``|F| <= F_max`` exactly (proof in :class:`~.limits.ForceLimit`) and
+      gives away at most the factor cos(alpha).  Directions: the 42-vertex
+      geodesic icosphere, alpha = 20.9 deg (cos 0.934); level 2 gives 162,
+      10.8 deg (``force_directions=2``); alpha is computed exactly from the
+      convex hull.  ISO/TS 15066 (power and force limiting) sets quasi-static
+      contact limits by body region, 65 N (face) up to about 210 N; this
+      robot's actuation force is ~10-30 N at continuous torque (guaranteed
+      10.35 N over the shipped workspace), up to 2.5 times that at peak.
+      Default off because the right value depends on the application's risk
+      assessment (body region, tool, transient or quasi-static contact) that
+      this layer cannot know; a collaborative set-up passes e.g.
+      ``force_limit=15.0``.  It bounds the actuation force only (not the
+      platform's inertia or gravity), and needs the jacobians: in
+      ``solve_torques`` pass ``jacobians=(K_diag, J)``.
+
+Limit (relative): torque rate
+    ``|tau_k - tau_{k-1}| <= rate dt``, default rate = 2 peak / 10 ms =
+    500 Nm/s (0.5 Nm per 1 ms tick): a full -peak -> +peak reversal in 10 ms,
+    well above what normal control asks (torques of ~1 Nm varying at ~10 Hz
+    need ~60 Nm/s); math.inf switches it off.  Priority: a hard limit
+    (motor, drive, voltage, force) is never exceeded; the rate limit yields.
+    It is placed about the *anchor*: the previous torques when they satisfy
+    this tick's absolute limits, which is always the case for the motor and
+    drive limits (the fold-back is slower than the rate), else their largest
+    feasible scaling ``s tau_prev``, s in [0, 1] (zero is always feasible:
+    every box contains 0 and the force polytope contains a ball about 0).
+    That happens only when a pose-dependent (force) or speed-dependent
+    (voltage) limit moves past the previous torques; ``r.rate_relaxed`` says
+    so, and the step from the previous torques is then at most their
+    distance to the anchor plus rate dt.
+
+Solvers
+    DAQP (``daqp.Model``, dense active set, warm-started) is the default;
+    OSQP through its own persistent object (``setup`` once, ``update`` and
+    warm start); ProxQP (``proxsuite.proxqp.dense.QP``, init once, update);
+    and ``"qpsolvers:<name>"``, the one-shot ``qpsolvers.solve_problem``
+    path, for generality and cross-checks (it sets the solver up every call:
+    too slow for the 1 kHz loop).  Tolerances 1e-10; the backends agree to
+    1e-6 (tested).  Timings: benchmarks/RESULTS.md.
+
+Fallback
+    If the backend fails, answers later than ``time_budget`` (default dt/2)
+    or beyond a limit by more than 1e-6: the largest s in [0, 1] such that
+    ``anchor + s (tau_u - anchor)`` satisfies every linear limit (box and
+    polyhedral), from the anchor (feasible by construction), with
+    ``fallback=True``.  Boxes hold exactly (final clip), the inequalities as
+    computed (:func:`~.feasibility.scaled_saturation`).  A slightly
+    infeasible QP answer (<= 1e-6) is repaired the same way.
+
+State
+    Previous torques, the two i^2 t budgets (``qp.motor_thermal.energy``,
+    ``qp.drive_thermal.energy``, A^2 s) and the backend's warm start live in
+    the TorqueQP; ``reset()`` clears them.  Each call is one tick of ``dt``
+    (default 1e-3 s) whose torques are assumed applied.
+"""
+from .feasibility import is_feasible, largest_step, scaled_saturation, violation
+from .limits import (
+                     Bounds,
+                     Constraint,
+                     ForceLimit,
+                     Limit,
+                     ThermalLimit,
+                     TorqueRateLimit,
+                     VoltageLimit,
+                     binding,
+                     covering_angle,
+                     geodesic_directions,
+                     stack_limits,
+)
+from .objectives import Objective, TorqueTracking, WrenchTracking, condition, stack_objectives, wrench_torques
+from .solvers import (
+                     Backend,
+                     BackendResult,
+                     DaqpBackend,
+                     OsqpBackend,
+                     ProxqpBackend,
+                     QPProblem,
+                     QpsolversBackend,
+                     make_backend,
+)
+from .torque_qp import TickData, TorqueQP, TorqueQPResult
+
+__all__ = ["TorqueQP", "TorqueQPResult", "TickData",
+           "Objective", "TorqueTracking", "WrenchTracking", "condition", "stack_objectives", "wrench_torques",
+           "Limit", "Bounds", "Constraint", "ThermalLimit", "TorqueRateLimit", "VoltageLimit", "ForceLimit",
+           "stack_limits", "binding", "geodesic_directions", "covering_angle",
+           "violation", "is_feasible", "largest_step", "scaled_saturation",
+           "QPProblem", "BackendResult", "Backend", "DaqpBackend", "OsqpBackend", "ProxqpBackend",
+           "QpsolversBackend", "make_backend"]
