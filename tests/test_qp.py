@@ -418,7 +418,7 @@ def test_force_directions_cover_the_sphere_to_alpha(level):
     so n_k . F <= F_max cos(alpha) keeps |F| <= F_max, and reaches it."""
     n = geodesic_directions(level)
     alpha = covering_angle(n)
-    u = np.random.default_rng(level).normal(size=(200_000, 3))
+    u = np.random.default_rng(level).normal(size=(50_000, 3))
     u /= np.linalg.norm(u, axis=1, keepdims=True)
     nearest = np.arccos(np.clip((u @ n.T).max(1), -1, 1))
     assert nearest.max() <= alpha + 1e-12

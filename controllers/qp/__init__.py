@@ -89,34 +89,42 @@ Limit (relative): torque rate
     500 Nm/s (0.5 Nm per 1 ms tick): a full -peak -> +peak reversal in 10 ms,
     well above what normal control asks (torques of ~1 Nm varying at ~10 Hz
     need ~60 Nm/s); math.inf switches it off.  Priority: a hard limit
-    (motor, drive, voltage, force) is never exceeded; the rate limit yields.
-    It is placed about the *anchor*: the previous torques when they satisfy
-    this tick's absolute limits, which is always the case for the motor and
-    drive limits (the fold-back is slower than the rate), else their largest
-    feasible scaling ``s tau_prev``, s in [0, 1] (zero is always feasible:
-    every box contains 0 and the force polytope contains a ball about 0).
-    That happens only when a pose-dependent (force) or speed-dependent
-    (voltage) limit moves past the previous torques; ``r.rate_relaxed`` says
-    so, and the step from the previous torques is then at most their
-    distance to the anchor plus rate dt.
+    (motor, drive, voltage, force) is never exceeded; the rate limit yields
+    when it must.  Each tick starts from the *anchor*, a point known to
+    satisfy every limit: the previous torques clipped to this tick's box,
+    scaled towards zero if that breaks the force inequalities (zero is always
+    feasible: every box contains 0 and the force polytope a ball about 0;
+    the set is convex).  Each motor's rate interval ``tau_prev +- rate dt``
+    is widened just enough to contain the anchor, so the QP is always
+    feasible.  Normally nothing is widened: the motor and drive fold-back
+    moves a box by less than a rate step per tick (above), so the anchor
+    stays within the interval.  Only a pose-dependent (force) or
+    speed-dependent (voltage) limit that moves past the previous torques by
+    more than a step widens it; ``r.rate_relaxed`` says so.
 
 Solvers
-    DAQP (``daqp.Model``, dense active set, warm-started) is the default;
-    OSQP through its own persistent object (``setup`` once, ``update`` and
-    warm start); ProxQP (``proxsuite.proxqp.dense.QP``, init once, update);
-    and ``"qpsolvers:<name>"``, the one-shot ``qpsolvers.solve_problem``
-    path, for generality and cross-checks (it sets the solver up every call:
-    too slow for the 1 kHz loop).  Tolerances 1e-10; the backends agree to
-    1e-6 (tested).  Timings: benchmarks/RESULTS.md.
+    DAQP (``daqp.Model``, dense active set, warm-started from the previous
+    active set) is the default; OSQP through its own persistent object
+    (``setup`` once, ``update`` and warm start; eps 1e-8 with polishing);
+    ProxQP (``proxsuite.proxqp.dense.QP``, init once, update; eps_abs 1e-12:
+    its stopping test is on residuals, and with 1e-10 its torques were seen
+    1e-5 away from the exact answer on ill-conditioned wrench problems); and
+    ``"qpsolvers:<name>"``, the one-shot ``qpsolvers.solve_problem`` path,
+    for generality and cross-checks (it sets the solver up every call: too
+    slow for the 1 kHz loop).  The backends agree to 1e-6 Nm (tested).  The
+    backend sees the force inequalities tightened by 1e-9 (relative), so its
+    answers land inside the true limits.  A warm-started attempt that fails
+    is retried once from cold.  Timings: benchmarks/RESULTS.md.
 
 Fallback
     If the backend fails, answers later than ``time_budget`` (default dt/2)
     or beyond a limit by more than 1e-6: the largest s in [0, 1] such that
     ``anchor + s (tau_u - anchor)`` satisfies every linear limit (box and
-    polyhedral), from the anchor (feasible by construction), with
-    ``fallback=True``.  Boxes hold exactly (final clip), the inequalities as
-    computed (:func:`~.feasibility.scaled_saturation`).  A slightly
-    infeasible QP answer (<= 1e-6) is repaired the same way.
+    polyhedral), from the anchor (feasible by construction; it is the
+    previous torques unless a limit moved past them), with ``fallback=True``.
+    Boxes hold exactly (final clip), the inequalities as computed
+    (:func:`~.feasibility.scaled_saturation`).  A slightly infeasible QP
+    answer (<= 1e-6) is repaired the same way.
 
 State
     Previous torques, the two i^2 t budgets (``qp.motor_thermal.energy``,

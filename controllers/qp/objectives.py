@@ -96,7 +96,9 @@ def condition(obj: Objective, target: np.ndarray, eps: float = CONDITION_EPS) ->
     minimiser as target, so the minimiser is unchanged when nothing binds,
     and ``lam = max(0, eps e_max - e_min)`` (eigenvalues of H), zero unless
     cond(H) > 1/eps."""
-    e = np.linalg.eigvalsh(obj.H)
+    e, _, info = lapack.dsyevd(obj.H, compute_v=0)    # ascending eigenvalues; half numpy's eigvalsh call cost
+    if info != 0:
+        raise SingularConfiguration(f"eigenvalues of the QP Hessian failed (LAPACK info {info})")
     lam = eps * e[-1] - e[0]
     if lam <= 0:
         return obj

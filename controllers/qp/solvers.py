@@ -37,7 +37,7 @@ from proxsuite import proxqp
 from urs6_pin.exceptions import InvalidInput
 
 __all__ = ["QPProblem", "BackendResult", "Backend", "DaqpBackend", "OsqpBackend", "ProxqpBackend",
-           "QpsolversBackend", "make_backend", "BACKENDS"]
+           "QpsolversBackend", "make_backend", "BACKENDS", "QPSOLVERS_OPTIONS"]
 
 _INF = 1e20   # what stands for an absent bound in the backends that want finite numbers
 
@@ -150,7 +150,7 @@ class OsqpBackend(Backend):
 
     name = "osqp"
 
-    def __init__(self, eps_abs: float = 1e-10, eps_rel: float = 1e-10, polishing: bool = True,
+    def __init__(self, eps_abs: float = 1e-8, eps_rel: float = 1e-8, polishing: bool = True,
                  max_iter: int = 4000, time_limit: float | None = None, **settings):
         self.settings = dict(eps_abs=eps_abs, eps_rel=eps_rel, polishing=polishing, max_iter=max_iter,
                              verbose=False, warm_starting=True, **settings)
@@ -249,7 +249,7 @@ class ProxqpBackend(Backend):
 
 
 #: tolerances given to qpsolvers' one-shot path, per solver, to reach 1e-6 agreement
-_QPSOLVERS_OPTIONS = {
+QPSOLVERS_OPTIONS = {
     "daqp": dict(primal_tol=1e-10, eps_prox=0.0),
     "osqp": dict(eps_abs=1e-10, eps_rel=1e-10, polishing=True, max_iter=4000, raise_error=False),
     "proxqp": dict(eps_abs=1e-12, eps_rel=0.0),
@@ -266,7 +266,7 @@ class QpsolversBackend(Backend):
             raise InvalidInput(f"qpsolvers has no solver {solver!r}; available: {qpsolvers.available_solvers}")
         self.solver = solver
         self.name = f"qpsolvers:{solver}"
-        self.options = {**_QPSOLVERS_OPTIONS.get(solver, {}), **options}
+        self.options = {**QPSOLVERS_OPTIONS.get(solver, {}), **options}
 
     def reset(self) -> None:
         """Nothing to drop: every call starts cold."""

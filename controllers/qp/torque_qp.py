@@ -77,8 +77,9 @@ class TorqueQPResult:
     used); ``active`` names of the binding limits (``"motor"``, ``"drive"``,
     ``"voltage"``, ``"force"``, ``"rate"``; computed when first read);
     ``status`` (``"unconstrained"``, ``"optimal"``, or ``"fallback: <why>"``);
-    ``rate_relaxed`` (the previous torques broke an absolute limit that
-    moved, so the rate limit was applied about their feasible scaling);
+    ``rate_relaxed`` (an absolute limit moved past the previous torques by
+    more than one rate step, so a motor's rate interval was widened to reach
+    the anchor; the hard limit wins);
     ``solve_time`` (s, the whole call); ``iterations`` of the backend (0
     without a QP, -1 unknown)."""
 
@@ -275,9 +276,12 @@ class TorqueQP:
         prev = tick.previous = self._prev
         h_in = None if h is None else h * _INNER
         anchor = np.minimum(np.maximum(prev, lb), ub)
-        if G is not None and not (G @ anchor <= h).all():
-            # inside the backend's (tightened) inequalities too, so its problem stays feasible
-            anchor = scaled_saturation(self._zero, anchor, lb, ub, G, h_in)
+        if G is not None:
+            ga = G @ anchor
+            if not (ga <= h).all():
+                # scale towards zero into the backend's (tightened) inequalities, so its problem stays
+                # feasible; the boxes hold all along the segment (they contain 0 and the clipped torques)
+                anchor = anchor * float((h_in / np.maximum(ga, h_in)).min())
         tick.anchor = anchor
         relaxed = self.rate is not None and bool((np.abs(anchor - prev) > self.rate.step).any())
         if self.relative_limits:
@@ -297,36 +301,35 @@ class TorqueQP:
         except Exception as e:     # whatever the backend does, the tick gets safe torques
             r = BackendResult(None, False, f"backend raised {type(e).__name__}: {e}")
         late = time.perf_counter() - t1 > self.time_budget
-        x = self._accept(r, late, lb, ub, G, h)
-        if isinstance(x, str):
-            status, fallback = x, True
+        x, status = self._accept(r, late, lb, ub, G, h)
+        fallback = x is None
+        if fallback:
             x = scaled_saturation(tick.anchor, x_u, lb, ub, G, h)
-        else:
-            status, fallback = "optimal", False
         sat = (x >= ub - ACTIVE_TOL) | (x <= lb + ACTIVE_TOL)
         return self._finish(x, sat, fallback, status, relaxed, t0, r.iterations, parts)
 
     def _accept(self, r, late, lb, ub, G, h):
-        """The backend's answer made exactly feasible, or why it is refused."""
+        """``(x, "optimal")``: the backend's answer made exactly feasible, or
+        ``(None, "fallback: <why>")``."""
         if not r.ok:
-            return f"fallback: {r.status}"
+            return None, f"fallback: {r.status}"
         if late:
-            return "fallback: late"
+            return None, "fallback: late"
         x = r.x
         if not np.isfinite(x).all():
-            return "fallback: non-finite solution"
+            return None, "fallback: non-finite solution"
         excess = max(float((lb - x).max()), float((x - ub).max()))
         if excess > ACCEPT_TOL:
-            return f"fallback: solution exceeds a bound by {excess:.3g} Nm"
+            return None, f"fallback: solution exceeds a bound by {excess:.3g} Nm"
         if excess > 0:
             x = np.minimum(np.maximum(x, lb), ub)
         if G is not None:
             excess = float((G @ x - h).max())
             if excess > ACCEPT_TOL:
-                return f"fallback: solution exceeds an inequality by {excess:.3g}"
+                return None, f"fallback: solution exceeds an inequality by {excess:.3g}"
             if excess > 0:
                 x = scaled_saturation(self._tick.anchor, x, lb, ub, G, h)
-        return x
+        return x, "optimal"
 
     def _finish(self, x, saturated, fallback, status, relaxed, t0, iterations, parts) -> TorqueQPResult:
         np.copyto(self._prev, x)          # our own copy: the caller may write into r.torques
