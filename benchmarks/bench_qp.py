@@ -38,9 +38,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # the code next t
 import controllers as ctl  # noqa: E402
 import urs6_pin  # noqa: E402
 from controllers.qp import make_backend  # noqa: E402
-from controllers.qp.solvers import QPSOLVERS_OPTIONS  # noqa: E402
 
 BACKENDS = ("daqp", "osqp", "proxqp")
+#: the persistent backends' default tolerances, given to the one-shot baseline too
+BASELINE_OPTIONS = {"daqp": dict(primal_tol=1e-10, eps_prox=0.0),
+                    "osqp": dict(eps_abs=1e-8, eps_rel=1e-8, polishing=True, max_iter=4000, raise_error=False),
+                    "proxqp": dict(eps_abs=1e-12, eps_rel=0.0)}
 
 
 def trajectory(design, n):
@@ -108,7 +111,7 @@ def time_backend(backend, problems):
 
 def time_one_shot(solver, problems):
     ts, xs = [], []
-    opts = {k: v for k, v in QPSOLVERS_OPTIONS[solver].items() if k != "raise_error"}
+    opts = BASELINE_OPTIONS[solver]
     for p in problems:
         t0 = time.perf_counter()
         x = qpsolvers.solve_qp(p.H, p.c, p.G, p.h, lb=p.lb, ub=p.ub, solver=solver, **opts)

@@ -19,8 +19,9 @@ changes):
   ``qpsolvers.solve_problem`` path, set up every call; general, and the
   cross-check of the adapters (too slow for the 1 kHz loop).
 
-Default tolerances are tight (1e-10) so that the backends agree to 1e-6 on
-the torques; the owner still checks every answer against the limits.
+Default tolerances are tight (DAQP 1e-10, OSQP 1e-8 with polishing, ProxQP
+1e-12) so that the backends agree to 1e-6 Nm on the torques; the owner still
+checks every answer against the limits.
 """
 from __future__ import annotations
 
@@ -143,8 +144,10 @@ class DaqpBackend(Backend):
 
 class OsqpBackend(Backend):
     """Persistent ``osqp.OSQP``: bounds as the first 6 rows of ``A = [I; G]``.
-    Settings: ``eps_abs``/``eps_rel`` (1e-10: OSQP needs its polishing step to
-    reach that, which it does on these small problems), ``polishing`` (True),
+    Settings: ``eps_abs``/``eps_rel`` (1e-8; the polishing step, which solves
+    the KKT system of the active set ADMM found, then makes the answer exact
+    to rounding on these small problems: 1e-6 agreement and the 1e-9
+    non-binding test pass with it, not with 1e-6), ``polishing`` (True),
     ``max_iter`` (4000), ``time_limit`` (s, None for none), others passed to
     OSQP."""
 
@@ -207,7 +210,9 @@ class OsqpBackend(Backend):
 
 class ProxqpBackend(Backend):
     """Persistent ``proxsuite.proxqp.dense.QP`` with box constraints.
-    Settings: ``eps_abs`` (1e-10), ``eps_rel`` (0), ``max_iter`` (1000);
+    Settings: ``eps_abs`` (1e-12: the stopping test is on residuals, and at
+    1e-10 the torques were seen 1e-5 Nm away from the exact answer on
+    ill-conditioned wrench problems), ``eps_rel`` (0), ``max_iter`` (1000);
     infeasibility thresholds 1e-9 (our problems are feasible by construction,
     and the default 1e-4 has reported some of them infeasible)."""
 
@@ -248,7 +253,8 @@ class ProxqpBackend(Backend):
         return BackendResult(np.array(res.x, dtype=float), True, "optimal", int(res.info.iter))
 
 
-#: tolerances given to qpsolvers' one-shot path, per solver, to reach 1e-6 agreement
+#: tolerances given to qpsolvers' one-shot path, per solver, to reach 1e-6 agreement (OSQP tighter than its
+#: persistent adapter: started cold every call, its polishing did not always reach 1e-9 at 1e-8)
 QPSOLVERS_OPTIONS = {
     "daqp": dict(primal_tol=1e-10, eps_prox=0.0),
     "osqp": dict(eps_abs=1e-10, eps_rel=1e-10, polishing=True, max_iter=4000, raise_error=False),
