@@ -366,7 +366,9 @@ def test_fallback_respects_every_limit(design, seed, mode, objective, force_limi
 
 
 def test_late_answers_fall_back(design):
-    qp = ctl.TorqueQP(design, time_budget=1e-12)
+    """Every answer is later than 1 ps; DAQP's own time limit is lifted so the
+    late check, not the solver, refuses it."""
+    qp = ctl.TorqueQP(design, time_budget=1e-12, solver_options=dict(time_limit=10.0))
     r = qp.solve_torques(np.full(6, 0.3))
     assert r.status == "unconstrained"
     r = qp.solve_torques(np.full(6, 5.0))
