@@ -5,5 +5,6 @@ Controllers talk to the robot only through the ``Robot`` interface of
 ``urs6_pin.sim.Simulator`` is one implementation of it.
 """
 from . import trajectory
+from .qp import TorqueQP, TorqueQPResult
 
-__all__ = ["trajectory"]
+__all__ = ["trajectory", "TorqueQP", "TorqueQPResult"]
