@@ -2,9 +2,22 @@
 
 Controllers talk to the robot only through the ``Robot`` interface of
 ``urs6_pin.robot`` (encoder counts in, motor currents out); the simulator
-``urs6_pin.sim.Simulator`` is one implementation of it.
+``urs6_pin.sim.Simulator`` is one implementation of it.  One tick, top to
+bottom: :mod:`controllers.state` (encoders -> angles, rates, DKP pose, K, J),
+the law (:mod:`~controllers.position`, :mod:`~controllers.rcc`), the limit
+layer (:mod:`controllers.qp`), the currents; :mod:`controllers.base` makes a
+failing tick safe, :mod:`controllers.observer` estimates the external wrench,
+:mod:`controllers.runner` runs and logs.
 """
 from . import trajectory
+from .base import Controller, Demand
+from .observer import MomentumObserver
+from .position import JointGains, PositionController
 from .qp import TorqueQP, TorqueQPResult
+from .rcc import Compliance, RCCController
+from .runner import RunLog, run, run_paced
+from .state import StateEstimator, TickState
 
-__all__ = ["trajectory", "TorqueQP", "TorqueQPResult"]
+__all__ = ["trajectory", "TorqueQP", "TorqueQPResult", "Controller", "Demand", "StateEstimator", "TickState",
+           "JointGains", "PositionController", "Compliance", "RCCController", "MomentumObserver", "RunLog", "run",
+           "run_paced"]

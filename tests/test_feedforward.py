@@ -217,3 +217,17 @@ def test_fast_mass_matrix_is_the_reference(models, design, target, rng):
     tau = ff.torques(pose, tw, twd, friction=False)
     assert np.abs(ff.mass_matrix(pose) @ thdd + ref.bias_torques(clm.q_from_pose(pose), thd)
                   - tau).max() < 1e-10 * max(1.0, np.abs(tau).max())
+
+
+def test_motor_dynamics_terms_are_the_reference(models, design, target, rng):
+    """M, the bias C theta_dot + g and g from one pass equal MotorDynamics'
+    mass_matrix, bias_torques and gravity_torques."""
+    clm, ref, ff = models
+    for pose in target.sample_poses(design, 10, rng):
+        tw, _ = random_motion(rng)
+        M, bias, grav = ff.motor_dynamics(pose, tw)
+        q = clm.q_from_pose(pose)
+        thd = u.joint_velocities(design, pose, tw)
+        assert np.abs(M - ref.mass_matrix(q)).max() < 1e-12 * np.abs(M).max()
+        assert np.abs(bias - ref.bias_torques(q, thd)).max() < 1e-10 * max(1.0, np.abs(bias).max())
+        assert np.abs(grav - ref.gravity_torques(q)).max() < 1e-12

@@ -70,7 +70,9 @@ Stages (each a method, each tested against the reference path)
     3. :meth:`Feedforward.virtual_power`: ``rnea`` and the 6x6 solve.
 
     :meth:`Feedforward.torques` runs the three; :meth:`Feedforward.mass_matrix`
-    uses the first two and ``crba``: ``M = A^-1 (Q M_tree Q^T) A^-T``.
+    uses the first two and ``crba``: ``M = A^-1 (Q M_tree Q^T) A^-T``;
+    :meth:`Feedforward.motor_dynamics` gives M, the bias ``C theta_dot + g``
+    and ``g`` from one pass (what an observer and an impedance law need).
 
 Gravity (3,), m/s^2, base frame: the one given (``Feedforward(design,
 gravity=...)`` or the :attr:`Feedforward.gravity` setter), held on the
@@ -259,6 +261,7 @@ class Feedforward:
         self._qva = np.zeros(nq + 2 * nv)
         self._q, self._v, self._a = self._qva[:nq], self._qva[nq:nq + nv], self._qva[nq + nv:]
         self._motor_rates = [0.0] * n6              # theta_dot of the last tree_state
+        self._zero_nv = np.zeros(nv)
         self._R = [0.0] * 9                         # rotation of the last tree_state, row major
         # d(joint rates)/d(C_dot) per leg on the basis [d, n, w, e0]: rows motor [1/K, 0, 0, 0],
         # twist [., 0, ., .], elbow [., ., 0, 0]; the six non-zero entries per leg are scattered from a list
@@ -443,12 +446,28 @@ class Feedforward:
             tau += motor_friction(self.design.motor, self._motor_rates)
         return tau
 
-    # ------------------------------------------------------------ mass matrix
-    def mass_matrix(self, pose) -> np.ndarray:
-        """M(theta) (6, 6), kg m^2, at ``pose`` (rotor inertia included): what
-        :meth:`urs6_pin.dynamics.MotorDynamics.mass_matrix` returns, from stages
-        1-2 and one ``crba``: ``M = A^-1 (Q M_tree Q^T) A^-T``."""
-        self.tree_state(pose, None, None)
+    # ------------------------------------------------------------ motor-space terms
+    def motor_dynamics(self, pose, twist=None):
+        """``(M, bias, gravity)`` at the platform motion (``pose``, ``twist =
+        [pdot, omega]``, base frame): M(theta) (6, 6), kg m^2; ``bias`` (6,) =
+        C(theta, theta_dot) theta_dot + g(theta), Nm; ``gravity`` (6,) = g(theta),
+        Nm, the torques that hold the robot against this object's gravity.
+        Motor-space dynamics: ``tau = M theta_ddot + bias + friction -
+        K J^-T external_wrench``.  No friction in any of them."""
+        q, v, a = self.tree_state(pose, twist, None)
+        thdd0 = a[self.clm.motor_v].copy()                 # motor accelerations at zero platform acceleration
+        tau0 = self.virtual_power(self.rnea(), None, friction=False)
+        qq = q if self._identity else q[self._q_take]
+        zero = self._zero_nv
+        tg = pin.rnea(self.model, self.data, qq, zero, zero)
+        if not self._identity:                                               # pragma: no cover
+            tg = tg[self._v_from_tree]
+        grav = self.virtual_power(tg, None, friction=False)
+        M = self._motor_mass()
+        return M, tau0 - M @ thdd0, grav
+
+    def _motor_mass(self) -> np.ndarray:
+        """M (6, 6) at the last tree_state: ``A^-1 (Q M_tree Q^T) A^-T``."""
         q = self._q if self._identity else self._q[self._q_take]
         Mt = pin.crba(self.model, self.data, q)
         Mt = np.triu(Mt) + np.triu(Mt, 1).T
@@ -460,3 +479,11 @@ class Feedforward:
             raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
         _, _, M, _ = dgesv(self._A, Y.T.copy(), overwrite_a=0, overwrite_b=1)
         return 0.5 * (M + M.T)
+
+    # ------------------------------------------------------------ mass matrix
+    def mass_matrix(self, pose) -> np.ndarray:
+        """M(theta) (6, 6), kg m^2, at ``pose`` (rotor inertia included): what
+        :meth:`urs6_pin.dynamics.MotorDynamics.mass_matrix` returns, from stages
+        1-2 and one ``crba``: ``M = A^-1 (Q M_tree Q^T) A^-T``."""
+        self.tree_state(pose, None, None)
+        return self._motor_mass()

@@ -1,0 +1,184 @@
+"""RCC emulation (paper section 7.2, fig. 11, eqs. 38-46): impedance about a
+movable centre of compliance, with no force sensor.
+
+The centre of compliance is any frame fixed to the platform, given in the
+platform frame (``Compliance.centre``; e.g. 15 cm along the tool axis, in
+front of the effector, behind it, or sideways in the effector plane); its
+axes are the axes of the stiffness and damping.  Each tick, with the
+measured pose T (DKP from the encoders) and the target pose T* (fixed, or
+moving along a trajectory, or set each tick by a vision loop), the centre is
+at ``C = T c`` and should be at ``C* = T* c``:
+
+* position deviation (eq. 39), in the centre's axes: ``e_t = R_C^T (p_C* - p_C)``;
+* angle deviation (eq. 40's quaternion-based decoupled angles): the unit
+  quaternion ``q_e = [x, y, z, w]`` of ``R_C^T R_C*`` (sign with ``w >= 0``)
+  gives ``e_r = 2 [x, y, z]``, three angles about the centre's own axes
+  (the rotation vector to first order, decoupled, and defined for every
+  deviation below 180 deg);
+* the impedance (eqs. 43-44) ``f = K_t e_t + D_t (v* - v)``, ``m = K_theta e_r
+  + D_theta (w* - w)``, velocities of the centre in its axes;
+* the actuation wrench on the platform (base axes, moment about P):
+  ``F = R_C f``, ``M_P = R_C m + (p_C - p) x F``; the motors apply it through
+  the QP's wrench objective (eq. 38, ``tau = K J^-T w``), with the gravity
+  torques g(theta) at the measured pose added (any base orientation: the
+  tick state's gravity vector).
+
+A translational damping ``D_t`` at a centre a distance ``d`` from P is a
+rotational damping ``D_t d^2`` about P, on a platform whose rotational
+inertia seen at the motors is small (2e-4 kg m^2 at home for the shipped
+design): with the paper's 10 Ns/m at 15 cm that is 0.225 Nm s/rad, i.e.
+``D h / I = 1.1`` at 1 kHz, near the stability limit of a sampled damper
+(see :func:`damping_stability_margin` and the README for the measured limit).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from urs6_pin.design import Design
+from urs6_pin.exceptions import InvalidInput
+from urs6_pin.inputs import as_float_array, as_pose
+
+from .base import Controller, Demand
+from .state import TickState
+
+__all__ = ["Compliance", "RCCController", "compliance_errors", "damping_stability_margin"]
+
+
+@dataclass(frozen=True)
+class Compliance:
+    """Stiffness and damping about a centre of compliance.
+
+    ``centre``: pose (pin.SE3 or 4x4) of the centre's frame in the platform
+    frame; ``stiffness = (kt (3,) N/m, kr (3,) Nm/rad)`` and ``damping =
+    (dt (3,) N s/m, dr (3,) N m s/rad)`` along and about the centre's axes
+    (each given as 3 numbers, or one number for all three)."""
+    centre: pin.SE3 = pin.SE3.Identity()
+    stiffness: tuple = ((500.0, 500.0, 1000.0), (2.0, 2.0, 2.0))
+    damping: tuple = ((10.0, 10.0, 10.0), (0.02, 0.02, 0.02))
+
+    def __post_init__(self):
+        object.__setattr__(self, "centre", as_pose(self.centre, "centre"))
+        for name in ("stiffness", "damping"):
+            pair = getattr(self, name)
+            try:
+                lin, ang = pair
+            except (TypeError, ValueError):
+                raise InvalidInput(f"Compliance.{name} must be a pair (linear, angular), got {pair!r}") from None
+            vals = []
+            for part, x in (("linear", lin), ("angular", ang)):
+                a = np.broadcast_to(as_float_array(x, f"{name} ({part})"), (3,)).astype(float)
+                if (a < 0).any():
+                    raise InvalidInput(f"Compliance.{name} ({part}) must be >= 0, got {x!r}")
+                a.setflags(write=False)
+                vals.append(a)
+            object.__setattr__(self, name, tuple(vals))
+
+    @classmethod
+    def along_tool(cls, offset: float, **kw) -> "Compliance":
+        """A centre ``offset`` m along the platform's z axis (the tool axis:
+        > 0 in front of the effector, < 0 behind it), axes those of the platform."""
+        return cls(centre=pin.SE3(np.eye(3), np.array([0.0, 0.0, float(offset)])), **kw)
+
+
+def compliance_errors(pose: pin.SE3, target: pin.SE3, centre: pin.SE3):
+    """``(e_t (3,) m, e_r (3,) rad)``: the deviation of the centre of
+    compliance from its target, in the centre's axes (module docstring)."""
+    C, Cd = pose * centre, target * centre
+    R = C.rotation
+    e_t = R.T @ (Cd.translation - C.translation)
+    q = pin.Quaternion(R.T @ Cd.rotation)
+    x, y, z, w = q.coeffs()
+    s = 2.0 if w >= 0 else -2.0
+    return e_t, np.array([s * x, s * y, s * z])
+
+
+def damping_stability_margin(design: Design, compliance: Compliance, dt: float = 1e-3, pose=None) -> float:
+    """Largest ``D h / m`` over the modes of the platform at ``pose`` (default
+    home): the damping of the compliance seen about P against the Cartesian
+    inertia there (``J^T K^-1 M K^-1 J``).  A sampled damper with a
+    one-tick delay is unstable beyond about 1 (and an undelayed explicit
+    one beyond 2)."""
+    from urs6_pin.feedforward import Feedforward
+    from urs6_pin.kinematics import jacobians_diag
+    pose = design.home if pose is None else as_pose(pose)
+    M = Feedforward(design).mass_matrix(pose)
+    Kd, J = jacobians_diag(design, pose)
+    A = J / Kd[:, None]                                   # theta_dot = A xdot
+    Lam = A.T @ M @ A                                     # Cartesian inertia at P
+    c = compliance.centre
+    R = pose.rotation @ c.rotation
+    d = pose.rotation @ c.translation                     # P -> centre, base axes
+    Dc = np.zeros((6, 6))
+    Dc[:3, :3] = R @ np.diag(compliance.damping[0]) @ R.T
+    Dc[3:, 3:] = R @ np.diag(compliance.damping[1]) @ R.T
+    # twist of the centre from the twist at P: [v_c, w] = T [v_p, w], T = [[I, -[d]x], [0, I]]
+    T = np.eye(6)
+    T[:3, 3:] = -np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]])
+    D = T.T @ Dc @ T
+    ev = np.linalg.eigvals(np.linalg.solve(Lam, D))
+    return float(np.max(ev.real)) * dt
+
+
+class RCCController(Controller):
+    """Impedance about a movable centre of compliance (module docstring).
+
+    ``target``: the target pose of the platform (pin.SE3 or 4x4), or a
+    trajectory (``sample(t) -> (pose, twist, twist_dot)``: the impedance then
+    also damps the velocity relative to it); it can be changed between ticks
+    (:attr:`target`).  ``compliance``: a :class:`Compliance`.
+    ``gravity_compensation``: add g(theta) at the measured pose.  Other
+    keywords as :class:`controllers.base.Controller`."""
+
+    def __init__(self, design: Design, target, compliance: Compliance = Compliance(), *,
+                 gravity_compensation: bool = True, **kw):
+        if not isinstance(compliance, Compliance):
+            raise InvalidInput(f"compliance must be a controllers.Compliance, got {type(compliance).__name__}")
+        self.compliance = compliance
+        self.gravity_compensation = bool(gravity_compensation)
+        self.target = target
+        super().__init__(design, **kw)
+
+    @property
+    def target(self):
+        """The target: a pose, or a trajectory."""
+        return self._target
+
+    @target.setter
+    def target(self, value) -> None:
+        self._target = value if hasattr(value, "sample") else as_pose(value, "target")
+
+    def reset_law(self) -> None:
+        self.desired_pose = None
+        self.deflection = (np.zeros(3), np.zeros(3))
+        self.impedance_wrench = np.zeros(6)
+
+    def target_at(self, t: float):
+        """(pose, twist) of the target at time ``t``."""
+        if hasattr(self._target, "sample"):
+            pose, twist, _ = self._target.sample(t)
+            return pose, np.asarray(twist, dtype=float)
+        return self._target, np.zeros(6)
+
+    def control(self, s: TickState) -> Demand:
+        c = self.compliance
+        target, target_twist = self.target_at(s.t)
+        e_t, e_r = compliance_errors(s.pose, target, c.centre)
+        Rc = s.pose.rotation @ c.centre.rotation
+        d = s.pose.rotation @ c.centre.translation                    # P -> centre, base axes
+        v, w = s.twist[:3], s.twist[3:]
+        vc = v + np.cross(w, d)                                       # velocity of the centre
+        dt_ = target.rotation @ c.centre.translation
+        vcd = target_twist[:3] + np.cross(target_twist[3:], dt_)
+        kt, kr = c.stiffness
+        dt3, dr3 = c.damping
+        f = kt * e_t + dt3 * (Rc.T @ (vcd - vc))
+        m = kr * e_r + dr3 * (Rc.T @ (target_twist[3:] - w))
+        F = Rc @ f
+        wrench = np.concatenate([F, Rc @ m + np.cross(d, F)])
+        offset = s.dynamics()[2] if self.gravity_compensation else None
+        self.desired_pose, self.deflection, self.impedance_wrench = target, (e_t, e_r), wrench
+        return Demand(wrench=wrench, torque_offset=offset)
+

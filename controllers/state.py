@@ -1,0 +1,173 @@
+"""The state every controller of one tick shares: read once, computed once.
+
+One control tick, top to bottom::
+
+    encoder counts -> motor angles -> estimated rates -> warm DKP pose, K, J
+        -> platform twist -> (on demand) motor-space dynamics M, C theta_dot + g, g
+        -> control law -> QP limits -> currents -> drives
+
+:class:`StateEstimator` does the first half each tick (``update(robot)``) into
+one :class:`TickState` it owns and rewrites in place (preallocated arrays;
+read-only for everyone else: copy what you keep).  Units SI, base frame,
+twist ``[pdot, omega]`` (urs6_pin.conventions).
+
+Angles: counts are turned into angles at the middle of their count interval
+(``(counts + 0.5) * 2 pi / counts_per_turn``): an encoder that counts the
+floor of the angle reads it without bias.
+
+Rates: a second-order tracking observer per motor (``theta_hat`` follows
+the measured angle through ``e = theta_m - theta_hat``:
+``theta_hat += (theta_dot_hat + 2 zeta w e) dt``, ``theta_dot_hat += w^2 e
+dt``), the usual encoder velocity estimator: critically damped-ish
+(``zeta = 0.8``), bandwidth ``velocity_bandwidth`` (rad/s, default 2 pi 40
+Hz), which trades lag against the quantisation noise (one count is 1.5 mrad;
+a plain difference at 1 kHz would read 1.5 rad/s per count).
+
+Pose: :class:`urs6_pin.kinematics.FastDKP` from the previous pose advanced
+by the previous twist over one period (one Newton iteration in steady
+motion); if it fails, the paper's 12-unknown DKP from the previous pose, then
+a cold DKP from home; if all fail, :class:`~urs6_pin.exceptions.NoConvergence`
+propagates to the controller, which acts safely (controllers.base).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+from scipy.linalg.lapack import dgesv
+
+from urs6_pin.conventions import GRAVITY_DOWN
+from urs6_pin.design import Design
+from urs6_pin.exceptions import InvalidInput, NoConvergence, SingularConfiguration
+from urs6_pin.feedforward import Feedforward
+from urs6_pin.inputs import as_float_array, finite_number
+from urs6_pin.kinematics import DKPSolver, FastDKP, forward_kinematics, jacobians_diag
+from urs6_pin.legs import check_serial_singularity
+
+__all__ = ["TickState", "StateEstimator"]
+
+
+@dataclass
+class TickState:
+    """What one tick knows about the robot (see the module docstring).
+
+    ``t`` s; ``counts`` (6,) int; ``theta`` (6,) rad; ``theta_dot`` (6,)
+    rad/s (estimated); ``pose`` (pin.SE3, platform in the base frame, from the
+    DKP); ``K_diag`` (6,) and ``J`` (6, 6) of ``K theta_dot = J xdot``;
+    ``twist`` (6,) the platform twist ``J^-1 K theta_dot``; ``gravity`` (3,)
+    m/s^2, base frame; ``dkp_iterations`` of the warm DKP (``-1``: it fell
+    back to a full solve).  :meth:`dynamics` gives ``(M, bias, g)`` at this
+    state, computed at most once a tick."""
+    t: float = 0.0
+    counts: np.ndarray = field(default_factory=lambda: np.zeros(6, dtype=np.int64))
+    theta: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    theta_dot: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    pose: pin.SE3 = field(default_factory=pin.SE3.Identity)
+    K_diag: np.ndarray = field(default_factory=lambda: np.ones(6))
+    J: np.ndarray = field(default_factory=lambda: np.eye(6))
+    twist: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    gravity: np.ndarray = field(default_factory=lambda: np.array(GRAVITY_DOWN))
+    dkp_iterations: int = 0
+    _estimator: object = field(default=None, repr=False)
+    _dynamics: tuple | None = field(default=None, repr=False)
+
+    def dynamics(self):
+        """``(M (6, 6), bias (6,) = C theta_dot + g, g (6,))`` at this state
+        (:meth:`urs6_pin.feedforward.Feedforward.motor_dynamics`), once a tick."""
+        if self._dynamics is None:
+            ff = self._estimator.feedforward
+            ff.gravity = self.gravity
+            self._dynamics = ff.motor_dynamics(self.pose, self.twist)
+        return self._dynamics
+
+
+class StateEstimator:
+    """Builds the :class:`TickState` of each tick from a :class:`urs6_pin.robot.Robot`.
+
+    ``design``; ``dt`` the control period (s; default the robot's at the first
+    update); ``gravity`` (3,) m/s^2 in the base frame, or a callable ``t ->
+    (3,)`` (a base that moves: an accelerometer, or the passive arm's known
+    pose); ``velocity_bandwidth`` rad/s of the rate observer; ``initial_pose``
+    where the robot is at the first update (default home: the encoders are
+    zeroed there)."""
+
+    def __init__(self, design: Design, *, dt: float | None = None, gravity=GRAVITY_DOWN,
+                 velocity_bandwidth: float = 2 * math.pi * 40.0, initial_pose: pin.SE3 | None = None):
+        self.design = design
+        self.dt = None if dt is None else finite_number(dt, "dt", positive=True)
+        if callable(gravity):
+            self._gravity_of = gravity
+        else:
+            g = as_float_array(gravity, "gravity", (3,), "3 numbers (base frame, m/s^2)")
+            self._gravity_of = lambda t: g
+        self.velocity_bandwidth = finite_number(velocity_bandwidth, "velocity_bandwidth", positive=True)
+        self.dkp = FastDKP(design)
+        self.reference_dkp = DKPSolver(design)
+        self.feedforward = Feedforward(design)
+        self.state = TickState(_estimator=self)
+        self._initial_pose = design.home if initial_pose is None else initial_pose
+        self._res = 2.0 * math.pi / design.motor.encoder_counts
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the rates and the previous pose (the next update starts again)."""
+        self._started = False
+        self.state.pose = self._initial_pose
+        self.state.theta_dot[:] = 0.0
+        self.state.twist[:] = 0.0
+        self._theta_hat = np.zeros(6)
+        self._last_t = None
+
+    def angles(self, counts) -> np.ndarray:
+        """Motor angles (6,), rad, at the middle of the count intervals."""
+        return (np.asarray(counts, dtype=float) + 0.5) * self._res
+
+    def update(self, robot) -> TickState:
+        """Read the robot's encoders and time, and bring the tick state up to date."""
+        s = self.state
+        s._dynamics = None
+        t = float(robot.time)
+        counts = robot.read_encoders()
+        s.counts[:] = counts
+        th = self.angles(counts)
+        if not np.isfinite(th).all():
+            raise InvalidInput(f"encoder counts are not finite: {counts!r}")
+        dt = self.dt or robot.dt
+        if not self._started:
+            self._theta_hat[:] = th
+            s.theta_dot[:] = 0.0
+            self._started = True
+        else:
+            # tracking observer: predict, then correct with the measurement
+            w = self.velocity_bandwidth
+            e = th - (self._theta_hat + s.theta_dot * dt)
+            self._theta_hat += s.theta_dot * dt + (1.6 * w * dt) * e
+            s.theta_dot += (w * w * dt) * e
+        s.theta[:] = th
+        s.t = t
+        s.gravity = np.asarray(self._gravity_of(t), dtype=float)
+        # warm DKP from the previous pose advanced by the previous twist
+        prev = s.pose
+        guess = pin.SE3(pin.exp3(s.twist[3:] * dt) @ prev.rotation, prev.translation + s.twist[:3] * dt)
+        try:
+            s.pose = self.dkp.solve(th, guess)
+            s.dkp_iterations = self.dkp.iterations
+            s.J = self.dkp.J
+            s.K_diag = self.dkp.k_diagonal()
+        except NoConvergence:
+            try:
+                s.pose = self.reference_dkp.solve(th, prev)
+            except NoConvergence:
+                s.pose = forward_kinematics(self.design, th)          # raises if nothing works
+            s.dkp_iterations = -1
+            K, J = jacobians_diag(self.design, s.pose, th)
+            s.K_diag, s.J = K, J
+        check_serial_singularity(s.K_diag, self.design.legs)
+        # platform twist: J xdot = K theta_dot
+        _, _, tw, info = dgesv(s.J, s.K_diag * s.theta_dot, overwrite_a=0, overwrite_b=1)
+        if info != 0:
+            raise SingularConfiguration("J is singular at the measured pose (parallel singularity)")
+        s.twist = tw
+        return s
