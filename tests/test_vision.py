@@ -79,6 +79,11 @@ def test_project_matches_distortion_polynomial_written_out(cam):
     yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
     uv = np.c_[790 * xd + 330, 810 * yd + 245]
     assert np.abs(c.project(P) - uv).max() < 1e-9
+    # and OpenCV's own projection, with the rational model too
+    for d in ([k1, k2, p1, p2, k3], [k1, k2, p1, p2], [k1, k2, p1, p2, k3, 0.05, -0.02, 0.01]):
+        c = Camera(K, d)
+        ref, _ = cv2.projectPoints(P, np.zeros(3), np.zeros(3), c.K, c.dist)
+        assert np.abs(c.project(P) - ref.reshape(-1, 2)).max() < 1e-9
 
 
 def test_undistort_is_the_inverse_of_distort(cam):

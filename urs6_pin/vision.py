@@ -1,12 +1,86 @@
-"""Camera, virtual camera, ArUco marker pose and camera calibration (paper sec. 7.3).
+"""Camera, virtual camera, ArUco marker pose with tracking, ChArUco calibration, real-camera frames
+(paper sec. 7.3: a fixed camera watches one ArUco marker on the platform).
 
-(Module docstring completed below once the design settles.)
+    from urs6_pin.vision import Camera, MarkerDetector, VirtualCamera
+    cam = Camera(K, dist, size=(640, 480))          # or Camera.default_webcam()
+    det = MarkerDetector(cam, marker_id=0, marker_length=0.04, dictionary=cv2.aruco.DICT_4X4_50)
+    T = det.estimate(gray)                          # pin.SE3 of the marker in the camera frame, or None
+    img = VirtualCamera(cam).render(T_cam_marker, blur=0.8, noise=3.0)     # what the camera would see
+
+Conventions (OpenCV's, stated once here)
+    Camera frame: x right, y down, z forward along the optical axis.  Pixels (u, v) = (column, row), integer
+    coordinates at pixel centres, (0, 0) the centre of the top-left pixel.  ``K`` and ``dist`` are OpenCV's
+    intrinsic matrix and distortion vector (k1, k2, p1, p2[, k3[, k4, k5, k6]]).  Marker frame: OpenCV's
+    (SOLVEPNP_IPPE_SQUARE's object points (-L/2, L/2, 0), (L/2, L/2, 0), (L/2, -L/2, 0), (-L/2, -L/2, 0) are
+    the printed top-left, top-right, bottom-right and bottom-left corners): origin at the marker centre, x
+    right and y up in the printed marker, z out of its face towards the viewer.  Poses are ``pin.SE3`` (4x4
+    accepted); ``T_cam_marker`` is the marker frame in the camera frame, SI units.
+
+Default camera
+    ``Camera.default_webcam()``: 640x480, f = 800 px (a Logitech C270-class webcam: 55 deg diagonal field
+    of view gives 768 px at this size), principal point at the centre, mild barrel distortion k1 = -0.1,
+    k2 = 0.05 (2 % at the image corners).  The 40 mm marker at 0.55 m then spans 58 px, a cell 9.7 px.
+
+Virtual camera (decisions)
+    Exact geometry first: each output pixel's rays are undistorted once per camera (exactly at pixel
+    corners, bilinear inside: < 1e-4 px), intersected with the target plane per pose, and the texture is
+    sampled with ``supersampling``^2 rays a pixel (4x4 by default) averaged over the pixel area.  Aliasing is
+    removed by a Gaussian prefilter of the texture one sub-sample wide in the image (texture pyramid at
+    sqrt(2) steps, cached per target), which the optical blur then includes: a point-sampled hard edge would
+    put every edge on a 1/4 px grid (up to 0.12 px wrong), a bilinear ramp still 0.02 px.  Measured: darkness
+    centroids of 2 mm dots within 0.015 px of ``Camera.project`` (distortion on), a square's darkness sum
+    equal to its projected area to 5e-4.  The marker is a real ``cv2.aruco.generateImageMarker`` image on a
+    white plate (72 mm for 40 mm, both parameters), black 30 and white 220 grey levels; the background a
+    fixed cluttered texture.  Options: blur sigma, Gaussian noise, gain, offset, linear lighting gradient; the
+    noise comes from a seeded ``numpy`` Generator, so renders are reproducible.  Any planar texture renders
+    (``PlanarTarget``; ChArUco boards for calibration), several in one image.  A target facing away from the
+    camera or wholly behind it raises InvalidInput; one partly or wholly out of view is drawn as far as it is
+    visible and detection then fails as with a real camera.  ~15 ms a frame.
+
+Marker pose (decisions; figures in benchmarks/RESULTS.md, "Vision")
+    Detection: ``cv2.aruco.ArucoDetector`` without corner refinement, on the whole image for a first
+    detection (~5 ms), on a window of 2x the marker's size around the previous corners while tracking
+    (~0.5 ms), falling back to the whole image.
+    Corners ("edges", the default): OpenCV's refinements are not good enough at this size.  Measured here
+    on rendered images: SUBPIX pulls corners ~0.2 px inwards (3.3 mm of depth), CONTOUR more, AprilTag is
+    accurate once its half-pixel offset is removed (it puts pixel centres at (0.5, 0.5); "apriltag_fixed")
+    but costs ~38 ms on the whole frame.  Instead the homography plane -> undistorted image is fitted to
+    sub-pixel edge points: five points per cell side on every edge between cells of different colour (the
+    outer border and, with ``inner_points``, the inner cell edges: ~300 points for DICT_4X4_50 id 0), each
+    located where the grey profile across the edge crosses half way between its dark and bright ends (exact
+    for any symmetric blur and independent of lighting), then points of low contrast or far from the fit
+    dropped and the fit repeated once.  Corners land within ~0.01 px of the truth (0.06 px worst) in < 1 ms.
+    The other refinements stay selectable (``refinement``) for comparison; with them ``inner_points`` adds
+    the inner X-junctions refined by ``cv2.cornerSubPix`` (unbiased on saddles; only 3 in marker 0).
+    Pose: ``cv2.solvePnPGeneric(SOLVEPNP_IPPE_SQUARE)`` on the four corners gives the two solutions of the
+    flip ambiguity; each is refined with ``cv2.solvePnPRefineLM`` on all grid points of the fitted
+    homography.  Both usually converge to one pose (the flip is then resolved by the data); when they stay
+    apart, the one nearest in rotation to the previous estimate (or ``prior``, e.g. from the robot's
+    kinematics) is kept while tracking, unless the other explains the edges ``flip_ratio`` (3) times better,
+    and the one of lower reprojection error at a first detection.  Reprojection error: RMS distance (px) of
+    the edge points to the edges projected with the pose (~0.04 px at noise 3); above
+    ``max_reprojection_px`` (0.3) the pose is refused: a plate bent by 2 x 12 deg gives 0.38 px.  Four
+    corners alone cannot see such a bend (0.12 px).
+    Works on real images as long as the marker keeps a white quiet zone of >= 3 px around its black border
+    (the plate margin) and a cell spans >= 3 px; nothing depends on the renderer.
+    Precision limit: near-square views (facing angle < 5 deg) determine the out-of-plane rotation weakly
+    (the perspective difference between the marker's sides is ~4 px/rad here): rotation errors there are
+    several times the median, noise-limited.
+
+Calibration
+    ``calibrate_charuco``: ``CharucoDetector.detectBoard`` + ``calibrateCamera``; on 9 rendered views of a
+    7x5 board swept over the image and tilted 35 deg it recovers f to 0.2 %, the principal point to ~1 px
+    and the distortion field to < 0.5 px (tests/test_vision.py).
+
+Real camera
+    ``CameraStream(device_or_file)`` over ``cv2.VideoCapture``: grey frames, InvalidInput if it cannot be
+    opened.
 """
 from __future__ import annotations
 
 import math
 import weakref
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
@@ -88,17 +162,26 @@ class Camera:
             raise InvalidInput("points contain NaN or inf")
         if np.any(P[:, 2] <= 0):
             raise InvalidInput("cannot project a point at or behind the camera (z <= 0)")
-        uv, _ = cv2.projectPoints(P, np.zeros(3), np.zeros(3), self.K, self.dist)
-        return uv.reshape(-1, 2)
+        return self.distort_normalized(P[:, :2] / P[:, 2:])
 
     def distort_normalized(self, xy) -> np.ndarray:
-        """Pixel coordinates (N, 2) of normalised undistorted image points (N, 2) (x/z, y/z)."""
+        """Pixel coordinates (N, 2) of normalised undistorted image points (N, 2) (x/z, y/z): OpenCV's model
+        (radial k1..k3 over k4..k6, tangential p1, p2), in numpy (cv2.projectPoints costs ~0.1 ms per 300
+        points here, this ~15 us)."""
         xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-        P = np.empty((len(xy), 3))
-        P[:, :2] = xy
-        P[:, 2] = 1.0
-        uv, _ = cv2.projectPoints(P, np.zeros(3), np.zeros(3), self.K, self.dist)
-        return uv.reshape(-1, 2)
+        x, y = xy[:, 0], xy[:, 1]
+        d = self.dist
+        k1, k2, p1, p2 = d[0], d[1], d[2], d[3]
+        k3 = d[4] if d.size > 4 else 0.0
+        r2 = x * x + y * y
+        radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
+        if d.size == 8:
+            radial = radial / (1.0 + r2 * (d[5] + r2 * (d[6] + r2 * d[7])))
+        xy2 = 2.0 * x * y
+        out = np.empty_like(xy)
+        out[:, 0] = self.K[0, 0] * (x * radial + p1 * xy2 + p2 * (r2 + 2.0 * x * x)) + self.K[0, 2]
+        out[:, 1] = self.K[1, 1] * (y * radial + p1 * (r2 + 2.0 * y * y) + p2 * xy2) + self.K[1, 2]
+        return out
 
     def undistort_pixels(self, uv) -> np.ndarray:
         """Normalised undistorted image points (N, 2) (x/z, y/z) of pixel coordinates (N, 2): the inverse of
@@ -363,7 +446,8 @@ class VirtualCamera:
         return np.clip(np.rint(scene), 0, 255).astype(np.uint8)
 
     def _plane(self, T: pin.SE3, tgt: PlanarTarget):
-        """Rows (a0, a1, c) with, for a ray (x, y, 1): target X = k a0.r / c.r - r0.t, ... (see _draw)."""
+        """R, t of the pose and n.t (n the target normal); raises InvalidInput if the target faces away from
+        the camera or lies wholly behind it."""
         R, t = T.rotation, T.translation
         nt = float(R[:, 2] @ t)
         if nt >= 0:
@@ -548,7 +632,9 @@ class MarkerObservation:
     ``corners`` (4, 2) px: refined outer corners in ArUco's order (top-left, top-right, bottom-right,
     bottom-left of the printed marker); ``candidates``: the two IPPE poses (pin.SE3, marker in camera),
     each refined on all points; ``errors`` their reprojection errors (px RMS); ``chosen``: index of the one
-    returned; ``tracked``: found in the tracking window; ``n_points``: points (or edge samples) in the fit."""
+    returned; ``tracked``: found in the tracking window; ``n_points``: points (or edge samples) in the fit;
+    ``pose``: the chosen candidate; ``reprojection_px`` its error; ``accepted``: False when the reprojection
+    check refused it."""
 
     corners: np.ndarray
     candidates: tuple
@@ -559,7 +645,6 @@ class MarkerObservation:
     pose: pin.SE3 | None = None
     reprojection_px: float = math.nan
     accepted: bool = True
-    extra: dict = field(default_factory=dict)
 
 
 class _MarkerModel:
@@ -674,6 +759,9 @@ class MarkerDetector:
         self._f = 0.5 * (cam.K[0, 0] + cam.K[1, 1])
         self._eye = np.eye(3)
         self._sel = self.model.outer if not inner_points else np.ones(len(self.model.samples), bool)
+        self._edges = self._edge_arrays()
+        self._cells = np.diag([1 / self.model.cell, 1 / self.model.cell, 1.0])
+        self._profile_steps = {n: np.arange(-n / 2, n / 2 + 1e-9, 0.5) for n in range(2, 7)}
         self.stats = DetectorStats()
         self.last: MarkerObservation | None = None
         self.reset()
@@ -784,6 +872,21 @@ class MarkerDetector:
         ref = cv2.cornerSubPix(img, px.astype(np.float32).reshape(-1, 1, 2), (win, win), (-1, -1), crit)
         return np.vstack([corners, ref.reshape(-1, 2)]), np.vstack([m.corners, m.xjunctions])
 
+    def _edge_arrays(self):
+        """Per-detector constants of the edge fit (the samples in use, homogeneous, with the points one
+        tangent and one normal step beside them; lines in cell units)."""
+        m = self.model
+        sel = self._sel
+        X, Tg, Nm, Lm = m.samples[sel], m.tangents[sel], m.normals[sel], m.lines[sel]
+        k = len(X)
+        one = np.ones((k, 1))
+        P3 = np.vstack([np.hstack([X, one]), np.hstack([X + 1e-4 * Tg, one]), np.hstack([X + 1e-4 * Nm, one])])
+        Lc = Lm.copy()
+        Lc[:, 2] /= m.cell
+        grid = np.hstack([m.grid[:, :2], np.ones((len(m.grid), 1))])
+        cidx = [0, m.cells, (m.cells + 1) ** 2 - 1, (m.cells + 1) * m.cells]
+        return k, P3, Lm, Lc, grid, cidx
+
     def _refine_edges(self, img: np.ndarray, corners: np.ndarray, iterations: int = 2):
         """Fit the plane-to-image homography (undistorted normalised coordinates) to sub-pixel edge points.
 
@@ -793,18 +896,15 @@ class MarkerDetector:
         the true edge, whatever the lighting.  The homography minimising the image distances of those points
         to their model lines (iteratively reweighted linear least squares) is then refitted, and the whole
         repeated once from the new prediction.  Points of low contrast, without a crossing, or far from the
-        fit are dropped (occlusion, glare).  Returns None if fewer than a third remain."""
+        fit are dropped (occlusion, glare).  Returns None if fewer than a third remain or the fit degenerates."""
         m, cam = self.model, self.cam
-        sel = self._sel
-        X, Tg, Nm, Lm = m.samples[sel], m.tangents[sel], m.normals[sel], m.lines[sel]
-        k = len(X)
-        cell_px = max(np.linalg.norm(corners[i] - corners[(i + 1) % 4]) for i in range(4)) / m.cells
+        k, P3, Lm, Lc, grid, cidx = self._edges
+        cell_px = max(math.hypot(*(corners[i] - corners[(i + 1) % 4])) for i in range(4)) / m.cells
         half = min(3.0, 0.35 * cell_px)
         if half < 1.0:
             return None
-        s = np.arange(-half, half + 1e-9, 0.5)
+        s = self._profile_steps[int(round(half * 2))]
         ns = len(s)
-        # crop around the marker
         hgt, wid = img.shape
         pad = half + 3.0
         u0 = max(0, int(corners[:, 0].min() - pad))
@@ -815,67 +915,65 @@ class MarkerDetector:
         off = np.array([u0, v0], float)
         cn = cam.undistort_pixels(corners)
         H = cv2.getPerspectiveTransform(m.corners[:, :2].astype(np.float32), cn.astype(np.float32))
-        Xh = np.c_[X, np.ones(k)]
-        Lc = Lm.copy()
-        Lc[:, 2] /= m.cell                  # lines in cell units (conditioning)
-        Sc = np.diag([1 / m.cell, 1 / m.cell, 1.0])
+        rows = np.arange(k)
+        centre = np.abs(np.arange(ns - 1) + 0.5 - (ns - 1) / 2)
         valid = np.ones(k, bool)
         nimg = None
-        for _ in range(iterations):
-            if nimg is None:
-                pts = np.concatenate([Xh, np.c_[X + 1e-4 * Tg, np.ones(k)], np.c_[X + 1e-4 * Nm, np.ones(k)]])
-            else:
-                pts = Xh
-            hp = pts @ H.T
+        for it in range(iterations):
+            # predicted pixel positions of the samples (and of their tangent and normal neighbours, once)
+            hp = (P3 if nimg is None else P3[:k]) @ H.T
             px = cam.distort_normalized(hp[:, :2] / hp[:, 2:]) - off
             p0 = px[:k]
             if nimg is None:
                 t = px[k:2 * k] - p0
-                t /= np.linalg.norm(t, axis=1)[:, None]
-                nimg = np.c_[-t[:, 1], t[:, 0]]
-                nimg *= np.sign(np.einsum("ij,ij->i", nimg, px[2 * k:] - p0))[:, None]
-            mx = (p0[:, :1] + s * nimg[:, :1]).astype(np.float32)
-            my = (p0[:, 1:] + s * nimg[:, 1:]).astype(np.float32)
-            prof = cv2.remap(crop, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=-1.0)
-            lo = prof[:, :2].mean(axis=1)
-            hi = prof[:, -2:].mean(axis=1)
+                t /= np.sqrt((t * t).sum(axis=1))[:, None]
+                nimg = np.empty_like(t)
+                nimg[:, 0], nimg[:, 1] = -t[:, 1], t[:, 0]
+                nimg *= np.sign((nimg * (px[2 * k:] - p0)).sum(axis=1))[:, None]
+            prof = cv2.remap(crop, (p0[:, :1] + s * nimg[:, :1]).astype(np.float32),
+                             (p0[:, 1:] + s * nimg[:, 1:]).astype(np.float32), cv2.INTER_LINEAR,
+                             borderMode=cv2.BORDER_CONSTANT, borderValue=-1.0)
+            lo = 0.5 * (prof[:, 0] + prof[:, 1])
+            hi = 0.5 * (prof[:, -1] + prof[:, -2])
             z = prof - (0.5 * (lo + hi))[:, None]
             up = (z[:, :-1] < 0) & (z[:, 1:] >= 0)
-            # the up-crossing nearest the predicted position (profile centre)
-            dist = np.where(up, np.abs(np.arange(ns - 1) + 0.5 - (ns - 1) / 2), np.inf)
-            j = np.argmin(dist, axis=1)
-            r = np.arange(k)
-            z0, z1 = z[r, j], z[r, j + 1]
-            ok = (valid & np.isfinite(dist[r, j]) & (hi - lo >= 20.0) & (prof.min(axis=1) >= 0))
-            s0 = s[j] + 0.5 * z0 / np.where(ok, z0 - z1, -1.0)
-            q = p0 + s0[:, None] * nimg + off
+            j = np.argmin(np.where(up, centre, np.inf), axis=1)    # the up-crossing nearest the prediction
+            z0, z1 = z[rows, j], z[rows, j + 1]
+            ok = valid & up[rows, j] & (hi - lo >= 20.0) & (prof.min(axis=1) >= 0)
             if ok.sum() < max(8, k // 3):
                 return None
+            q = p0 + (s[j] + 0.5 * z0 / np.where(ok, z0 - z1, -1.0))[:, None] * nimg + off
             qn = cam.undistort_pixels(q)
-            # Hartley normalisation of the image points
+            # weighted linear least squares for G = H^-1 (image -> plane, in cells), Hartley-normalised image
             mu = qn[ok].mean(axis=0)
             sc = math.sqrt(((qn[ok] - mu) ** 2).sum(axis=1).mean())
-            Tn = np.array([[1 / sc, 0, -mu[0] / sc], [0, 1 / sc, -mu[1] / sc], [0, 0, 1.0]])
-            Q = np.c_[(qn - mu) / sc, np.ones(k)]
-            G = Sc @ np.linalg.inv(H) @ np.linalg.inv(Tn)     # normalised image -> plane (cells)
-            for _ in range(2):
-                mline = Lc @ G
-                wgt = np.where(ok, 1.0 / np.hypot(mline[:, 0], mline[:, 1]), 0.0)
-                A = (Lc[:, :, None] * Q[:, None, :]).reshape(k, 9) * wgt[:, None]
-                _, V = np.linalg.eigh(A.T @ A)
-                G = V[:, 0].reshape(3, 3)
-            H = np.linalg.inv(Tn) @ np.linalg.inv(G) @ Sc
+            Q = np.hstack([(qn - mu) / sc, np.ones((k, 1))])
+            Tn_inv = np.array([[sc, 0, mu[0]], [0, sc, mu[1]], [0, 0, 1.0]])
+            try:
+                G = self._cells @ np.linalg.inv(H) @ Tn_inv
+                for _ in range(2 if it == 0 else 1):
+                    ml = Lc @ G
+                    wgt = np.where(ok, 1.0 / np.maximum(np.hypot(ml[:, 0], ml[:, 1]), 1e-12), 0.0)
+                    A = (Lc[:, :, None] * Q[:, None, :]).reshape(k, 9) * wgt[:, None]
+                    G = np.linalg.eigh(A.T @ A)[1][:, 0].reshape(3, 3)
+                H = Tn_inv @ np.linalg.inv(G) @ self._cells
+            except np.linalg.LinAlgError:
+                return None
+            if not np.isfinite(H).all() or abs(H[2, 2]) < 1e-12:
+                return None
             H /= H[2, 2]
             # residuals (px) of the points to their lines under the new fit; drop outliers for the next pass
-            mline = Lc @ G
-            res = np.abs(np.einsum("ij,ij->i", mline, Q)) / np.hypot(mline[:, 0], mline[:, 1]) * sc * self._f
-            mad = 1.4826 * np.median(res[ok])
-            valid = ok & (res <= max(4.0 * mad, 0.3))
-        gxy = np.c_[m.grid[:, :2], np.ones(len(m.grid))] @ H.T
+            ml = Lc @ G
+            res = np.abs((ml * Q).sum(axis=1)) / np.maximum(np.hypot(ml[:, 0], ml[:, 1]), 1e-12) * sc * self._f
+            valid = ok & (res <= max(4.0 * 1.4826 * np.median(res[ok]), 0.3))
+        gxy = grid @ H.T
+        if not np.all(gxy[:, 2] > 0):
+            return None
         gxy = gxy[:, :2] / gxy[:, 2:]
-        cidx = [0, m.cells, (m.cells + 1) ** 2 - 1, (m.cells + 1) * m.cells]
-        return {"corners": cam.distort_normalized(gxy[cidx]), "img": gxy, "obj": m.grid,
-                "edges": (qn[valid], Lm[valid]), "normalized": True}
+        fitted = cam.distort_normalized(gxy[cidx])
+        if np.abs(fitted - corners).max() > 0.5 * cell_px + 2.0:     # wandered off: not this marker's edges
+            return None
+        return {"corners": fitted, "img": gxy, "obj": m.grid, "edges": (qn[valid], Lm[valid]), "normalized": True}
 
     # -- pose
     def _reprojection(self, fit, rvec, tvec) -> float:
