@@ -287,6 +287,17 @@ def test_tracking_accuracy_and_window(cam, vcam):
     assert rot_err_deg(poses[0].rotation, poses[-1].rotation) > 2.0    # the walk went somewhere
 
 
+def test_accuracy_does_not_depend_on_lighting(cam):
+    """Dim, offset and unevenly lit: the half-way crossing of each edge profile does not move."""
+    vc = VirtualCamera(cam, seed=12)
+    poses = sample_facing_poses(np.random.default_rng(13), 12)
+    det = MarkerDetector(cam)
+    for light in (dict(), dict(gain=0.45, offset=25.0, gradient=(0.8, -0.5))):
+        images = [vc.render(T, blur=0.8, noise=3.0, **light) for T in poses]
+        pe, re = _errors(det, poses, images, reset_each=True)
+        assert np.median(pe) < 0.3 and np.median(re) < 0.3 and re.max() < 1.5
+
+
 @pytest.fixture(scope="module")
 def ambiguous_view(cam, vcam):
     """A view whose two IPPE solutions stay two distinct minima after refinement on all points."""

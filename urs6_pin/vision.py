@@ -42,14 +42,14 @@ Marker pose (decisions; figures in benchmarks/RESULTS.md, "Vision")
     detection (~5 ms), on a window of 2x the marker's size around the previous corners while tracking
     (~0.5 ms), falling back to the whole image.
     Corners ("edges", the default): OpenCV's refinements are not good enough at this size.  Measured here
-    on rendered images: SUBPIX pulls corners ~0.2 px inwards (3.3 mm of depth), CONTOUR more, AprilTag is
+    on rendered images: SUBPIX pulls corners ~0.24 px inwards (3.3 mm of depth), CONTOUR more, AprilTag is
     accurate once its half-pixel offset is removed (it puts pixel centres at (0.5, 0.5); "apriltag_fixed")
-    but costs ~38 ms on the whole frame.  Instead the homography plane -> undistorted image is fitted to
+    but costs ~40 ms on the whole frame.  Instead the homography plane -> undistorted image is fitted to
     sub-pixel edge points: five points per cell side on every edge between cells of different colour (the
-    outer border and, with ``inner_points``, the inner cell edges: ~300 points for DICT_4X4_50 id 0), each
-    located where the grey profile across the edge crosses half way between its dark and bright ends (exact
-    for any symmetric blur and independent of lighting), then points of low contrast or far from the fit
-    dropped and the fit repeated once.  Corners land within ~0.01 px of the truth (0.06 px worst) in < 1 ms.
+    outer border and, with ``inner_points``, the inner cell edges: 230 points for DICT_4X4_50 id 0, 120 on
+    the border), each located where the grey profile across the edge crosses half way between its dark and
+    bright ends (exact for any symmetric blur and independent of lighting), then points of low contrast or
+    far from the fit dropped and the fit repeated once.  Corners land within ~0.01 px of the truth (0.06 px worst) in < 1 ms.
     The other refinements stay selectable (``refinement``) for comparison; with them ``inner_points`` adds
     the inner X-junctions refined by ``cv2.cornerSubPix`` (unbiased on saddles; only 3 in marker 0).
     Pose: ``cv2.solvePnPGeneric(SOLVEPNP_IPPE_SQUARE)`` on the four corners gives the two solutions of the
@@ -714,13 +714,14 @@ class MarkerDetector:
     ``cv2.aruco.ArucoDetector`` on the whole image; while tracking, on a window of ``window_scale`` (>= 1.6)
     times the marker's size around the previous detection, falling back to the whole image.  Corners are
     then refined (``refinement``, see the module docstring; "edges" by default), ``cv2.solvePnPGeneric`` with
-    ``SOLVEPNP_IPPE_SQUARE`` gives the two candidate poses of the flip ambiguity, each is refined on all known
-    points (``inner_points``) with ``cv2.solvePnPRefineLM``, and the one kept is the nearest in rotation to the
-    previous estimate (tracking) or to ``prior`` if given (unless the other explains the image more than
-    ``flip_ratio`` times better), else the one of lower reprojection error.  A pose
-    whose reprojection error exceeds ``max_reprojection_px`` (default 0.3 px with "edges", where it is the RMS
-    distance of the edge points to the projected edges, 1 px otherwise, where it is the RMS of the corners) is
-    refused (None, counted in ``stats.rejected``) and the tracking state is dropped.  ``reset()`` forgets the tracking state; ``stats`` counts what happened;
+    ``SOLVEPNP_IPPE_SQUARE`` gives the two candidate poses of the flip ambiguity, and each is refined on all
+    known points (``inner_points``) with ``cv2.solvePnPRefineLM``.  If they stay two distinct poses, the one
+    kept is the nearest in rotation to the previous estimate (tracking) or to ``prior`` if given, unless the
+    other explains the image more than ``flip_ratio`` times better; otherwise (first detection, or one pose)
+    the one of lower reprojection error.  A pose whose reprojection error exceeds ``max_reprojection_px``
+    (default 0.3 px with "edges", where it is the RMS distance of the edge points to the projected edges; 1 px
+    otherwise, the RMS of the corners) is refused (None, counted in ``stats.rejected``) and the tracking
+    state dropped.  ``reset()`` forgets the tracking state; ``stats`` counts what happened;
     ``last`` describes the last observation.
     """
 
