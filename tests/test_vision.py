@@ -432,15 +432,16 @@ def test_charuco_calibration_recovers_the_rendering_camera():
             k += 1
     cam, rms = calibrate_charuco(views, board, flags=cv2.CALIB_FIX_K3)
     assert rms < 0.1
-    assert cam.K[0, 0] == pytest.approx(812.0, rel=0.004) and cam.K[1, 1] == pytest.approx(806.0, rel=0.004)
-    assert cam.K[0, 2] == pytest.approx(324.0, abs=3.0) and cam.K[1, 2] == pytest.approx(236.0, abs=3.0)
+    # measured: f within 0.03 %, principal point 0.7 px, displacement field 0.03 px, k1 0.002
+    assert cam.K[0, 0] == pytest.approx(812.0, rel=0.002) and cam.K[1, 1] == pytest.approx(806.0, rel=0.002)
+    assert cam.K[0, 2] == pytest.approx(324.0, abs=2.0) and cam.K[1, 2] == pytest.approx(236.0, abs=2.0)
     # distortion: the same displacement field (px, at the true focal length) where the views saw the board
     xy = np.stack(np.meshgrid(np.linspace(-0.35, 0.35, 15), np.linspace(-0.27, 0.27, 11)), -1).reshape(-1, 2)
     disp_true = true.distort_normalized(xy) - (xy * [812.0, 806.0] + [324.0, 236.0])
     disp_est = (cam.distort_normalized(xy) - (xy * cam.K[[0, 1], [0, 1]] + cam.K[[0, 1], [2, 2]])) * (
         np.array([812.0, 806.0]) / cam.K[[0, 1], [0, 1]])
-    assert np.abs(disp_est - disp_true).max() < 0.5
-    assert cam.dist[0] == pytest.approx(-0.12, abs=0.01)
+    assert np.abs(disp_est - disp_true).max() < 0.2
+    assert cam.dist[0] == pytest.approx(-0.12, abs=0.005)
     with pytest.raises(InvalidInput, match="views"):
         calibrate_charuco(views[:2], board)
     with pytest.raises(InvalidInput):

@@ -49,9 +49,10 @@ Marker pose (decisions; figures in benchmarks/RESULTS.md, "Vision")
     outer border and, with ``inner_points``, the inner cell edges: 230 points for DICT_4X4_50 id 0, 120 on
     the border), each located where the grey profile across the edge crosses half way between its dark and
     bright ends (exact for any symmetric blur and independent of lighting), then points of low contrast or
-    far from the fit dropped and the fit repeated once.  Corners land within ~0.01 px of the truth (0.06 px worst) in < 1 ms.
-    The other refinements stay selectable (``refinement``) for comparison; with them ``inner_points`` adds
-    the inner X-junctions refined by ``cv2.cornerSubPix`` (unbiased on saddles; only 3 in marker 0).
+    far from the fit dropped and the fit repeated once.  Corners land within ~0.01 px of the truth (0.06 px
+    worst) in < 1 ms.  The other refinements stay selectable (``refinement``) for comparison; with them
+    ``inner_points`` adds the inner X-junctions refined by ``cv2.cornerSubPix`` (unbiased on saddles; only 3
+    in marker 0).
     Pose: ``cv2.solvePnPGeneric(SOLVEPNP_IPPE_SQUARE)`` on the four corners gives the two solutions of the
     flip ambiguity; each is refined with ``cv2.solvePnPRefineLM`` on all grid points of the fitted
     homography.  Both usually converge to one pose (the flip is then resolved by the data); when they stay
@@ -69,8 +70,10 @@ Marker pose (decisions; figures in benchmarks/RESULTS.md, "Vision")
 
 Calibration
     ``calibrate_charuco``: ``CharucoDetector.detectBoard`` + ``calibrateCamera``; on 9 rendered views of a
-    7x5 board swept over the image and tilted 35 deg it recovers f to 0.2 %, the principal point to ~1 px
-    and the distortion field to < 0.5 px (tests/test_vision.py).
+    7x5 board (30 mm squares) swept over the image at 0.4 m and tilted 35 deg, with k3 fixed, it recovers
+    f to 0.03 %, the principal point to 0.7 px and the distortion displacement field to 0.03 px (RMS
+    0.04 px; tests/test_vision.py, whose tolerances are 0.2 %, 2 px and 0.2 px).  Freeing k3 trades it
+    against k2 (the field still within 0.08 px).
 
 Real camera
     ``CameraStream(device_or_file)`` over ``cv2.VideoCapture``: grey frames, InvalidInput if it cannot be
