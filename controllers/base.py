@@ -63,17 +63,22 @@ class Controller(ABC):
     """Base of the urs6 controllers (see the module docstring).
 
     ``dt``: the control period (s, the robot's ``dt``); ``qp``: the limit
-    layer (default ``TorqueQP(design, solver, dt=dt)``); ``estimator``: the
+    layer (default ``TorqueQP(design, solver, dt=dt)``, whose late answers
+    fall back only when ``realtime``: off real time a run is deterministic,
+    whatever the machine's load); ``estimator``: the
     state estimator (default one with ``gravity``, a vector or a callable of
     time);
     ``observer``: an optional :class:`~controllers.observer.MomentumObserver`
     updated every tick with the torques applied."""
 
     def __init__(self, design: Design, *, dt: float = 1e-3, qp: TorqueQP | None = None, solver: str = "daqp",
-                 estimator: StateEstimator | None = None, gravity=GRAVITY_DOWN, observer=None):
+                 estimator: StateEstimator | None = None, gravity=GRAVITY_DOWN, observer=None,
+                 realtime: bool = False):
         self.design = design
         self.dt = float(dt)
-        self.qp = qp or TorqueQP(design, solver=solver, dt=self.dt)
+        # off real time (a simulation as fast as it goes) no answer is late: the run is then the same on any
+        # machine and under any load; in real time a QP answer later than dt / 2 falls back (controllers.qp)
+        self.qp = qp or TorqueQP(design, solver=solver, dt=self.dt, time_budget=None if realtime else math.inf)
         self.estimator = estimator or StateEstimator(design, dt=self.dt, gravity=gravity)
         self.observer = observer
         self._kt = design.motor.torque_constant
@@ -152,6 +157,7 @@ class Controller(ABC):
             self.faults += 1
             return self._safe_action(robot)
         self.torques, self.currents, self.saturated, self.fallback = r.torques, currents, r.saturated, r.fallback
+        self.estimator.applied(r.torques)
         if self.observer is not None:
             self.observer.update(s, r.torques)
         self.tick_s = time.perf_counter() - t0

@@ -39,12 +39,14 @@ import pinocchio as pin
 
 from urs6_pin.design import Design
 from urs6_pin.exceptions import InvalidInput
+from urs6_pin.friction import motor_friction
 from urs6_pin.inputs import as_float_array, as_pose
 
 from .base import Controller, Demand
 from .state import TickState
 
-__all__ = ["Compliance", "RCCController", "compliance_errors", "damping_stability_margin"]
+__all__ = ["Compliance", "RCCController", "compliance_errors", "damping_stability_margin", "stiffness_matrix",
+           "damping_matrix", "centre_map"]
 
 
 @dataclass(frozen=True)
@@ -54,13 +56,20 @@ class Compliance:
     ``centre``: pose (pin.SE3 or 4x4) of the centre's frame in the platform
     frame; ``stiffness = (kt (3,) N/m, kr (3,) Nm/rad)`` and ``damping =
     (dt (3,) N s/m, dr (3,) N m s/rad)`` along and about the centre's axes
-    (each given as 3 numbers, or one number for all three)."""
+    (each given as 3 numbers, or one number for all three).  ``damping_at``:
+    ``"centre"`` (the paper's eqs. 43-44: the translational damping acts on
+    the velocity of the centre) or ``"platform"`` (it acts on the velocity
+    of P, still along the centre's axes: a far centre then adds no
+    rotational damping about P; see the module docstring)."""
     centre: pin.SE3 = pin.SE3.Identity()
     stiffness: tuple = ((500.0, 500.0, 1000.0), (2.0, 2.0, 2.0))
     damping: tuple = ((10.0, 10.0, 10.0), (0.02, 0.02, 0.02))
+    damping_at: str = "centre"
 
     def __post_init__(self):
         object.__setattr__(self, "centre", as_pose(self.centre, "centre"))
+        if self.damping_at not in ("centre", "platform"):
+            raise InvalidInput(f"Compliance.damping_at must be 'centre' or 'platform', got {self.damping_at!r}")
         for name in ("stiffness", "damping"):
             pair = getattr(self, name)
             try:
@@ -111,15 +120,44 @@ def damping_stability_margin(design: Design, compliance: Compliance, dt: float =
     c = compliance.centre
     R = pose.rotation @ c.rotation
     d = pose.rotation @ c.translation                     # P -> centre, base axes
+    D = damping_matrix(compliance, R, d)
+    ev = np.linalg.eigvals(np.linalg.solve(Lam, D))
+    return float(np.max(ev.real)) * dt
+
+
+def _skew(x) -> np.ndarray:
+    return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]])
+
+
+def centre_map(d) -> np.ndarray:
+    """T (6, 6) with ``[v_c, w] = T [v_p, w]``: the twist of a point ``d`` (3,)
+    away from P (base axes) from the twist at P."""
+    T = np.eye(6)
+    T[:3, 3:] = -_skew(d)
+    return T
+
+
+def stiffness_matrix(compliance: Compliance, R, d) -> np.ndarray:
+    """The compliance's stiffness (6, 6) seen at P, base axes (twist
+    coordinates ``[dp, dw]``, wrench ``[F, M_P]``), linearised at a pose
+    whose centre axes are ``R`` and whose P -> centre vector is ``d``."""
+    Kc = np.zeros((6, 6))
+    Kc[:3, :3] = R @ np.diag(compliance.stiffness[0]) @ R.T
+    Kc[3:, 3:] = R @ np.diag(compliance.stiffness[1]) @ R.T
+    T = centre_map(d)
+    return T.T @ Kc @ T
+
+
+def damping_matrix(compliance: Compliance, R, d) -> np.ndarray:
+    """The compliance's damping (6, 6) seen at P, base axes (as
+    :func:`stiffness_matrix`), with ``damping_at`` honoured."""
     Dc = np.zeros((6, 6))
     Dc[:3, :3] = R @ np.diag(compliance.damping[0]) @ R.T
     Dc[3:, 3:] = R @ np.diag(compliance.damping[1]) @ R.T
-    # twist of the centre from the twist at P: [v_c, w] = T [v_p, w], T = [[I, -[d]x], [0, I]]
-    T = np.eye(6)
-    T[:3, 3:] = -np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]])
-    D = T.T @ Dc @ T
-    ev = np.linalg.eigvals(np.linalg.solve(Lam, D))
-    return float(np.max(ev.real)) * dt
+    if compliance.damping_at == "platform":
+        return Dc
+    T = centre_map(d)
+    return T.T @ Dc @ T
 
 
 class RCCController(Controller):
@@ -129,15 +167,18 @@ class RCCController(Controller):
     trajectory (``sample(t) -> (pose, twist, twist_dot)``: the impedance then
     also damps the velocity relative to it); it can be changed between ticks
     (:attr:`target`).  ``compliance``: a :class:`Compliance`.
-    ``gravity_compensation``: add g(theta) at the measured pose.  Other
+    ``gravity_compensation``: add g(theta) at the measured pose;
+    ``friction_compensation``: add the design's friction law at the
+    estimated rates (so that the damping is the compliance's).  Other
     keywords as :class:`controllers.base.Controller`."""
 
     def __init__(self, design: Design, target, compliance: Compliance = Compliance(), *,
-                 gravity_compensation: bool = True, **kw):
+                 gravity_compensation: bool = True, friction_compensation: bool = True, **kw):
         if not isinstance(compliance, Compliance):
             raise InvalidInput(f"compliance must be a controllers.Compliance, got {type(compliance).__name__}")
         self.compliance = compliance
         self.gravity_compensation = bool(gravity_compensation)
+        self.friction_compensation = bool(friction_compensation)
         self.target = target
         super().__init__(design, **kw)
 
@@ -169,16 +210,24 @@ class RCCController(Controller):
         Rc = s.pose.rotation @ c.centre.rotation
         d = s.pose.rotation @ c.centre.translation                    # P -> centre, base axes
         v, w = s.twist[:3], s.twist[3:]
-        vc = v + np.cross(w, d)                                       # velocity of the centre
-        dt_ = target.rotation @ c.centre.translation
-        vcd = target_twist[:3] + np.cross(target_twist[3:], dt_)
+        if c.damping_at == "centre":
+            vc = v + np.cross(w, d)                                   # velocity of the centre
+            vcd = target_twist[:3] + np.cross(target_twist[3:], target.rotation @ c.centre.translation)
+        else:
+            vc, vcd = v, target_twist[:3]                             # velocity of P
         kt, kr = c.stiffness
         dt3, dr3 = c.damping
         f = kt * e_t + dt3 * (Rc.T @ (vcd - vc))
         m = kr * e_r + dr3 * (Rc.T @ (target_twist[3:] - w))
         F = Rc @ f
-        wrench = np.concatenate([F, Rc @ m + np.cross(d, F)])
-        offset = s.dynamics()[2] if self.gravity_compensation else None
+        if c.damping_at == "centre":
+            wrench = np.concatenate([F, Rc @ m + np.cross(d, F)])
+        else:                                     # the spring acts at the centre, the damper at P
+            Fk = Rc @ (kt * e_t)
+            wrench = np.concatenate([F, Rc @ m + np.cross(d, Fk)])
+        offset = s.dynamics()[2].copy() if self.gravity_compensation else np.zeros(6)
+        if self.friction_compensation:
+            offset += motor_friction(self.design.motor, s.theta_dot)
         self.desired_pose, self.deflection, self.impedance_wrench = target, (e_t, e_r), wrench
         return Demand(wrench=wrench, torque_offset=offset)
 

@@ -15,13 +15,25 @@ Angles: counts are turned into angles at the middle of their count interval
 (``(counts + 0.5) * 2 pi / counts_per_turn``): an encoder that counts the
 floor of the angle reads it without bias.
 
-Rates: a second-order tracking observer per motor (``theta_hat`` follows
-the measured angle through ``e = theta_m - theta_hat``:
-``theta_hat += (theta_dot_hat + 2 zeta w e) dt``, ``theta_dot_hat += w^2 e
-dt``), the usual encoder velocity estimator: critically damped-ish
-(``zeta = 0.8``), bandwidth ``velocity_bandwidth`` (rad/s, default 2 pi 40
-Hz), which trades lag against the quantisation noise (one count is 1.5 mrad;
-a plain difference at 1 kHz would read 1.5 rad/s per count).
+Rates: a model-based tracking observer per motor with a disturbance
+state.  Each tick predicts the motor angles and rates over the period with
+the acceleration the model gives for the torques applied, ``a = M^-1 (tau -
+C theta_dot - g - tau_f)`` (``applied`` tells the estimator those torques;
+the model is the tick's :meth:`TickState.dynamics`), plus an estimated
+disturbance acceleration ``d`` (what the model does not know: an external
+push, a contact), then corrects all three with the measured angle, ``e =
+theta_m - theta_pred``: ``theta_hat += (2 w + w_d) dt e``, ``theta_dot_hat +=
+(w^2 + 2 w w_d) dt e``, ``d += w^2 w_d dt e`` (poles at ``-w`` (twice) and
+``-w_d``, ``w = velocity_bandwidth``,
+default 2 pi 30 Hz, ``w_d = disturbance_bandwidth``, default 2 pi 0.5 Hz: slow, so that it takes up a steady push without taking the motion).  The disturbance state makes the rate unbiased under a
+steady push (the model's acceleration is then wrong by the push's, and
+without ``d`` the rate would be off by ``2 zeta a_push / w``).  Compared with
+the usual encoder velocity estimator (``model_based=False``: no model, ``d``
+then carries the whole acceleration), only the unmodelled part of the motion
+goes through the observer's lag: that lag at the bandwidth made the
+impedance about a far centre of compliance ring (the rotational mode of the
+light platform sits near 40 Hz).  One count is 1.5 mrad; a plain difference
+at 1 kHz would read 1.5 rad/s per count.
 
 Pose: :class:`urs6_pin.kinematics.FastDKP` from the previous pose advanced
 by the previous twist over one period (one Newton iteration in steady
@@ -42,6 +54,7 @@ from urs6_pin.conventions import GRAVITY_DOWN
 from urs6_pin.design import Design
 from urs6_pin.exceptions import InvalidInput, NoConvergence, SingularConfiguration
 from urs6_pin.feedforward import Feedforward
+from urs6_pin.friction import motor_friction
 from urs6_pin.inputs import as_float_array, finite_number
 from urs6_pin.kinematics import DKPSolver, FastDKP, forward_kinematics, jacobians_diag
 from urs6_pin.legs import check_serial_singularity
@@ -94,7 +107,8 @@ class StateEstimator:
     zeroed there)."""
 
     def __init__(self, design: Design, *, dt: float | None = None, gravity=GRAVITY_DOWN,
-                 velocity_bandwidth: float = 2 * math.pi * 40.0, initial_pose: pin.SE3 | None = None):
+                 velocity_bandwidth: float = 2 * math.pi * 30.0, initial_pose: pin.SE3 | None = None,
+                 model_based: bool = True, disturbance_bandwidth: float = 2 * math.pi * 0.5):
         self.design = design
         self.dt = None if dt is None else finite_number(dt, "dt", positive=True)
         if callable(gravity):
@@ -103,6 +117,8 @@ class StateEstimator:
             g = as_float_array(gravity, "gravity", (3,), "3 numbers (base frame, m/s^2)")
             self._gravity_of = lambda t: g
         self.velocity_bandwidth = finite_number(velocity_bandwidth, "velocity_bandwidth", positive=True)
+        self.disturbance_bandwidth = finite_number(disturbance_bandwidth, "disturbance_bandwidth", positive=True)
+        self.model_based = bool(model_based)
         self.dkp = FastDKP(design)
         self.reference_dkp = DKPSolver(design)
         self.feedforward = Feedforward(design)
@@ -117,8 +133,10 @@ class StateEstimator:
         self.state.pose = self._initial_pose
         self.state.theta_dot[:] = 0.0
         self.state.twist[:] = 0.0
+        self._disturbance = np.zeros(6)
         self._theta_hat = np.zeros(6)
-        self._last_t = None
+        self._accel = np.zeros(6)          # the model's motor accelerations for the coming period, rad/s^2
+        self._disturbance = np.zeros(6)    # estimated unmodelled acceleration, rad/s^2
 
     def angles(self, counts) -> np.ndarray:
         """Motor angles (6,), rad, at the middle of the count intervals."""
@@ -140,11 +158,16 @@ class StateEstimator:
             s.theta_dot[:] = 0.0
             self._started = True
         else:
-            # tracking observer: predict, then correct with the measurement
+            # tracking observer: predict with the model's acceleration and the disturbance, correct with the angle
             w = self.velocity_bandwidth
-            e = th - (self._theta_hat + s.theta_dot * dt)
-            self._theta_hat += s.theta_dot * dt + (1.6 * w * dt) * e
-            s.theta_dot += (w * w * dt) * e
+            a = self._accel + self._disturbance
+            pred = self._theta_hat + s.theta_dot * dt + (0.5 * dt * dt) * a
+            e = th - pred
+            wd = self.disturbance_bandwidth
+            self._theta_hat = pred + ((2.0 * w + wd) * dt) * e
+            s.theta_dot += a * dt + ((w * w + 2.0 * w * wd) * dt) * e
+            self._disturbance += (w * w * wd * dt) * e
+        self._accel = np.zeros(6)
         s.theta[:] = th
         s.t = t
         s.gravity = np.asarray(self._gravity_of(t), dtype=float)
@@ -171,3 +194,13 @@ class StateEstimator:
             raise SingularConfiguration("J is singular at the measured pose (parallel singularity)")
         s.twist = tw
         return s
+
+    def applied(self, torques) -> None:
+        """The motor torques (6,), Nm, applied from this tick to the next: the
+        model's acceleration for them is the observer's prediction."""
+        if not self.model_based:
+            return
+        s = self.state
+        M, bias, _ = s.dynamics()
+        tau = np.asarray(torques, dtype=float) - bias - motor_friction(self.design.motor, s.theta_dot)
+        self._accel = np.linalg.solve(M, tau)
