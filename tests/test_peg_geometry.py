@@ -224,3 +224,21 @@ def test_peg_bad_inputs(design, block, peg):
             HoleBlock(BLOCK_POSE, **kw)
     with pytest.raises(InvalidInput):
         PegContactModel(design, block, peg_chamfer=1.0)
+
+
+def test_a_failed_epa_answer_is_never_a_contact(design):
+    """coal's EPA answered this pose (found in a spiral search: the peg's end
+    face nearly flush with the block's top face) with a depth of DBL_MAX and
+    a made-up normal; such an answer is replaced by the extended piece's or
+    dropped, and counted, so it never becomes a contact force."""
+    block = HoleBlock(pin.SE3(pin.rpy.rpyToMatrix(math.pi, 0, 0), np.array([0.003, -0.002, 0.551999254])))
+    R = np.array([[9.99776882e-01, -8.71559682e-04, -2.11051289e-02], [1.27040867e-03, 9.99820720e-01, 1.88921749e-02],
+                  [2.10848795e-02, -1.89147718e-02, 9.99598749e-01]])
+    q = pin.Quaternion(R)
+    q.normalize()
+    pose = pin.SE3(q.matrix(), np.array([1.79615569e-03, -9.26987584e-04, 5.02356818e-01]))
+    m = PegContactModel(design, block)
+    contacts = m.contacts(pose)
+    assert m.rejected >= 1                                   # coal did fail here
+    assert contacts and all(0 < c.depth < design.shapes.tool_radius and np.isfinite(c.normal).all()
+                            for c in contacts)

@@ -277,6 +277,10 @@ class PegContactModel:
         self._result = coal.CollisionResult()
         self._identity = coal.Transform3s()
         self._merge_cos = math.cos(2 * math.pi / block.segments + math.radians(2.0))
+        # no real contact is deeper than the peg is wide: deeper is a failed EPA (counted in ``rejected``)
+        self._max_depth = self.radius
+        #: penetration queries coal answered with a failed EPA, replaced or dropped
+        self.rejected = 0
         self._merge_dist2 = (2.0 * self.radius) ** 2
 
     _LEAN_TOL = 0.05
@@ -332,6 +336,18 @@ class PegContactModel:
                 ct = res.getContact(0)
                 n = ct.normal.tolist()
             depth = -ct.penetration_depth
+            if not depth < self._max_depth or not math.isfinite(sum(n)):
+                # coal's EPA failed (seen: a depth of DBL_MAX with a made-up normal when the peg's end face
+                # is flush with a face of the piece): the piece extended across its internal faces, then none
+                res.clear()
+                self.rejected += 1
+                if not self._fallback[k](I, tf, req, res):
+                    continue
+                ct = res.getContact(0)
+                n = ct.normal.tolist()
+                depth = -ct.penetration_depth
+                if not depth < self._max_depth or not math.isfinite(sum(n)):
+                    continue
             if depth > 0.0:
                 out.append((depth, ct.pos.tolist(), n))
         return out

@@ -1,0 +1,277 @@
+"""The controllers in the simulator, against what their gains and the model
+predict: position tracking, the RCC's steady deflection and damping ratio
+about a movable centre, the momentum observer against the simulator's true
+wrench, a peg-in-hole trial, and failures injected into running ticks.
+No timing is asserted here (benchmarks/bench_controllers.py measures it)."""
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from scipy.optimize import least_squares
+
+import controllers as ctl
+import urs6_pin as u
+from controllers import peg_in_hole
+from controllers.rcc import compliance_errors, damping_matrix, stiffness_matrix
+from urs6_pin.feedforward import Feedforward
+from urs6_pin.sim import Simulator
+
+
+# ------------------------------------------------------------------ position control
+def test_position_control_tracks_a_circle_to_a_fraction_of_a_millimetre(design):
+    """5 cm diameter circle at 0.1 m/s (one turn after a minimum-jerk lead-in):
+    RMS error of the true platform position <= 0.5 mm with the feedforward,
+    and the feedforward helps."""
+    circle = ctl.trajectory.Circle(centre=design.home, radius=0.025, speed=0.1, turns=1)
+    traj = ctl.trajectory.lead_in(design.home, circle)
+    rms = {}
+    for ff in (True, False):
+        sim = Simulator(design)
+        log = ctl.run(sim, ctl.PositionController(design, traj, feedforward=ff), traj.duration)
+        assert log.fault is None and not log.fallback.any()
+        steady = (log.t > traj.start_times[1] + 0.3) & (log.t < traj.duration - 0.3)
+        rms[ff] = float(np.sqrt(np.mean(log.position_error()[steady] ** 2)))
+    assert rms[True] <= 0.5e-3 and rms[True] < rms[False]
+
+
+# ------------------------------------------------------------------ RCC
+@pytest.mark.parametrize("offset", [0.0, 0.15, -0.15])
+def test_rcc_steady_deflection_is_the_stiffness_about_the_centre(design, offset):
+    """A constant external force on the platform: at rest the centre of
+    compliance is deflected by what its stiffness says (5 %), in its own
+    axes: e_t = K_t^-1 R_C^T F_act and e_r = K_r^-1 R_C^T (M_act - d x F_act)
+    with the actuation wrench balancing the push."""
+    c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (3, 3, 3)),
+                                  damping=((10, 10, 10), (0.03, 0.03, 0.03)), damping_at="platform")
+    sim = Simulator(design)
+    push = np.array([3.0, -2.0, 4.0, 0.0, 0.0, 0.0])
+    sim.external_wrench = push
+    log = ctl.run(sim, ctl.RCCController(design, target=design.home, compliance=c), 2.0)
+    assert log.fault is None
+    errs = [compliance_errors(pin.SE3(T), design.home, c.centre) for T in log.true_pose[-800:]]   # last 0.8 s
+    e_t, e_r = np.mean([e[0] for e in errs], 0), np.mean([e[1] for e in errs], 0)
+    pose = pin.SE3(log.true_pose[-1])
+    Rc, d = pose.rotation @ c.centre.rotation, pose.rotation @ c.centre.translation
+    F, M = -push[:3], -push[3:]
+    et_pred = (Rc.T @ F) / c.stiffness[0]
+    assert np.abs(e_t - et_pred).max() <= 0.05 * np.abs(et_pred).max()
+    if offset:
+        er_pred = (Rc.T @ (M - np.cross(d, F))) / c.stiffness[1]
+        assert np.abs(e_r - er_pred).max() <= 0.05 * np.abs(er_pred).max()
+    else:
+        assert np.abs(e_r).max() < 2e-3                    # no moment about P: no rotation (to the quantisation)
+
+
+def _predicted_mode(design, c, axis):
+    """(omega_n, zeta) of the mode of the linearised impedance at home most
+    along the base axis ``axis``: the model's Cartesian inertia at P
+    (J^T K^-1 M K^-1 J) with the compliance's stiffness and damping seen at P."""
+    M = Feedforward(design).mass_matrix(design.home)
+    Kd, J = u.jacobians_diag(design, design.home)
+    A = J / Kd[:, None]
+    Lam = A.T @ M @ A
+    R, d = design.home.rotation @ c.centre.rotation, design.home.rotation @ c.centre.translation
+    K, D = stiffness_matrix(c, R, d), damping_matrix(c, R, d)
+    S = np.block([[np.zeros((6, 6)), np.eye(6)], [-np.linalg.solve(Lam, K), -np.linalg.solve(Lam, D)]])
+    ev, vec = np.linalg.eig(S)
+    modes = [(abs(e), -e.real / abs(e), vec[:6, i]) for i, e in enumerate(ev) if e.imag > 0]
+    w, z, _ = max(modes, key=lambda m: abs(m[2][axis]) / np.linalg.norm(m[2]))
+    return w, z
+
+
+@pytest.mark.parametrize("offset", [0.0, 0.15])
+def test_rcc_returns_with_the_predicted_damping_ratio(design, offset):
+    """Push along X for 0.3 s, release: the free return is a damped
+    oscillation whose damping ratio is the one the gains and the model's
+    effective inertia predict, within 10 % (plant without Coulomb friction and
+    no friction compensation: the impedance alone; with friction the
+    measured ratio is higher, see the README)."""
+    c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (10, 10, 10)),
+                                  damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
+    w_pred, z_pred = _predicted_mode(design, c, 0)
+    sim = Simulator(design, friction=False)
+    rcc = ctl.RCCController(design, target=design.home, compliance=c, friction_compensation=False)
+    sim.external_wrench = np.array([2.0, 0, 0, 0, 0, 0])
+    x = []
+    for k in range(1300):
+        if k == 300:
+            sim.external_wrench = np.zeros(6)
+        rcc.step(sim)
+        sim.advance()
+        if k >= 300:
+            x.append(pin.log6(design.home.actInv(sim.platform_pose)).vector[0])
+    x = np.array(x)
+    t = np.arange(len(x)) * sim.dt
+
+    def residual(p):
+        a, s, wd, ph, c0 = p
+        return a * np.exp(-s * t) * np.cos(wd * t + ph) + c0 - x
+    fit = min((least_squares(residual, [x[0], 5.0, w0, 0.0, 0.0]) for w0 in np.linspace(20, 120, 11)),
+              key=lambda r: r.cost)
+    s, wd = fit.x[1], fit.x[2]
+    wn = math.hypot(s, wd)
+    assert abs(s / wn - z_pred) <= 0.10 * z_pred
+    assert abs(wn - w_pred) <= 0.10 * w_pred
+
+
+def test_the_papers_damping_at_a_far_centre_needs_the_model_based_rates(design):
+    """10 Ns/m acting at a centre 15 cm beyond the effector (0.225 Nm s/rad
+    about P, on a rotational inertia of 2e-4 kg m^2): with rates from an
+    encoder-only observer the loop is unstable at 1 kHz, and the run ends on
+    a fault with the safe action, never with a diverged simulator; with the
+    default model-based rates it is stable and settles."""
+    c = ctl.Compliance.along_tool(0.15, damping=((10, 10, 10), (0.02, 0.02, 0.02)), damping_at="centre")
+    assert ctl.rcc.damping_stability_margin(design, c) > 1.0
+    ends = {}
+    for model_based in (False, True):
+        sim = Simulator(design)
+        est = ctl.StateEstimator(design, model_based=model_based)
+        rcc = ctl.RCCController(design, target=design.home, compliance=c, estimator=est)
+        sim.external_wrench = np.array([0.5, 0.3, 0.5, 0, 0, 0])
+        for k in range(1200):
+            if k == 100:
+                sim.external_wrench = np.zeros(6)
+            rcc.step(sim)
+            if rcc.fault:
+                break
+            sim.advance()
+        ends[model_based] = (rcc.fault, np.abs(pin.log6(design.home.actInv(sim.platform_pose)).vector).max())
+    fault, err = ends[False]
+    assert fault is not None or err > 0.05                  # encoder-only rates: unstable
+    fault, err = ends[True]
+    assert fault is None and err < 0.01                     # model-based rates: settled
+
+
+# ------------------------------------------------------------------ observer
+def test_momentum_observer_measures_a_push_at_rest_and_sees_nothing_in_motion(design):
+    """The sensorless estimate against the simulator's true external wrench:
+    held by the RCC with nothing pushing the estimate stays below 0.25 N; a
+    2.5 N push is measured to 0.15 N, its moment to 0.01 Nm, with the
+    observer's bandwidth (63 % in about 1 / gain); on a circle at 0.1 m/s
+    with nothing pushing, the estimate stays below 0.15 N."""
+    gain = 40.0
+    sim = Simulator(design)
+    obs = ctl.MomentumObserver(design, gain=gain)
+    rcc = ctl.RCCController(design, target=design.home, observer=obs,
+                            compliance=ctl.Compliance(stiffness=((800, 800, 1000), (5, 5, 5)),
+                                                      damping=((8, 8, 8), (0.03, 0.03, 0.03))))
+    push = np.array([2.0, -1.0, 1.0, 0.02, -0.01, 0.03])
+    est = []
+    for k in range(1500):
+        sim.external_wrench = push if k >= 500 else np.zeros(6)
+        rcc.step(sim)
+        est.append(obs.wrench.copy())
+        sim.advance()
+    est = np.array(est)
+    assert np.abs(est[200:500]).max() < 0.25
+    held = est[1100:].mean(0)
+    assert np.abs(held[:3] - push[:3]).max() < 0.15 and np.abs(held[3:] - push[3:]).max() < 0.01
+    rise = int(np.argmax(np.linalg.norm(est[500:], axis=1) > 0.63 * np.linalg.norm(push[:3])))
+    assert 0.5 / gain < rise * 1e-3 < 2.0 / gain
+    circle = ctl.trajectory.lead_in(design.home, ctl.trajectory.Circle(centre=design.home, radius=0.025,
+                                                                       speed=0.1, turns=1))
+    sim = Simulator(design)
+    log = ctl.run(sim, ctl.PositionController(design, circle, observer=ctl.MomentumObserver(design, gain=gain)),
+                  circle.duration)
+    assert np.abs(log.true_wrench).max() == 0.0
+    assert np.abs(log.wrench_estimate[log.t > 0.3, :3]).max() < 0.15
+
+
+# ------------------------------------------------------------------ peg in hole
+def test_a_spiral_search_finds_and_enters_a_hole_off_the_peg(design):
+    trial = peg_in_hole.run_trial(design, hole_offset=(0.003, -0.002), duration=6.0, seed=1)
+    assert trial.log.fault is None
+    assert trial.success and 0.5 < trial.time_to_insert < 6.0
+    assert trial.peak_force > 1.0                                   # it did press on the block
+    depth = trial.log.extra["tip_depth"]
+    assert depth.max() > 0.004 and (depth[: int(0.3 / 1e-3)] < 0.001).all()   # not in the hole at the start
+    # deterministic for a seed
+    again = peg_in_hole.run_trial(design, hole_offset=(0.003, -0.002), duration=2.0, seed=1)
+    assert np.array_equal(again.log.true_pose, trial.log.true_pose[:len(again.log)])
+
+
+# ------------------------------------------------------------------ failures inside a tick
+def _gravity_hold(design, pose, theta_dot, gravity=u.GRAVITY_DOWN):
+    ff = Feedforward(design, gravity=gravity)
+    tau = ff.torques(pose, None, None, friction=False) - ctl.base.SAFE_DAMPING * theta_dot
+    lim = min(design.motor.continuous_torque, design.drive.continuous_current * design.motor.torque_constant)
+    return np.clip(tau, -lim, lim) / design.motor.torque_constant
+
+
+class _Boom:
+    def __init__(self, exc):
+        self.exc = exc
+
+    def __call__(self, *a, **k):
+        raise self.exc
+
+
+@pytest.mark.parametrize("failure", ["dkp", "singular", "qp", "nan_target", "encoder"])
+def test_a_failing_tick_commands_the_safe_action_and_run_stops(design, failure, monkeypatch):
+    """A failure injected into a running RCC tick: the currents that follow
+    are the damped gravity hold at the last solved pose (computed here
+    independently), never the last torque; the fault is logged and run ends."""
+    sim = Simulator(design)
+    rcc = ctl.RCCController(design, target=design.home)
+    sim.external_wrench = np.array([4.0, -2.0, 3.0, 0.0, 0.0, 0.0])     # the RCC pushes back: not a gravity hold
+    for _ in range(100):
+        rcc.step(sim)
+        sim.advance()
+    hold = _gravity_hold(design, rcc.state.pose, rcc.state.theta_dot) * design.motor.torque_constant
+    assert rcc.fault is None and np.abs(rcc.torques - hold).max() > 0.05
+    if failure == "dkp":
+        monkeypatch.setattr(rcc.estimator.dkp, "solve", _Boom(u.NoConvergence("injected", 10, 1.0)))
+        monkeypatch.setattr(rcc.estimator.reference_dkp, "solve", _Boom(u.NoConvergence("injected", 25, 1.0)))
+        monkeypatch.setattr("controllers.state.forward_kinematics", _Boom(u.NoConvergence("injected", 0, 1.0)))
+    elif failure == "singular":
+        monkeypatch.setattr(rcc, "control", _Boom(u.SingularConfiguration("injected: J is singular")))
+    elif failure == "qp":
+        monkeypatch.setattr(rcc.qp, "solve_wrench", _Boom(RuntimeError("injected: the QP layer broke")))
+    elif failure == "nan_target":
+        rcc.target = ctl.trajectory.Dwell(design.home, 10.0)
+        monkeypatch.setattr(rcc, "target_at", lambda t: (design.home, np.full(6, np.nan)))
+    elif failure == "encoder":
+        monkeypatch.setattr(sim, "read_encoders", _Boom(OSError("injected: encoder bus timeout")))
+    before = rcc.torques.copy()
+    log = ctl.run(sim, rcc, 0.5)
+    assert log.fault is not None and len(log) == 1 and rcc.faults == 1
+    last_pose = rcc.state.pose                          # the last pose the estimator solved (this tick's or before)
+    want = _gravity_hold(design, last_pose, rcc.state.theta_dot)
+    assert np.allclose(sim.currents, want, atol=1e-12)
+    assert not np.allclose(sim.currents * design.motor.torque_constant, before, atol=1e-3)
+    # and it keeps holding: a further step repeats the safe action
+    rcc.step(sim)
+    assert np.allclose(sim.currents, _gravity_hold(design, last_pose, rcc.state.theta_dot), atol=1e-12)
+
+
+def test_without_any_solved_pose_the_safe_action_is_zero_current(design, monkeypatch):
+    sim = Simulator(design)
+    sim.command_currents(np.full(6, 3.0))                  # what the drives hold from before
+    rcc = ctl.RCCController(design, target=design.home)
+    monkeypatch.setattr(rcc.estimator, "update", _Boom(u.NoConvergence("injected", 0, 1.0)))
+    rcc.step(sim)
+    assert rcc.fault is not None and np.array_equal(sim.currents, np.zeros(6))
+
+
+# ------------------------------------------------------------------ the tick state
+def test_the_tick_state_follows_the_true_motion(design):
+    """Encoder angles read at the middle of their count, the DKP pose and the
+    estimated rates against the simulator's truth during a circle."""
+    circle = ctl.trajectory.lead_in(design.home, ctl.trajectory.Circle(centre=design.home, radius=0.02,
+                                                                       speed=0.08, turns=1))
+    sim = Simulator(design)
+    pc = ctl.PositionController(design, circle)
+    res = 2 * math.pi / design.motor.encoder_counts
+    worst_angle, worst_rate, worst_pos = 0.0, 0.0, 0.0
+    for k in range(int(circle.duration / sim.dt)):
+        pc.step(sim)
+        s = pc.state
+        worst_angle = max(worst_angle, np.abs(s.theta - sim.theta).max())
+        if k > 200:
+            worst_rate = max(worst_rate, np.abs(s.theta_dot - sim.theta_dot).max())
+        worst_pos = max(worst_pos, np.abs(s.pose.translation - sim.platform_pose.translation).max())
+        sim.advance()
+    assert worst_angle <= 0.5 * res + 1e-12
+    assert worst_rate < 0.1                                # rad/s, against motor rates of about 1.5 rad/s
+    assert worst_pos < 4e-4                               # m: the DKP of quantised angles (1.5 mrad a count)
