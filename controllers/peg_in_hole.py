@@ -109,7 +109,8 @@ def run_trial(design: Design, hole_offset=(0.0, 0.0), peg_tilt: float = 0.0, cen
               speed: float = 0.01, max_radius: float = 0.009, push_depth: float = 0.006, gap: float = 0.002,
               stiffness=((500.0, 500.0, 1000.0), (1.0, 1.0, 1.0)), damping=((10.0, 10.0, 10.0), (0.03, 0.03, 0.03)),
               success_depth: float = 0.004, alignment_window: float = 0.3, encoder_noise: float = 0.0,
-              friction: float = 0.3, observer_gain: float = 40.0, substeps: int = 4) -> PegInHoleTrial:
+              friction: float = 0.3, observer_gain: float = 40.0, substeps: int = 4,
+              damping_at: str = "centre") -> PegInHoleTrial:
     """Run one peg-in-hole trial (module docstring); deterministic for a seed.
 
     ``hole_offset`` (m, X-Y) of the hole from the peg tip at home;
@@ -136,7 +137,7 @@ def run_trial(design: Design, hole_offset=(0.0, 0.0), peg_tilt: float = 0.0, cen
         target = tr.Sequence([approach, spiral])
     else:
         target = approach
-    compliance = Compliance.along_tool(centre_offset, stiffness=stiffness, damping=damping, damping_at="platform")
+    compliance = Compliance.along_tool(centre_offset, stiffness=stiffness, damping=damping, damping_at=damping_at)
     estimator = StateEstimator(design, gravity=SIDEWAYS_GRAVITY, initial_pose=start)   # encoders zeroed at home
     ctl = _PegRCC(design, target=target, compliance=compliance, estimator=estimator, block=block,
                   observer=MomentumObserver(design, gain=observer_gain))
