@@ -98,6 +98,7 @@ class Controller(ABC):
         self.currents = np.zeros(6)
         self.saturated = np.zeros(6, dtype=bool)
         self.fallback = False
+        self.qp_status = ""
         self.tick_s = 0.0
         self._last_good: TickState | None = None
         self._last_good_pose = None
@@ -157,6 +158,7 @@ class Controller(ABC):
             self.faults += 1
             return self._safe_action(robot)
         self.torques, self.currents, self.saturated, self.fallback = r.torques, currents, r.saturated, r.fallback
+        self.qp_status = r.status
         self.estimator.applied(r.torques)
         if self.observer is not None:
             self.observer.update(s, r.torques)

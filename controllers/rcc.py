@@ -125,6 +125,13 @@ def damping_stability_margin(design: Design, compliance: Compliance, dt: float =
     return float(np.max(ev.real)) * dt
 
 
+def _cross(a, b) -> np.ndarray:
+    """a x b of two 3-vectors, by components (np.cross costs ten times more on one pair)."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _skew(x) -> np.ndarray:
     return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]])
 
@@ -211,8 +218,8 @@ class RCCController(Controller):
         d = s.pose.rotation @ c.centre.translation                    # P -> centre, base axes
         v, w = s.twist[:3], s.twist[3:]
         if c.damping_at == "centre":
-            vc = v + np.cross(w, d)                                   # velocity of the centre
-            vcd = target_twist[:3] + np.cross(target_twist[3:], target.rotation @ c.centre.translation)
+            vc = v + _cross(w, d)                                     # velocity of the centre
+            vcd = target_twist[:3] + _cross(target_twist[3:], target.rotation @ c.centre.translation)
         else:
             vc, vcd = v, target_twist[:3]                             # velocity of P
         kt, kr = c.stiffness
@@ -221,10 +228,10 @@ class RCCController(Controller):
         m = kr * e_r + dr3 * (Rc.T @ (target_twist[3:] - w))
         F = Rc @ f
         if c.damping_at == "centre":
-            wrench = np.concatenate([F, Rc @ m + np.cross(d, F)])
+            wrench = np.concatenate([F, Rc @ m + _cross(d, F)])
         else:                                     # the spring acts at the centre, the damper at P
             Fk = Rc @ (kt * e_t)
-            wrench = np.concatenate([F, Rc @ m + np.cross(d, Fk)])
+            wrench = np.concatenate([F, Rc @ m + _cross(d, Fk)])
         offset = s.dynamics()[2].copy() if self.gravity_compensation else np.zeros(6)
         if self.friction_compensation:
             offset += motor_friction(self.design.motor, s.theta_dot)

@@ -88,11 +88,13 @@ class TickState:
 
     def dynamics(self):
         """``(M (6, 6), bias (6,) = C theta_dot + g, g (6,))`` at this state
-        (:meth:`urs6_pin.feedforward.Feedforward.motor_dynamics`), once a tick."""
+        (:meth:`urs6_pin.feedforward.Feedforward.motor_dynamics`): computed at
+        most once a tick, and with ``StateEstimator(dynamics_period=n)`` once
+        every n ticks (the terms change with the pose and the rates, slowly
+        at 1 kHz; the model-based rates and the gravity compensation then use
+        terms at most n - 1 ticks old)."""
         if self._dynamics is None:
-            ff = self._estimator.feedforward
-            ff.gravity = self.gravity
-            self._dynamics = ff.motor_dynamics(self.pose, self.twist)
+            self._dynamics = self._estimator.dynamics_terms(self)
         return self._dynamics
 
 
@@ -108,7 +110,8 @@ class StateEstimator:
 
     def __init__(self, design: Design, *, dt: float | None = None, gravity=GRAVITY_DOWN,
                  velocity_bandwidth: float = 2 * math.pi * 30.0, initial_pose: pin.SE3 | None = None,
-                 model_based: bool = True, disturbance_bandwidth: float = 2 * math.pi * 0.5):
+                 model_based: bool = True, disturbance_bandwidth: float = 2 * math.pi * 0.5,
+                 dynamics_period: int = 4):
         self.design = design
         self.dt = None if dt is None else finite_number(dt, "dt", positive=True)
         if callable(gravity):
@@ -119,6 +122,9 @@ class StateEstimator:
         self.velocity_bandwidth = finite_number(velocity_bandwidth, "velocity_bandwidth", positive=True)
         self.disturbance_bandwidth = finite_number(disturbance_bandwidth, "disturbance_bandwidth", positive=True)
         self.model_based = bool(model_based)
+        if not (isinstance(dynamics_period, (int, np.integer)) and dynamics_period >= 1):
+            raise InvalidInput(f"dynamics_period must be an integer >= 1 (ticks), got {dynamics_period!r}")
+        self.dynamics_period = int(dynamics_period)
         self.dkp = FastDKP(design)
         self.reference_dkp = DKPSolver(design)
         self.feedforward = Feedforward(design)
@@ -134,6 +140,8 @@ class StateEstimator:
         self.state.theta_dot[:] = 0.0
         self.state.twist[:] = 0.0
         self._disturbance = np.zeros(6)
+        self._cached_dynamics = None
+        self._dynamics_age = 0
         self._theta_hat = np.zeros(6)
         self._accel = np.zeros(6)          # the model's motor accelerations for the coming period, rad/s^2
         self._disturbance = np.zeros(6)    # estimated unmodelled acceleration, rad/s^2
@@ -146,6 +154,7 @@ class StateEstimator:
         """Read the robot's encoders and time, and bring the tick state up to date."""
         s = self.state
         s._dynamics = None
+        self._dynamics_age += 1
         t = float(robot.time)
         counts = robot.read_encoders()
         s.counts[:] = counts
@@ -194,6 +203,16 @@ class StateEstimator:
             raise SingularConfiguration("J is singular at the measured pose (parallel singularity)")
         s.twist = tw
         return s
+
+    def dynamics_terms(self, state: TickState):
+        """``(M, bias, g)`` for ``state`` (see :meth:`TickState.dynamics`),
+        recomputed every ``dynamics_period`` ticks."""
+        if self._cached_dynamics is None or self._dynamics_age >= self.dynamics_period:
+            ff = self.feedforward
+            ff.gravity = state.gravity
+            self._cached_dynamics = ff.motor_dynamics(state.pose, state.twist)
+            self._dynamics_age = 0
+        return self._cached_dynamics
 
     def applied(self, torques) -> None:
         """The motor torques (6,), Nm, applied from this tick to the next: the

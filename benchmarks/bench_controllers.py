@@ -1,0 +1,141 @@
+"""Controller benchmark: tick times (the simulator's step excluded) of the
+position and RCC controllers with each QP backend, the warm DKP against the
+paper's 12-unknown solver, and a 10 s run paced at 1 kHz on absolute
+deadlines against the simulator (missed deadlines counted).
+
+    python benchmarks/bench_controllers.py [--quick]
+
+Baselines in the same process: the paper's DKPSolver for the warm DKP; for a
+tick, the bare state estimate (encoders, rates, DKP, K, J) that every tick
+includes.  Medians and 99th percentiles, microseconds.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+
+import numpy as np
+import pinocchio as pin
+
+import controllers as ctl
+import urs6_pin as u
+from urs6_pin.kinematics import DKPSolver, FastDKP
+from urs6_pin.sim import Simulator
+
+
+def pct(ts, q):
+    return float(np.percentile(ts, q))
+
+
+def tick_times(controller, sim, n):
+    """(median, p99) of controller.step(sim) in us over n ticks, sim.advance() between them (not timed)."""
+    ts = []
+    clock = time.perf_counter_ns
+    for _ in range(n):
+        t0 = clock()
+        controller.step(sim)
+        ts.append((clock() - t0) / 1e3)
+        sim.advance()
+    if controller.fault:
+        raise RuntimeError(f"the controller faulted: {controller.fault}")
+    return statistics.median(ts), pct(ts, 99)
+
+
+def pick_place(design):
+    h = design.home
+    stations = [pin.SE3(h.rotation, h.translation + np.array(x)) for x in ([0.03, 0, 0], [-0.03, 0.02, 0],
+                                                                           [0, -0.03, 0.01])]
+    return ctl.trajectory.PickAndPlace(h, stations, dwell_time=0.1)
+
+
+def binding_share(controller, sim, n):
+    """Share of n ticks in which the QP ran (a limit bound)."""
+    k = 0
+    for _ in range(n):
+        controller.step(sim)
+        k += controller.qp_status != "unconstrained"
+        sim.advance()
+    return k / n
+
+
+def estimator_times(design, sim, n):
+    est = ctl.StateEstimator(design)
+    ts = []
+    for _ in range(n):
+        t0 = time.perf_counter_ns()
+        est.update(sim)
+        ts.append((time.perf_counter_ns() - t0) / 1e3)
+        sim.advance()
+    return statistics.median(ts), pct(ts, 99)
+
+
+def dkp_times(design, n):
+    t = np.arange(n) * 1e-3
+    p = design.home.translation + 0.025 * np.column_stack([np.sin(4.0 * t), np.sin(6.2 * t + 1), np.sin(3.4 * t)])
+    w = np.column_stack([0.25 * np.sin(2.6 * t), 0.25 * np.sin(4.6 * t + 2), 0.8 * np.sin(2.2 * t)])
+    poses = [pin.SE3(pin.exp3(a), b) for a, b in zip(w, p)]
+    theta = [u.inverse_kinematics(design, M) for M in poses]
+    fast, paper = FastDKP(design), DKPSolver(design)
+    out = {}
+    for name, solver, predict in (("FastDKP (6-unknown Newton on SE3), predicted guess", fast, True),
+                                  ("FastDKP, previous pose as guess", fast, False),
+                                  ("DKPSolver (paper's 12 unknowns), previous pose as guess", paper, False)):
+        ts, err = [], 0.0
+        for i in range(2, n):
+            guess = (pin.exp6(pin.log6(poses[i - 1] * poses[i - 2].inverse())) * poses[i - 1]) if predict \
+                else poses[i - 1]
+            t0 = time.perf_counter_ns()
+            M = solver.solve(theta[i], guess)
+            ts.append((time.perf_counter_ns() - t0) / 1e3)
+            err = max(err, float(np.abs(M.homogeneous - poses[i].homogeneous).max()))
+        out[name] = (statistics.median(ts), pct(ts, 99), err)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer ticks, a 1 s paced run (smoke test)")
+    args = ap.parse_args()
+    n = 600 if args.quick else 5000
+    paced = 1.0 if args.quick else 10.0
+    d = u.Design.default()
+    print(f"# urs6 controller benchmark ({platform.machine()}, {os.cpu_count()} cores, numpy {np.__version__}, "
+          f"pin {pin.__version__}; load average {' '.join(f'{x:.2f}' for x in os.getloadavg())})")
+
+    for name, (med, p99, err) in dkp_times(d, n).items():
+        print(f"warm DKP, {name}: {med:.1f} us median, {p99:.1f} us p99, max error {err:.1e}")
+    print("  target: warm DKP <= 25 us median")
+
+    base = estimator_times(d, Simulator(d), n)
+    print(f"baseline: state estimate alone (encoders, rates, DKP, K, J, twist): {base[0]:.1f} us median, "
+          f"{base[1]:.1f} us p99")
+    circle = ctl.trajectory.lead_in(d.home, ctl.trajectory.Circle(centre=d.home, radius=0.025, speed=0.1))
+    for solver in ("daqp", "osqp", "proxqp"):
+        pos = tick_times(ctl.PositionController(d, circle, solver=solver), Simulator(d), n)
+        rcc = tick_times(ctl.RCCController(d, target=d.home, solver=solver), Simulator(d), n)
+        # the QP binding most ticks: pick-and-place under a 2 N collaborative force limit (the robot lags)
+        binding = ctl.PositionController(d, pick_place(d), qp=ctl.TorqueQP(d, solver=solver, force_limit=2.0,
+                                                                          time_budget=float("inf")))
+        sat = tick_times(binding, Simulator(d), n)
+        binding.reset()
+        share = binding_share(binding, Simulator(d), n)
+        print(f"{solver:6s}: position tick (trajectory, IKP, PID, feedforward, QP) {pos[0]:6.1f} us median "
+              f"{pos[1]:6.1f} p99 | RCC tick (DKP, J, gravity, wrench, QP) {rcc[0]:6.1f} median {rcc[1]:6.1f} p99 | "
+              f"position under a 2 N force limit, QP run in {100 * share:.0f} % of ticks {sat[0]:6.1f} median "
+              f"{sat[1]:6.1f} p99")
+    print("  targets: RCC tick <= 150 us median and <= 500 us p99; position tick <= 200 us median")
+
+    for label, make in (("RCC", lambda: ctl.RCCController(d, target=d.home, realtime=True)),
+                        ("position", lambda: ctl.PositionController(d, circle, realtime=True))):
+        sim = Simulator(d)
+        log, missed = ctl.run_paced(sim, make(), paced)
+        print(f"{label} paced at 1 kHz on absolute deadlines for {paced:g} s with the simulator: {len(log)} ticks, "
+              f"{missed} missed deadlines, tick {np.median(log.tick_s) * 1e6:.1f} us median, "
+              f"{np.percentile(log.tick_s, 99) * 1e6:.1f} us p99, fault: {log.fault}")
+
+
+if __name__ == "__main__":
+    main()
