@@ -24,6 +24,31 @@ def test_index_maps_are_looked_up_by_name(clm):
     assert np.count_nonzero(m.armature) == 6
 
 
+def test_zero_configuration_is_the_assembled_home(clm, design):
+    """q = 0 (Pinocchio's neutral) is home: zero motor angles, every ball joint
+    closed (gap 0), the platform frame at the home pose."""
+    q0 = pin.neutral(clm.model)
+    assert np.abs(clm.constraint_residual(q0)).max() < 1e-15
+    assert np.abs(clm.platform_pose(q0).homogeneous - design.home.homogeneous).max() < 1e-15
+    assert np.abs(clm.q_from_pose(design.home) - q0).max() < 1e-12
+
+
+def test_the_platform_part_of_q_is_the_pose_relative_to_home(clm, design, target, rng):
+    """platform_q_from_pose and platform_pose are inverse, and agree with the
+    platform frame Pinocchio's forward kinematics puts in the base frame."""
+    data = clm.model.createData()
+    fid = clm.model.getFrameId("platform")
+    for pose in target.sample_poses(design, 10, rng):
+        q = clm.q_from_pose(pose)
+        assert np.allclose(q[clm.platform_q], clm.platform_q_from_pose(pose), atol=0)
+        assert np.allclose(clm.platform_q_from_pose(pose.homogeneous), q[clm.platform_q], atol=0)
+        pin.framesForwardKinematics(clm.model, data, q)
+        assert np.abs(data.oMf[fid].homogeneous - pose.homogeneous).max() < 1e-14
+        assert np.abs(clm.platform_pose(q).homogeneous - pose.homogeneous).max() < 1e-14
+        rel = design.home.inverse() * pose
+        assert np.abs(pin.XYZQUATToSE3(q[clm.platform_q]).homogeneous - rel.homogeneous).max() < 1e-14
+
+
 def test_configurations_close_every_loop(clm, design, target, rng):
     lim = clm.model
     for pose in target.sample_poses(design, 200, rng, boundary_fraction=0.3):

@@ -41,9 +41,8 @@ def segment_distance(p0, p1, q0, q1):
 
 
 def home_q(checker, design):
-    q = pin.neutral(checker.model)
-    q[checker.platform_q] = pin.SE3ToXYZQUAT(design.home)
-    return q
+    """The home configuration: the tree's zero (its free joint's origin is home)."""
+    return pin.neutral(checker.model)
 
 
 def set_joint(checker, q, name, value):
@@ -81,7 +80,7 @@ def clear_design(design):
 def test_shapes_hang_on_the_right_joints_with_the_design_sizes(design, checker):
     gm, m, s = checker.geometry_model, checker.model, design.shapes
     objs = {o.name: o for o in gm.geometryObjects}
-    assert len(objs) == 21
+    assert len(objs) == 23
     for i in range(6):
         n = leg_names(i)
         prox, dist, mot = objs[n["proximal"]], objs[n["distal"]], objs[f"motor{i + 1}"]
@@ -107,13 +106,45 @@ def test_shapes_hang_on_the_right_joints_with_the_design_sizes(design, checker):
     bottom = pl.placement.translation[2] - pl.geometry.halfLength
     assert math.isclose(bottom, design.c_platform[:, 2].max(), abs_tol=1e-15)
     assert np.allclose(tool.placement.translation, [0, 0, s.tool_length / 2]) and tool.geometry.radius == s.tool_radius
+    # the marker plate: behind the marker face, centred on it, on the platform; its bracket under it
+    mk, plate, bracket = design.marker, objs["marker_plate"], objs["marker_bracket"]
+    assert m.names[plate.parentJoint] == "platform_free" == m.names[bracket.parentJoint]
+    assert isinstance(plate.geometry, coal.Box)
+    assert np.allclose(2 * plate.geometry.halfSide, [mk.plate_size, mk.plate_size, mk.plate_thickness])
+    face = plate.placement.act(np.array([0, 0, plate.geometry.halfSide[2]]))
+    assert np.allclose(face, mk.pose.translation, atol=1e-15)
+    assert np.allclose(plate.placement.rotation, mk.pose.rotation, atol=1e-15)
+    top = bottom + 2 * pl.geometry.halfLength
+    assert math.isclose(bracket.placement.translation[2] - bracket.geometry.halfSide[2], top, abs_tol=1e-15)
+
+
+def test_the_checker_shapes_are_the_urdf_parts_shape_by_shape(design, checker):
+    """One description: the checker's coal shapes (built by Pinocchio from the
+    URDF's <collision> elements) are the parts of urs6_pin.parts, in their
+    order: shape type, size, placement and parent joint (the joint that moves
+    the part's link)."""
+    from urs6_pin.parts import robot_parts
+    joint_of = {"base": "universe", "platform": "platform_free"}
+    joint_of.update({leg_names(i)[k]: leg_names(i)[j] for i in range(6) for k, j in (("proximal", "spin"),
+                                                                                     ("distal", "elbow"))})
+    kinds = {"capsule": coal.Capsule, "cylinder": coal.Cylinder, "box": coal.Box}
+    parts = robot_parts(design)
+    objs = list(checker.geometry_model.geometryObjects)
+    assert [o.name for o in objs] == [p.name for p in parts]
+    for o, p in zip(objs, parts):
+        assert type(o.geometry) is kinds[p.kind], p.name
+        g = o.geometry
+        size = (g.radius, 2 * g.halfLength) if p.kind != "box" else tuple(2 * g.halfSide)
+        assert np.allclose(size, p.size, rtol=1e-15, atol=0), p.name
+        assert np.abs(o.placement.homogeneous - p.placement.homogeneous).max() < 1e-15, p.name
+        assert checker.model.names[o.parentJoint] == joint_of[p.link], p.name
 
 
 def test_geometry_model_on_the_closed_loop_model(design, closed_loop):
     """Built on ClosedLoopModel's tree (so both share q); a model without the
     robot's joints is refused."""
     gm = robot_geometry_model(design, closed_loop.model)
-    assert gm.ngeoms == 21 and len(gm.collisionPairs) == 170
+    assert gm.ngeoms == 23 and len(gm.collisionPairs) == 208
     ch = SelfCollisionChecker(design, closed_loop.model)
     q = closed_loop.q_from_pose(design.home)
     assert ch.check(q).min_distance == pytest.approx(SelfCollisionChecker(design).check(q).min_distance, abs=1e-12)
@@ -125,7 +156,7 @@ def test_the_pair_rule(checker):
     gm = checker.geometry_model
     objs = list(gm.geometryObjects)
     pairs = {frozenset(p) for p in checker.pairs}
-    assert len(pairs) == len(checker.pairs) == 170 == len(collision_pairs(gm))
+    assert len(pairs) == len(checker.pairs) == 208 == len(collision_pairs(gm))
     for i in range(len(objs)):
         for j in range(i + 1, len(objs)):
             a, b = objs[i], objs[j]
@@ -142,6 +173,10 @@ def test_the_pair_rule(checker):
         assert frozenset((n["proximal"], "base_plate")) in pairs
         assert frozenset((n["proximal"], f"motor{(i + 1) % 6 + 1}")) in pairs
     assert frozenset(("motor1", "base_plate")) not in pairs and frozenset(("platform", "tool")) not in pairs
+    for part in ("marker_plate", "marker_bracket"):
+        assert frozenset((part, "tool")) not in pairs and frozenset((part, "platform")) not in pairs
+        for i in range(6):
+            assert {frozenset((part, leg_names(i)[k])) for k in ("proximal", "distal")} <= pairs
 
 
 def test_excluded_pairs_touch_at_home_and_are_not_reported(design, checker):
@@ -268,14 +303,14 @@ def test_motor_turned_drives_a_proximal_link_into_another_motor(design):
     assert pairs[frozenset((f"leg{leg + 1}_proximal", f"motor{j + 1}"))] < -s.proximal_radius
 
 
-def test_tool_pushed_through_the_base_plate(design, checker):
+def test_tool_pushed_through_the_base_plate(design, checker, closed_loop):
     """Platform upside down, P 3 cm above the plate: the 5 cm tool goes through
     the 8 mm plate; the smallest escape lifts it by 2 cm."""
     s = design.shapes
     z_top = lowest_motor_point(design)
     q = home_q(checker, design)
     upside_down = pin.SE3(pin.rpy.rpyToMatrix(math.pi, 0, 0), np.array([0, 0, z_top + 0.03]))
-    q[checker.platform_q] = pin.SE3ToXYZQUAT(upside_down)
+    q[checker.platform_q] = closed_loop.platform_q_from_pose(upside_down)
     d = checker.distances(q)[checker.pairs.index(("base_plate", "tool"))]
     assert d == pytest.approx(-(s.tool_length - 0.03), abs=1e-6)
     assert ("base_plate", "tool") in [p[:2] for p in checker.colliding_pairs(q)]
@@ -294,10 +329,44 @@ def test_default_design_is_clear_over_the_sphere_at_home_orientation(design, che
     assert worst > 0
 
 
+def test_the_marker_plate_is_clear_of_the_legs_over_the_workspace(design, checker, closed_loop):
+    """The marker plate and its bracket against every leg, motor and the base
+    plate: more than 1 mm apart over the 12 cm sphere at the home orientation
+    (2 cm grid and 300 points on the sphere) and at 60 poses of the 6D
+    target (tilt 30 deg, torsion 60 deg, 10 cm sphere); at home 3.8 mm,
+    between the bracket's underside and a ball joint (the distal links leave
+    the platform downwards, the marker parts stand above it)."""
+    from urs6_pin.workspace import TargetWorkspace
+    idx = [k for k, p in enumerate(checker.pairs) if {"marker_plate", "marker_bracket"} & set(p)]
+    assert len(idx) == 38
+    g = np.arange(-0.06, 0.0601, 0.02)
+    P = np.array([(x, y, z) for x in g for y in g for z in g if x * x + y * y + z * z <= 0.06 ** 2 + 1e-12])
+    v = np.random.default_rng(5).normal(size=(300, 3))
+    P = np.vstack([P, 0.06 * v / np.linalg.norm(v, axis=1, keepdims=True)])
+    poses = [pin.SE3(design.home.rotation, design.home.translation + p) for p in P]
+    poses += list(TargetWorkspace(radius=0.05).sample_poses(design, 60, np.random.default_rng(11)))
+    worst = min(checker.distances(closed_loop.q_from_pose(M))[idx].min() for M in poses)
+    assert worst > 1e-3
+    # at home the closest is a distal link's end sphere at C_i and the bracket's underside: by hand,
+    # point-to-box distance (box axes: the bracket's) minus the link radius
+    objs = {o.name: o for o in checker.geometry_model.geometryObjects}
+    br = objs["marker_bracket"]
+    local = (design.c_platform - br.placement.translation) @ br.placement.rotation
+    outside = np.maximum(np.abs(local) - br.geometry.halfSide, 0.0)
+    by_hand = (np.linalg.norm(outside, axis=1) - design.shapes.distal_radius).min()
+    d_home = checker.distances(home_q(checker, design))
+    near = [k for k in idx if "marker_bracket" in checker.pairs[k] and any("distal" in n for n in checker.pairs[k])]
+    assert d_home[near].min() == pytest.approx(by_hand, abs=1e-9)
+    assert d_home[idx].min() == pytest.approx(by_hand, abs=1e-12) and by_hand > 3e-3
+
+
 def test_a_design_with_uncrossed_legs_is_clear_at_home_and_in_its_workspace(clear_design):
+    """Its links and motors are 2 cm apart at home (the marker bracket, on the
+    platform's top face, is nearer the ball joints: 5 mm)."""
     ch = SelfCollisionChecker(clear_design)
     rep = ch.check(home_q(ch, clear_design))
-    assert not rep.collides and rep.min_distance > 0.02
+    legs = [k for k, p in enumerate(ch.pairs) if not any(n.startswith("marker") for n in p)]
+    assert not rep.collides and ch.distances(home_q(ch, clear_design))[legs].min() > 0.02 and rep.min_distance > 0
     rng = np.random.default_rng(7)
     reached = 0
     for pose in TargetWorkspace().sample_poses(clear_design, 60, rng):

@@ -101,3 +101,45 @@ def test_a_design_pickles_and_holds_no_scratch_state(design):
     for a in arrays:
         if isinstance(a, np.ndarray):
             assert not a.flags.writeable
+
+
+# ------------------------------------------------------------------ the marker plate
+def test_the_marker_section_is_optional_and_round_trips(raw, design):
+    """Without a ``marker`` section the defaults of MarkerPlate (those of the
+    shipped file); the shipped file's values read back as written; the
+    writer writes the section and it loads again to the same plate."""
+    from urs6_pin.design import MarkerPlate
+    from urs6_pin.design_writer import design_yaml
+    d = copy.deepcopy(raw)
+    del d["marker"]
+    plain = design_from_dict(d).marker
+    default = MarkerPlate()
+    assert (plain.plate_size, plain.marker_length, plain.marker_id, plain.dictionary) == (0.072, 0.04, 0, "DICT_4X4_50")
+    assert plain.pose.isApprox(default.pose, 1e-15)
+    mk = design.marker
+    assert mk.pose.isApprox(default.pose, 1e-15) and mk.border == pytest.approx(0.016)
+    assert np.allclose(mk.pose.translation, raw["marker"]["position"])
+    assert np.allclose(mk.pose.rotation, [[0, 0, -1], [-1, 0, 0], [0, 1, 0]], atol=1e-15)   # face along -x_P
+    again = design_from_dict(yaml.safe_load(design_yaml(design))).marker
+    assert again.pose.isApprox(mk.pose, 1e-15) and again.dictionary == mk.dictionary and again.marker_id == 0
+    partial = copy.deepcopy(raw)
+    partial["marker"] = {"marker_id": 7}
+    assert design_from_dict(partial).marker.marker_id == 7 and design_from_dict(partial).marker.pose.isApprox(mk.pose)
+
+
+@pytest.mark.parametrize("key, value, field", [
+    ("plate_sise", 0.07, "marker.plate_sise"),                   # misspelt key
+    ("plate_size", -0.07, "marker.plate_size"),
+    ("marker_length", 0.08, "marker.marker_length"),             # larger than the plate
+    ("marker_id", 50, "marker.marker_id"),                       # DICT_4X4_50 has 0..49
+    ("marker_id", 1.5, "marker.marker_id"),
+    ("dictionary", "DICT_4X4_5O", "marker.dictionary"),
+    ("position", [0, 0], "marker.position"),
+    ("rpy_deg", [0, 0, "x"], "marker.rpy_deg[2]"),
+])
+def test_a_bad_marker_section_names_the_field(raw, key, value, field):
+    d = copy.deepcopy(raw)
+    d["marker"][key] = value
+    with pytest.raises(u.DesignError) as e:
+        design_from_dict(d)
+    assert e.value.field == field

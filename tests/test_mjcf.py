@@ -55,7 +55,15 @@ def test_same_joints_axes_origins_and_inertials_as_the_urdf(design):
         assert np.abs(_floats(mi.get("fullinertia")) - full).max() < 1e-20
     assert mj.find("./worldbody/body[@name='platform']/freejoint").get("name") == "platform_free"
     connects = mj.findall("./equality/connect")
-    assert [c.get("body1") for c in connects] == [f"leg{i}_distal" for i in range(1, 7)]
-    assert {c.get("body2") for c in connects} == {"platform"}
+    assert [(c.get("site1"), c.get("site2")) for c in connects] == [(f"leg{i}_tip", f"leg{i}_ball")
+                                                                    for i in range(1, 7)]
+    assert all(c.get("anchor") is None and c.get("body1") is None for c in connects)
+    sites = {s.get("name"): (b.get("name"), s) for b in mj.iter("body") for s in b.findall("site")}
+    frames = {j.find("child").get("link"): j for j in urdf.iter("joint") if j.get("type") == "fixed"}
+    for i in range(1, 7):          # the sites are the URDF's tip and ball frames, on the same links
+        for name in (f"leg{i}_tip", f"leg{i}_ball"):
+            body, site = sites[name]
+            assert body == frames[name].find("parent").get("link")
+            assert np.abs(_floats(site.get("pos")) - _floats(frames[name].find("origin").get("xyz"))).max() < 1e-15
     assert [a.get("joint") for a in mj.findall("./actuator/motor")] == [f"leg{i}_motor" for i in range(1, 7)]
     assert mj.find("./option/flag").get("contact") == "disable"

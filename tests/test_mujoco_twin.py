@@ -147,6 +147,61 @@ def test_state_maps_round_trip_and_give_the_same_point_velocities(twin, pin_side
                 assert np.abs(res[:3] - vp.angular).max() < 1e-13
 
 
+def test_geoms_are_the_parts_pinocchio_builds_from_the_urdf(design, twin, pin_side):
+    """One description, seen by both engines: at qpos0 (MuJoCo) and q = 0
+    (Pinocchio, the URDF's collision shapes) every part has the same type,
+    size, world placement (1e-15) and colour (urs6_pin.parts.MATERIALS)."""
+    import coal
+
+    from urs6_pin.parts import MATERIALS, robot_parts, urdf_geometry_model
+    m, d = twin.m, mujoco.MjData(twin.m)
+    mujoco.mj_forward(m, d)
+    pm = pin_side.model
+    gm = urdf_geometry_model(design, pm)
+    pd, gd = pm.createData(), gm.createData()
+    pin.forwardKinematics(pm, pd, pin.neutral(pm))
+    pin.updateGeometryPlacements(pm, pd, gm, gd)
+    types = {coal.Capsule: mujoco.mjtGeom.mjGEOM_CAPSULE, coal.Cylinder: mujoco.mjtGeom.mjGEOM_CYLINDER,
+             coal.Box: mujoco.mjtGeom.mjGEOM_BOX}
+    parts = robot_parts(design)
+    assert m.ngeom == len(parts) == gm.ngeoms
+    for p in parts:
+        k, g = gm.getGeometryId(p.name), m.geom(p.name)
+        shape = gm.geometryObjects[k].geometry
+        assert m.geom_type[g.id] == types[type(shape)], p.name
+        half = shape.halfSide if isinstance(shape, coal.Box) else [shape.radius, shape.halfLength]
+        assert np.abs(m.geom_size[g.id][:len(half)] - half).max() < 1e-15, p.name
+        assert np.abs(d.geom_xpos[g.id] - gd.oMg[k].translation).max() < 1e-15, p.name
+        assert np.abs(d.geom_xmat[g.id].reshape(3, 3) - gd.oMg[k].rotation).max() < 1e-15, p.name
+        assert np.abs(m.geom_rgba[g.id] - MATERIALS[p.material]).max() < 1e-7        # float32
+    assert (m.geom_contype == 0).all() and (m.geom_conaffinity == 0).all()      # visual only
+
+
+def test_connects_tie_the_named_sites_so_a_wrong_site_reads_as_a_residual(design, pin_side):
+    """Each connect names its tip and ball sites: zero residual at qpos0
+    (home, 1e-15 m); the ball site of leg 3 moved by 1 mm in the file gives
+    that leg's connect a 1 mm residual at qpos0 (with an anchor computed
+    from qpos0 it would read 0) and leaves the others at 0."""
+    import xml.etree.ElementTree as ET
+    text = mjcf_string(design)
+    for c in ET.fromstring(text).iter("connect"):
+        assert c.get("site1").endswith("_tip") and c.get("site2").endswith("_ball") and c.get("anchor") is None
+    m = mujoco.MjModel.from_xml_string(text)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    assert d.nefc == N_EQ_ROWS and np.abs(d.efc_pos[:N_EQ_ROWS]).max() < 1e-15
+    ball = leg_names(2)["ball"]
+    root = ET.fromstring(text)
+    site = next(s for s in root.iter("site") if s.get("name") == ball)
+    site.set("pos", " ".join(repr(float(x)) for x in np.array(site.get("pos").split(), float) + [1e-3, 0.0, 0.0]))
+    m2 = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
+    d2 = mujoco.MjData(m2)
+    mujoco.mj_forward(m2, d2)
+    res = np.abs(d2.efc_pos[:N_EQ_ROWS]).reshape(6, 3)
+    assert np.linalg.norm(res[2]) == pytest.approx(1e-3, rel=1e-9)
+    assert np.delete(res, 2, axis=0).max() < 1e-15
+
+
 # ------------------------------------------------------------------ (a) kinematics
 def test_kinematics_tips_reach_the_balls_and_motors_read_the_ikp(design, twin, pin_side, rng):
     """At home and 20 target poses, q from ClosedLoopModel.q_from_pose: MuJoCo
@@ -343,7 +398,7 @@ def simulate_both(design, ps, q0, v0, torque, duration, damping=0.0):
         t = k * STEP
         tau = torque(t, q)
         q, v = rkmk4(ps, q, v, tau, STEP, damping)
-        log_pin[k] = np.concatenate([q[ps.clm.platform_q][:3], q[ps.clm.motor_q]])
+        log_pin[k] = np.concatenate([ps.clm.platform_pose(q).translation, q[ps.clm.motor_q]])
         q_mj = sm.q_from_qpos(d.qpos)
         tau_mj = torque(t, q_mj)
         assert np.abs(tau_mj).max() < peak            # ctrlrange would clamp the MuJoCo side only
@@ -375,7 +430,7 @@ def test_one_second_fall_with_braked_motors(design, pin_side, baumgarte):
     q0, v0 = asymmetric_start(design, pin_side)
     log_pin, log_mj, res, sigma = simulate_both(design, pin_side, q0, v0, lambda t, q: np.zeros(6), 1.0,
                                                 damping=1.0)
-    assert log_pin[-1, 2] < q0[pin_side.clm.platform_q][2] - 0.001           # it did sink (2 mm seen)
+    assert log_pin[-1, 2] < pin_side.clm.platform_pose(q0).translation[2] - 0.001           # it did sink (2 mm seen)
     assert sigma > 0.01
     # near sigma_min ~ 0.02 the engines' difference (MuJoCo's soft closures) is
     # amplified: seen 6e-7 m on the platform; tolerances 4x the free fall's
@@ -401,7 +456,7 @@ def test_free_fall_with_motors_unpowered(design, pin_side, baumgarte):
     is 2e-11); tolerances 5e-7 m and 1e-6 rad."""
     q0, v0 = asymmetric_start(design, pin_side)
     log_pin, log_mj, res, sigma = simulate_both(design, pin_side, q0, v0, lambda t, q: np.zeros(6), 0.12)
-    assert log_pin[-1, 2] < q0[pin_side.clm.platform_q][2] - 0.01            # it did fall (2.2 cm seen)
+    assert log_pin[-1, 2] < pin_side.clm.platform_pose(q0).translation[2] - 0.01            # it did fall (2.2 cm seen)
     assert np.abs(np.degrees(log_pin[:, 3:])).max() > 10.0                  # and the cranks swung
     assert sigma > 0.05
     assert np.abs(log_pin[:, :3] - log_mj[:, :3]).max() < TRAJ_POS_TOL

@@ -12,6 +12,13 @@ never assumed.  The free-flyer velocity is Pinocchio's LOCAL twist of the
 platform frame; :meth:`ClosedLoopModel.platform_v_from_twist` converts from the
 base-frame twist ``[pdot, omega]`` of :mod:`urs6_pin.conventions`.
 
+The free joint's origin is the home pose (see :mod:`urs6_pin.urdf`), so its
+configuration ``q[platform_q]`` is the platform pose *relative to home*
+(``home^-1 pose`` as ``[x y z qx qy qz qw]``) and ``pin.neutral(model)`` is
+the assembled home pose.  Whoever builds or reads that part of ``q`` goes
+through :meth:`ClosedLoopModel.platform_q_from_pose` and
+:meth:`ClosedLoopModel.platform_pose`, never ``pin.SE3ToXYZQUAT`` directly.
+
 Gravity is not part of the description: ``ClosedLoopModel.model`` has zero
 gravity, and whoever computes dynamics (urs6_pin.dynamics, .feedforward,
 .sim) owns a copy of the model with its own gravity
@@ -87,6 +94,9 @@ class ClosedLoopModel:
         self.platform_joint, iq, iv = idx("platform_free")
         self.platform_q = slice(iq, iq + 7)
         self.platform_v = slice(iv, iv + 6)
+        # the free joint's origin (the home pose, as the URDF places it) and its inverse
+        self._ff_origin = pin.SE3(m.jointPlacements[self.platform_joint])
+        self._ff_origin_inv = self._ff_origin.inverse()
         self.passive_v = np.sort(np.concatenate([self.spin_v, self.elbow_v]))
         self.tip_frames = [m.getFrameId(n["tip"]) for n in names]
         self.ball_frames = [m.getFrameId(n["ball"]) for n in names]
@@ -171,7 +181,7 @@ class ClosedLoopModel:
         q[self.motor_q] = th
         q[self.spin_q] = psi
         q[self.elbow_q] = beta
-        q[self.platform_q] = pin.SE3ToXYZQUAT(pose)
+        q[self.platform_q] = self.platform_q_from_pose(pose)
         return q
 
     def q_from_theta(self, theta, guess=None) -> np.ndarray:
@@ -179,9 +189,19 @@ class ClosedLoopModel:
         th = np.asarray(theta, dtype=float)
         return self.q_from_pose(forward_kinematics(self.design, th, guess), th)
 
+    def platform_q_from_pose(self, pose) -> np.ndarray:
+        """The free joint's configuration (7,) ``[x y z qx qy qz qw]`` that puts
+        the platform at ``pose`` (platform frame in the base frame): the pose
+        relative to the joint's origin, the home pose.  Write it into
+        ``q[platform_q]``."""
+        if not isinstance(pose, pin.SE3):
+            pose = as_pose(pose)
+        return pin.SE3ToXYZQUAT(self._ff_origin_inv * pose)
+
     def platform_pose(self, q) -> pin.SE3:
-        """Platform pose encoded in q."""
-        return pin.XYZQUATToSE3(np.asarray(q)[self.platform_q])
+        """Platform pose (base frame) encoded in a configuration ``q`` (nq,):
+        the inverse of :meth:`platform_q_from_pose`."""
+        return self._ff_origin * pin.XYZQUATToSE3(np.asarray(q)[self.platform_q])
 
     def theta(self, q) -> np.ndarray:
         return np.asarray(q)[self.motor_q].copy()

@@ -5,7 +5,10 @@ Frames and units (see :mod:`urs6_pin.conventions`): metres; the base frame B
 platform frame P (origin at the reference point P).  Every point and normal
 this module returns is in the base frame.
 
-Robot shapes (:func:`robot_geometry_model`), sizes from ``design.shapes``:
+Robot shapes (:func:`robot_geometry_model`): the ``<collision>`` elements
+of the generated URDF, built by Pinocchio (``pin.buildGeomFromUrdfString``):
+the one description of the parts is :mod:`urs6_pin.parts`, sizes from
+``design.shapes`` and ``design.marker``:
 
 ``legN_proximal``  capsule A_i -> B_i, radius ``proximal_radius``, on joint ``legN_spin``
 ``legN_distal``    capsule B_i -> C_i (the distal tip), radius ``distal_radius``, on ``legN_elbow``
@@ -16,10 +19,16 @@ Robot shapes (:func:`robot_geometry_model`), sizes from ``design.shapes``:
                    its bottom face on the ball-joint plane (the highest C_i of the platform frame)
 ``tool``           cylinder (``tool_radius``, ``tool_length``) on ``platform_free`` from P to
                    P + tool_length z_P: the peg of the peg-in-hole scenario
+``marker_bracket`` box on the platform's top face, on ``platform_free``, carrying
+``marker_plate``   the ArUco marker plate (box), on ``platform_free``
+
+(The URDF has no capsule primitive: its link collisions are cylinders marked
+as capsules with Pinocchio's ``<collision_checking>`` extension, so these are
+``coal.Capsule`` as before.)
 
 Collision pairs (:func:`collision_pairs`): every pair of shapes except
 
-1. shapes on the same joint (the motors and the base plate; platform and tool):
+1. shapes on the same joint (the motors and the base plate; platform, tool and marker):
    they never move relative to each other; check them once with
    :func:`static_interferences`;
 2. shapes joined at a joint, which touch by construction:
@@ -32,8 +41,8 @@ Collision pairs (:func:`collision_pairs`): every pair of shapes except
 below and the tool leaves it upwards, so they are disjoint (1 cm apart at home
 in the default design) while the distal link stays inside its ball-joint cone;
 a contact there means a real interference.  Every other pair (proximal or distal
-link against another leg, a motor, the base plate, the platform or the tool)
-is a genuine interference when it touches.
+link against another leg, a motor, the base plate, the platform, the tool or
+the marker bracket and plate) is a genuine interference when it touches.
 
 The peg-in-hole contact geometry is :mod:`urs6_pin.contact`.
 """
@@ -50,35 +59,13 @@ from .conventions import N_LEGS
 from .design import Design
 from .exceptions import InvalidInput
 from .kinematics import as_pose
-from .urdf import leg_joint_geometry, leg_names, urdf_string
+from .parts import lowest_motor_point, urdf_geometry_model
+from .urdf import leg_names, urdf_string
 
 __all__ = ["robot_geometry_model", "collision_pairs", "excluded_pair_reason", "static_interferences",
            "SelfCollisionChecker", "CollisionReport", "lowest_motor_point", "PLATFORM_JOINT"]
 
 PLATFORM_JOINT = "platform_free"
-
-
-# ---------------------------------------------------------------------- helpers
-def _frame_with_z(z: np.ndarray) -> np.ndarray:
-    """A rotation (3, 3) whose third column is the unit vector along z."""
-    z = np.asarray(z, dtype=float) / np.linalg.norm(z)
-    t = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = np.cross(t, z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
-
-
-def _segment_placement(p0: np.ndarray, p1: np.ndarray) -> pin.SE3:
-    """Placement of a z-axis shape centred between p0 and p1 with z along p1 - p0."""
-    return pin.SE3(_frame_with_z(p1 - p0), 0.5 * (p0 + p1))
-
-
-def lowest_motor_point(design: Design) -> float:
-    """z (m, base frame) of the lowest point of the six motor cylinders."""
-    s = design.shapes
-    uz = np.abs(design.u[:, 2])
-    low = design.a[:, 2] - 0.5 * s.motor_length * uz - s.motor_radius * np.sqrt(np.maximum(0.0, 1.0 - uz ** 2))
-    return float(low.min())
 
 
 def _tree_model(design: Design) -> pin.Model:
@@ -88,38 +75,15 @@ def _tree_model(design: Design) -> pin.Model:
 
 # ------------------------------------------------------------ robot geometry
 def robot_geometry_model(design: Design, model: pin.Model | None = None) -> pin.GeometryModel:
-    """The robot's collision shapes (see the module docstring) attached to the
-    joints of ``model``, the tree model of :func:`urs6_pin.urdf.urdf_string`
-    (built here when None), with the collision pairs of :func:`collision_pairs`.
+    """The robot's collision shapes: the ``<collision>`` elements of the
+    design's URDF as Pinocchio builds them (:func:`urs6_pin.parts.urdf_geometry_model`;
+    the shapes of the module docstring), attached to the joints of
+    ``model``, the tree model of :func:`urs6_pin.urdf.urdf_string` (built
+    here when None), with the collision pairs of :func:`collision_pairs`.
 
     Placements are in the frames of the parent joints, m."""
     model = _tree_model(design) if model is None else model
-    s = design.shapes
-    gm = pin.GeometryModel()
-
-    def add(name, joint, placement, shape):
-        jid = model.getJointId(joint) if isinstance(joint, str) else joint
-        if jid >= model.njoints:
-            raise InvalidInput(f"model has no joint {joint!r}: pass the tree model of urs6_pin.urdf")
-        gm.addGeometryObject(pin.GeometryObject(name, jid, placement, shape))
-
-    geo = [leg_joint_geometry(design, i) for i in range(N_LEGS)]
-    for i, (_, r_loc, _, d_loc, _, _) in enumerate(geo):      # spin frame at A_i, elbow frame at B_i
-        n = leg_names(i)
-        add(n["proximal"], n["spin"], _segment_placement(np.zeros(3), r_loc),
-            coal.Capsule(s.proximal_radius, float(np.linalg.norm(r_loc))))
-        add(n["distal"], n["elbow"], _segment_placement(np.zeros(3), d_loc),
-            coal.Capsule(s.distal_radius, float(np.linalg.norm(d_loc))))
-    for i, (F, *_) in enumerate(geo):                          # F: z along u_i
-        add(f"motor{i + 1}", 0, pin.SE3(F, design.a[i].copy()), coal.Cylinder(s.motor_radius, s.motor_length))
-    z_top = lowest_motor_point(design)
-    add("base_plate", 0, pin.SE3(np.eye(3), np.array([0.0, 0.0, z_top - 0.5 * s.base_plate_thickness])),
-        coal.Cylinder(s.base_plate_radius, s.base_plate_thickness))
-    z_ball = float(design.c_platform[:, 2].max())
-    add("platform", PLATFORM_JOINT, pin.SE3(np.eye(3), np.array([0.0, 0.0, z_ball + 0.5 * s.platform_thickness])),
-        coal.Cylinder(s.platform_radius, s.platform_thickness))
-    add("tool", PLATFORM_JOINT, pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.5 * s.tool_length])),
-        coal.Cylinder(s.tool_radius, s.tool_length))
+    gm = urdf_geometry_model(design, model)
     for a, b in collision_pairs(gm):
         gm.addCollisionPair(pin.CollisionPair(a, b))
     return gm
@@ -150,9 +114,10 @@ def collision_pairs(gm: pin.GeometryModel) -> list[tuple[int, int]]:
 
 
 def static_interferences(design: Design, margin: float = 0.0) -> list[tuple[str, str, float]]:
-    """Pairs of shapes on the *same* joint (motors, base plate; platform, tool)
-    that are closer than ``margin`` (m), except the designed contacts (the base
-    plate under the motors, the tool on the platform): ``(name1, name2,
+    """Pairs of shapes on the *same* joint (motors, base plate; platform, tool,
+    marker bracket and plate) that are closer than ``margin`` (m), except the
+    designed contacts (the base plate under the motors, the tool and the
+    marker bracket on the platform, the plate on its bracket): ``(name1, name2,
     distance)``, distance negative when they overlap.  These pairs are left
     out of the moving checks since their distance never changes."""
     model = _tree_model(design)
@@ -162,7 +127,9 @@ def static_interferences(design: Design, margin: float = 0.0) -> list[tuple[str,
     gd = gm.createData()
     pin.updateGeometryPlacements(model, data, gm, gd, q)
     objs = list(gm.geometryObjects)
-    designed = {frozenset(("tool", "platform"))} | {frozenset((f"motor{i + 1}", "base_plate")) for i in range(N_LEGS)}
+    designed = ({frozenset(("tool", "platform")), frozenset(("marker_bracket", "platform")),
+                 frozenset(("marker_plate", "marker_bracket"))}
+                | {frozenset((f"motor{i + 1}", "base_plate")) for i in range(N_LEGS)})
     out = []
     for i in range(len(objs)):
         for j in range(i + 1, len(objs)):

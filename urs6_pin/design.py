@@ -13,6 +13,7 @@ in metres and radians (see :mod:`urs6_pin.conventions`):
 ``working_mode`` (6,) IKP branch of each leg (0 or 1, see urs6_pin.legs)
 ``ball_axis`` (6, 3)  unit axes of the ball-joint sockets, platform frame
 ``legs``              the legs' kinematic constants (urs6_pin.legs), derived
+``marker``            the ArUco marker plate on the platform (:class:`MarkerPlate`)
 
 Any malformed or inconsistent entry raises :class:`DesignError` naming it.
 """
@@ -32,8 +33,8 @@ from .conventions import N_LEGS, leg_label
 from .exceptions import DesignError
 from .legs import LegConstants, ikp_coefficients, leg_branch_angles, leg_constants
 
-__all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "CollisionShapes", "load_design",
-           "default_design_path"]
+__all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "CollisionShapes", "MarkerPlate",
+           "load_design", "default_design_path", "ARUCO_DICTIONARIES"]
 
 from robot_description import PATH as ROBOT_DESCRIPTION  # noqa: E402  (data package beside urs6_pin)
 
@@ -168,6 +169,77 @@ class CollisionShapes:
     tool_length: float
 
 
+#: OpenCV's predefined ArUco dictionaries (``cv2.aruco.<name>``) and their number of markers
+ARUCO_DICTIONARIES = {**{f"DICT_{n}X{n}_{k}": k for n in (4, 5, 6, 7) for k in (50, 100, 250, 1000)},
+                      "DICT_ARUCO_ORIGINAL": 1024, "DICT_APRILTAG_16h5": 30, "DICT_APRILTAG_25h9": 35,
+                      "DICT_APRILTAG_36h10": 2320, "DICT_APRILTAG_36h11": 587, "DICT_ARUCO_MIP_36h12": 250}
+
+
+def _default_marker_pose() -> pin.SE3:
+    """The shipped marker placement (platform frame): see :class:`MarkerPlate`."""
+    R = np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])    # x_M = -y_P, y_M = z_P, z_M = -x_P
+    return pin.SE3(R, np.array([-0.073, 0.0, 0.046]))
+
+
+@dataclass(frozen=True, eq=False)
+class MarkerPlate:
+    """The ArUco marker the vision tasks track, printed on a square plate
+    fixed to the platform (sizes m).
+
+    ``pose``: placement of the *marker frame* M in the platform frame, in
+    OpenCV's ArUco convention: origin at the centre of the marker on the
+    plate's face, z_M out of the face (towards a camera that sees it), x_M to
+    the right and y_M up as the marker is read (its corners are at
+    ``(-+L/2, +-L/2, 0)``, L = ``marker_length``, the black square's edge).
+    The plate (``plate_size`` square, ``plate_thickness``) lies behind the
+    face, centred on the marker, so a white border of ``(plate_size -
+    marker_length) / 2`` surrounds the cells.  ``dictionary``: the name of one
+    of OpenCV's predefined dictionaries (:data:`ARUCO_DICTIONARIES`);
+    ``marker_id`` the marker in it.
+
+    Placement of the shipped design (why): the peg leaves the platform along
+    +z_P from P, so the plate cannot lie on the platform's top face without
+    cutting the cells; it stands vertically on a bracket at the platform's
+    -x_P side, its face looking along -x_P, entirely above the ball-joint
+    plane: the distal links leave the platform downwards (inside their
+    ball-joint cones), so no leg can reach it anywhere in the workspace, and
+    -x_P is the widest gap between the legs (the leg pairs leave at azimuths
+    0 and +-120 deg).  Its inner face is 70 mm from the tool axis, clear of a
+    hole block ahead of the tool (the default 60 mm block, even turned 45 deg
+    about its axis, reaches 42 mm).  A fixed camera beside the robot, on the
+    -x side and looking along +x_B, sees the marker face on (at home, the
+    marker centre is 46 mm above P)."""
+    plate_size: float = 0.072
+    plate_thickness: float = 0.003
+    marker_length: float = 0.04
+    marker_id: int = 0
+    dictionary: str = "DICT_4X4_50"
+    pose: pin.SE3 = field(default_factory=_default_marker_pose)
+
+    def __post_init__(self):
+        object.__setattr__(self, "pose", pin.SE3(self.pose))    # a copy: the description is immutable
+        for name in ("plate_size", "plate_thickness", "marker_length"):
+            x = getattr(self, name)
+            if not (isinstance(x, (int, float)) and math.isfinite(x) and x > 0):
+                raise DesignError(f"marker.{name}", f"must be a positive length (m), got {x!r}")
+        if not self.marker_length < self.plate_size:
+            raise DesignError("marker.marker_length", f"must be smaller than the plate ({self.plate_size} m), "
+                              f"got {self.marker_length}")
+        if self.dictionary not in ARUCO_DICTIONARIES:
+            close = difflib.get_close_matches(str(self.dictionary), list(ARUCO_DICTIONARIES), n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else ""
+            raise DesignError("marker.dictionary", f"unknown ArUco dictionary {self.dictionary!r}{hint}")
+        n = ARUCO_DICTIONARIES[self.dictionary]
+        if isinstance(self.marker_id, bool) or not isinstance(self.marker_id, int) or not 0 <= self.marker_id < n:
+            raise DesignError("marker.marker_id", f"must be an integer in [0, {n}) for {self.dictionary}, "
+                              f"got {self.marker_id!r}")
+
+    @property
+    def border(self) -> float:
+        """Width (m) of the white border around the marker's cells on the plate."""
+        return 0.5 * (self.plate_size - self.marker_length)
+
+
 @dataclass(frozen=True, eq=False)
 class Design:
     """Validated, immutable design of a 6-URS robot.  Build it with
@@ -196,6 +268,9 @@ class Design:
     ``ball_axis`` entries of the design file (the synthesis centres each
     socket on the distal directions the workspace needs); given as None, the
     direction from C_i to B_i at home, filled in when the design is made."""
+    marker: MarkerPlate = field(default_factory=MarkerPlate)
+    """The ArUco marker plate on the platform (the design file's optional
+    ``marker`` section; its defaults when the file has none)."""
     legs: LegConstants = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -257,7 +332,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
     if not isinstance(data, dict):
         raise DesignError("<file>", "the top level must be a mapping")
     _check_keys(data, ("name", "legs", "platform", "home", "working_mode", "limits", "links", "motor", "drive",
-                       "collision_shapes"), "")
+                       "collision_shapes", "marker"), "")
     name = str(data.get("name", "unnamed"))
 
     legs = _get(data, "legs", "")
@@ -352,15 +427,42 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
     shapes = CollisionShapes(**{f.name: _number(_get(cs, f.name, "collision_shapes"), f"collision_shapes.{f.name}",
                                                 positive=True) for f in fields(CollisionShapes)})
 
+    marker = _marker(data.get("marker", {}))
+
     design = Design(name=name, a=_readonly(a), u=_readonly(u), b0=_readonly(b0), h=_readonly(h),
                     c_platform=_readonly(c), home=home_pose, working_mode=np.array(wm, dtype=int),
                     limits=limits, yoke=yoke, proximal=proximal, distal=distal, platform_mass=pm,
                     platform_com=_readonly(pcom), platform_inertia=_readonly(pI), motor=motor,
                     drive=drive, shapes=shapes, source=source,
-                    ball_axis=_readonly(np.array(axes)) if axes else None)
+                    ball_axis=_readonly(np.array(axes)) if axes else None, marker=marker)
     design.working_mode.setflags(write=False)
     _validate(design)
     return design
+
+
+def _marker(m) -> MarkerPlate:
+    """The optional ``marker`` section: every key optional (the
+    :class:`MarkerPlate` defaults), unknown keys refused."""
+    if m is None:
+        m = {}
+    if not isinstance(m, dict):
+        raise DesignError("marker", f"expected a mapping, got {type(m).__name__}")
+    keys = ("plate_size", "plate_thickness", "marker_length", "marker_id", "dictionary", "position", "rpy_deg")
+    _check_keys(m, keys, "marker")
+    default = MarkerPlate()
+    kw = {k: _number(m[k], f"marker.{k}", positive=True) for k in ("plate_size", "plate_thickness", "marker_length")
+          if k in m}
+    if "marker_id" in m:
+        i = m["marker_id"]
+        if isinstance(i, bool) or not isinstance(i, int):
+            raise DesignError("marker.marker_id", f"expected an integer, got {i!r}")
+        kw["marker_id"] = i
+    if "dictionary" in m:
+        kw["dictionary"] = str(m["dictionary"])
+    p = _vector(m["position"], "marker.position") if "position" in m else default.pose.translation
+    R = (pin.rpy.rpyToMatrix(*np.radians(_vector(m["rpy_deg"], "marker.rpy_deg"))) if "rpy_deg" in m
+         else default.pose.rotation)
+    return MarkerPlate(pose=pin.SE3(R, p), **kw)
 
 
 def _validate(d: Design) -> None:

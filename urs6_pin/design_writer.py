@@ -102,6 +102,20 @@ collision_shapes:
   platform_thickness: {s.platform_thickness:.15g}
   tool_radius: {s.tool_radius:<19.15g} # a 10 mm peg (the peg-in-hole scenario)
   tool_length: {s.tool_length:.15g}
+
+# The ArUco marker the vision tasks track (urs6_pin.design.MarkerPlate), m: a
+# square plate standing on a bracket at the platform's -x side, its face
+# looking along -x_P, above the ball-joint plane (no leg reaches it).
+# position / rpy_deg: the marker frame (OpenCV's: origin at the marker centre
+# on the face, z out of the face, x right, y up) in the platform frame.
+marker:
+  plate_size: {mk.plate_size:<20.15g} # white plate around the marker
+  plate_thickness: {mk.plate_thickness:.15g}
+  marker_length: {mk.marker_length:<17.15g} # edge of the black square (OpenCV's markerLength)
+  marker_id: {mk.marker_id}
+  dictionary: {mk.dictionary}
+  position: {mpos}
+  rpy_deg: {mrpy}
 """
 
 
@@ -129,6 +143,7 @@ def design_yaml(design: Design, header: str = "") -> str:
     if np.ptp(th, axis=0).max() > 1e-9:
         raise ValueError("the file format holds one motor range for all legs")
     rpy = np.degrees(pin.rpy.matrixToRpy(d.home.rotation))
+    mrpy = np.degrees(pin.rpy.matrixToRpy(d.marker.pose.rotation))
     return TEMPLATE.format(
         header=head, name=d.name, legs="\n".join(legs), s=d.shapes, m=d.motor, dr=d.drive,
         pm=d.platform_mass, pcom=_vec(d.platform_com), pI="[" + ", ".join(_vec(r) for r in d.platform_inertia) + "]",
@@ -137,7 +152,9 @@ def design_yaml(design: Design, header: str = "") -> str:
         th0=th[0, 0], th1=th[0, 1], sp0=np.degrees(d.limits.spin[0]), sp1=np.degrees(d.limits.spin[1]),
         el0=np.degrees(d.limits.elbow[0]), el1=np.degrees(d.limits.elbow[1]),
         cone=np.degrees(d.limits.ball_cone), yoke=_link(d.yoke), proximal=_link(d.proximal),
-        distal=_link(d.distal), bl=float(d.b_length.mean()), hl=float(d.h.mean()))
+        distal=_link(d.distal), bl=float(d.b_length.mean()), hl=float(d.h.mean()), mk=d.marker,
+        mpos=_vec(np.where(np.abs(d.marker.pose.translation) < 1e-15, 0.0, d.marker.pose.translation)),
+        mrpy=_vec(np.where(np.abs(mrpy) < 1e-12, 0.0, mrpy)))
 
 
 def write_design(design: Design, path, header: str = "") -> Path:

@@ -406,7 +406,7 @@ class Feedforward:
         # ---- free flyer (LOCAL velocity)
         vx, vy, vz = r00 * px + r10 * py + r20 * pz, r01 * px + r11 * py + r21 * pz, r02 * px + r12 * py + r22 * pz
         lx, ly, lz = r00 * wx + r10 * wy + r20 * wz, r01 * wx + r11 * wy + r21 * wz, r02 * wx + r12 * wy + r22 * wz
-        qva += pin.SE3ToXYZQUAT(pose).tolist()
+        qva += self.clm.platform_q_from_pose(pose).tolist()
         qva += va
         qva += (vx, vy, vz, lx, ly, lz)
         qva += aa

@@ -11,8 +11,14 @@ rigid-body system::
         legN_proximal (hinge legN_spin about A_i B_i)
           legN_distal   (at B_i; hinge legN_elbow about the home leg-plane normal;
                          site legN_tip at the distal tip)
-    equality  connect legN_ball_joint: body1 legN_distal, anchor = tip; body2 platform
+    equality  connect legN_ball_joint: site1 legN_tip, site2 legN_ball (the two sites coincide)
     actuator  motor legN_motor on joint legN_motor, gear 1 (ctrl = torque, Nm)
+
+Each closure names its two sites, so a wrong site reads as a residual: an
+anchor computed from qpos0 would read zero whatever it is.  The bodies carry
+the geoms of :mod:`urs6_pin.parts` (the parts the URDF's visual and collision
+elements describe; capsules are MJCF capsules) with their materials' colours;
+the base's parts are world geoms.
 
 Same joint names, axes, positions and zero configuration (home) as the URDF;
 same masses, centres of mass and inertias (``fullinertia`` in the body frame,
@@ -36,8 +42,10 @@ State maps (:class:`StateMap`), looked up by joint name, verified for MuJoCo
 4.0.1 (tests/test_mujoco_twin.py checks them by finite differences):
 
 * revolute joints: the same angle (rad) and rate (rad/s) in both;
-* free joint: Pinocchio ``q = [x y z qx qy qz qw]``, ``v = [v_P, omega]`` both in
-  the platform (LOCAL) frame; MuJoCo ``qpos = [x y z qw qx qy qz]``,
+* free joint: Pinocchio ``q = [x y z qx qy qz qw]`` the platform pose relative to
+  home (:meth:`~urs6_pin.closed_loop.ClosedLoopModel.platform_q_from_pose`),
+  ``v = [v_P, omega]`` both in the platform (LOCAL) frame; MuJoCo ``qpos = [x y z
+  qw qx qy qz]`` the platform pose in the world (= base) frame,
   ``qvel = [v_P in the world frame, omega in the body (local) frame]``.  Hence
   ``qvel_lin = R v_lin``, ``qvel_ang = v_ang``, and for accelerations
   ``qacc_lin = R (a_lin + omega x v_lin)``, ``qacc_ang = a_ang``.
@@ -54,6 +62,7 @@ import pinocchio as pin
 
 from .conventions import N_LEGS, STANDARD_GRAVITY
 from .design import Design
+from .parts import MATERIALS, Part, robot_parts
 from .urdf import elbow_joint_limits, leg_joint_geometry, leg_names, slender_inertia
 
 __all__ = ["mjcf_string", "write_mjcf", "StateMap", "MJCF_NAME", "DEFAULT_TIMESTEP", "DEFAULT_EQ_SOLREF",
@@ -97,6 +106,18 @@ def _inertial(mass: float, com: np.ndarray, I: np.ndarray, indent: str) -> str:
     return f'{indent}<inertial pos="{_fmt(com)}" mass="{_g(mass)}" fullinertia="{_fmt(full)}"/>\n'
 
 
+def _geom(p: Part, indent: str) -> str:
+    """The MJCF geom of a part (in its body's frame = the URDF link frame)."""
+    if p.kind in ("capsule", "cylinder"):
+        size = _fmt([p.size[0], 0.5 * p.size[1]])                   # radius, half-length
+    elif p.kind == "box":
+        size = _fmt(0.5 * np.asarray(p.size))                       # half-sides
+    else:                                                           # pragma: no cover
+        raise ValueError(f"unknown shape kind {p.kind!r}")
+    return (f'{indent}<geom name="{p.name}" type="{p.kind}" size="{size}" pos="{_fmt(p.placement.translation)}" '
+            f'quat="{_quat_wxyz(p.placement.rotation)}" rgba="{_fmt(MATERIALS[p.material])}"/>\n')
+
+
 def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timestep: float = DEFAULT_TIMESTEP,
                 integrator: str = "RK4", eq_solref=DEFAULT_EQ_SOLREF, eq_solimp=DEFAULT_EQ_SOLIMP,
                 friction: bool = False, limits: bool = True, tolerance: float = 1e-12) -> str:
@@ -111,10 +132,16 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
     writes the joint ranges (MuJoCo enforces them as limit constraints,
     Pinocchio's dynamics does not); ``tolerance`` the Newton solver's."""
     g = np.asarray(gravity, dtype=float)
-    sh = design.shapes
+    by_link: dict[str, list[Part]] = {}
+    for p in robot_parts(design):
+        by_link.setdefault(p.link, []).append(p)
+
+    def geoms(link: str, indent: str) -> str:
+        return "".join(_geom(p, indent) for p in by_link.get(link, []))
+
     out = [f'<!-- Generated from {Path(design.source).name} by urs6_pin.mjcf; do not edit: run `urs6 urdf`.\n'
-           '     MuJoCo twin of urs6.urdf: same tree, joint names, frames and inertias; the six ball joints\n'
-           '     are connect equalities; SI units (m, kg, s, rad, N, Nm). -->\n'
+           '     MuJoCo twin of urs6.urdf: same tree, joint names, frames, inertias and parts; the six ball joints\n'
+           '     are connect equalities between named sites; SI units (m, kg, s, rad, N, Nm). -->\n'
            '<mujoco model="urs6">\n'
            '  <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>\n'
            f'  <option timestep="{_g(timestep)}" gravity="{_fmt(g)}" integrator="{integrator}" solver="Newton"\n'
@@ -122,20 +149,16 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
            '    <flag contact="disable"/>\n'
            '  </option>\n'
            '  <default>\n'
-           '    <geom contype="0" conaffinity="0" group="1" rgba="0.7 0.7 0.75 1"/>\n'
+           '    <geom contype="0" conaffinity="0" group="1"/>\n'
            '    <site group="2" size="0.004"/>\n'
            '  </default>\n'
-           '  <worldbody>\n'
-           f'    <geom name="base_plate" type="cylinder" size="{_g(sh.base_plate_radius)} '
-           f'{_g(sh.base_plate_thickness / 2)}" pos="0 0 {_g(-sh.base_plate_thickness / 2)}" rgba="0.3 0.3 0.35 1"/>\n']
-    # platform: body frame = platform frame (origin P), at the home pose so that qpos0 = home;
-    # visual disc with its bottom face at z = 0 (the base plate's top face is at z = 0)
+           '  <worldbody>\n' + geoms("base", "    ")]
+    # platform: body frame = platform frame (origin P), at the home pose so that qpos0 = home
     home = design.home
     out.append(f'    <body name="platform" pos="{_fmt(home.translation)}" quat="{_quat_wxyz(home.rotation)}">\n'
                '      <freejoint name="platform_free"/>\n'
                + _inertial(design.platform_mass, design.platform_com, design.platform_inertia, "      ")
-               + f'      <geom name="platform_plate" type="cylinder" size="{_g(sh.platform_radius)} '
-               f'{_g(sh.platform_thickness / 2)}" pos="0 0 {_g(sh.platform_thickness / 2)}"/>\n')
+               + geoms("platform", "      "))
     for i in range(N_LEGS):
         n = leg_names(i)
         out.append(f'      <site name="{n["ball"]}" pos="{_fmt(design.c_platform[i])}"/>\n')
@@ -159,24 +182,19 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
             + f'      <body name="{n["proximal"]}">\n'
             f'        <joint name="{n["spin"]}" type="hinge" axis="{_fmt(nr)}"{rng(slo, shi)}/>\n'
             + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr), "        ")
-            + f'        <geom name="{n["proximal"]}" type="capsule" size="{_g(sh.proximal_radius)}" '
-            f'fromto="0 0 0 {_fmt(r_loc)}"/>\n'
+            + geoms(n["proximal"], "        ") +
             f'        <body name="{n["distal"]}" pos="{_fmt(r_loc)}">\n'
             f'          <joint name="{n["elbow"]}" type="hinge" axis="{_fmt(e)}"{rng(elo, ehi)}/>\n'
             + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd), "          ")
-            + f'          <geom name="{n["distal"]}" type="capsule" size="{_g(sh.distal_radius)}" '
-            f'fromto="0 0 0 {_fmt(d_loc)}"/>\n'
-            f'          <site name="{n["tip"]}" pos="{_fmt(d_loc)}"/>\n'
+            + geoms(n["distal"], "          ")
+            + f'          <site name="{n["tip"]}" pos="{_fmt(d_loc)}"/>\n'
             '        </body>\n      </body>\n    </body>\n')
     out.append('  </worldbody>\n  <equality>\n')
     sref, simp = _fmt(eq_solref), _fmt(eq_solimp)
     for i in range(N_LEGS):
         n = leg_names(i)
-        d_loc = leg_joint_geometry(design, i).distal
-        # anchor in body1 (distal) coordinates; MuJoCo puts body2's anchor where the
-        # point is at qpos0 (home), i.e. at C_i on the platform
-        out.append(f'    <connect name="{equality_names(i)}" body1="{n["distal"]}" body2="platform" '
-                   f'anchor="{_fmt(d_loc)}" solref="{sref}" solimp="{simp}"/>\n')
+        out.append(f'    <connect name="{equality_names(i)}" site1="{n["tip"]}" site2="{n["ball"]}" '
+                   f'solref="{sref}" solimp="{simp}"/>\n')
     out.append('  </equality>\n  <actuator>\n')
     tp = design.motor.peak_torque
     for i in range(N_LEGS):
@@ -227,8 +245,7 @@ class StateMap:
         self.mj_pos, self.mj_quat = slice(a, a + 3), slice(a + 3, a + 7)
         self.mj_lin, self.mj_ang = slice(b, b + 3), slice(b + 3, b + 6)
         self.pin_ff_q, self.pin_ff_v = clm.platform_q, clm.platform_v
-        iq, iv = clm.platform_q.start, clm.platform_v.start
-        self.pin_pos, self.pin_quat = slice(iq, iq + 3), slice(iq + 3, iq + 7)
+        iv = clm.platform_v.start
         self.pin_lin, self.pin_ang = slice(iv, iv + 3), slice(iv + 3, iv + 6)
         self.mj_motor_q = np.array([int(mj_model.joint(leg_names(i)["motor"]).qposadr[0]) for i in range(N_LEGS)])
         self.mj_motor_v = np.array([int(mj_model.joint(leg_names(i)["motor"]).dofadr[0]) for i in range(N_LEGS)])
@@ -236,9 +253,8 @@ class StateMap:
 
     # ------------------------------------------------------------- helpers
     def platform_rotation_pin(self, q) -> np.ndarray:
-        """Platform rotation (3, 3) in a Pinocchio q."""
-        x, y, z, w = np.asarray(q)[self.pin_quat]
-        return pin.Quaternion(w, x, y, z).normalized().toRotationMatrix()
+        """Platform rotation (3, 3), base frame, in a Pinocchio q."""
+        return self.clm.platform_pose(q).rotation
 
     def platform_rotation_mj(self, qpos) -> np.ndarray:
         """Platform rotation (3, 3) in a MuJoCo qpos."""
@@ -250,8 +266,9 @@ class StateMap:
         q = np.asarray(q, dtype=float)
         qpos = np.zeros(self.nq)
         qpos[self.mj_q] = q[self.pin_q]
-        qpos[self.mj_pos] = q[self.pin_pos]
-        x, y, z, w = q[self.pin_quat]
+        pose = self.clm.platform_pose(q)
+        qpos[self.mj_pos] = pose.translation
+        x, y, z, w = pin.Quaternion(pose.rotation).normalized().coeffs()
         qpos[self.mj_quat] = [w, x, y, z]
         return qpos
 
@@ -276,9 +293,7 @@ class StateMap:
         qpos = np.asarray(qpos, dtype=float)
         q = pin.neutral(self.clm.model)
         q[self.pin_q] = qpos[self.mj_q]
-        q[self.pin_pos] = qpos[self.mj_pos]
-        w, x, y, z = qpos[self.mj_quat]
-        q[self.pin_quat] = [x, y, z, w]
+        q[self.pin_ff_q] = self.clm.platform_q_from_pose(pin.SE3(self.platform_rotation_mj(qpos), qpos[self.mj_pos]))
         return q
 
     def v_from_qvel(self, qpos, qvel) -> np.ndarray:

@@ -1,8 +1,8 @@
 """URDF and loop-closure file generated from a :class:`~urs6_pin.design.Design`.
 
 The URDF is the robot opened into a tree: the platform hangs from the base on a
-``floating`` joint, and each leg ``legN`` (N = 1..6) is a chain of three
-``revolute`` joints::
+``floating`` joint whose origin is the home pose, and each leg ``legN`` (N =
+1..6) is a chain of three ``revolute`` joints::
 
     base --legN_motor (axis u_i, at A_i)--> legN_yoke
          --legN_spin (axis A_i B_i)-------> legN_proximal
@@ -11,7 +11,23 @@ The URDF is the robot opened into a tree: the platform hangs from the base on a
     platform --legN_ball_fixed------------> legN_ball  (C_i on the platform)
 
 All joint angles are zero at the home pose, where every ``legN_tip`` frame
-coincides with its ``legN_ball`` frame.  The six spherical joints are the 3D
+coincides with its ``legN_ball`` frame, and the free joint's configuration is
+the platform pose relative to home: the zero configuration (Pinocchio's
+``neutral``) is the assembled home pose, every ball joint closed.  (Build or
+read the platform part of a configuration with
+:meth:`urs6_pin.closed_loop.ClosedLoopModel.platform_q_from_pose` /
+``platform_pose``.)
+
+Every link carries the ``<visual>`` and ``<collision>`` elements of its parts
+(:mod:`urs6_pin.parts`, from the design's ``collision_shapes`` and ``marker``),
+with their materials: capsules as a cylinder and two spheres (visual) and as
+their cylinder marked a capsule for Pinocchio (collision, ``<collision_checking>``).
+Element names are the part names (``legN_proximal``, ``motorN``, ...); a
+capsule's visual shapes are ``<name>_cylinder`` and its end spheres
+``<name>_end0`` (at the segment's start) and ``<name>_end1`` (the capsule
+marker names the collision element only).
+
+The six spherical joints are the 3D
 point closures between those frame pairs, written to ``urs6_closures.yaml`` in
 the "extended URDF" convention of Pinocchio's parallel-robot tooling (Gepetto's
 ``example-parallel-robots``): ``closed_loop`` (frame pairs), ``type`` ('3d') and
@@ -28,9 +44,11 @@ import yaml
 
 from .conventions import N_LEGS
 from .design import Design, LinkInertia
+from .parts import MATERIALS, Part, robot_parts
 
 __all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names", "leg_joint_geometry",
-           "LegJointGeometry", "elbow_joint_limits", "slender_inertia", "URDF_NAME", "CLOSURES_NAME"]
+           "LegJointGeometry", "elbow_joint_limits", "slender_inertia", "visual_elements", "URDF_NAME",
+           "CLOSURES_NAME"]
 
 URDF_NAME = "urs6.urdf"
 CLOSURES_NAME = "urs6_closures.yaml"
@@ -114,15 +132,65 @@ def elbow_joint_limits(design: Design, i: int) -> tuple[float, float]:
     return math.pi - hi - phi0, math.pi - lo - phi0
 
 
+def _origin(M) -> str:
+    return f'<origin xyz="{_fmt(M.translation)}" rpy="{_fmt(_rpy(M.rotation))}"/>'
+
+
+def _geometry(kind: str, size) -> str:
+    if kind in ("cylinder", "capsule"):
+        return f'<cylinder radius="{size[0]:.17g}" length="{size[1]:.17g}"/>'
+    if kind == "box":
+        return f'<box size="{_fmt(size)}"/>'
+    if kind == "sphere":
+        return f'<sphere radius="{size[0]:.17g}"/>'
+    raise ValueError(f"unknown shape kind {kind!r}")          # pragma: no cover
+
+
+def _material(name: str) -> str:
+    return f'<material name="{name}"><color rgba="{_fmt(MATERIALS[name])}"/></material>'
+
+
+def visual_elements(part: Part) -> list[tuple[str, str, tuple, object]]:
+    """The URDF visual shapes of a part: ``(name, kind, size, placement in
+    the link frame)``; a capsule is its cylinder and two end spheres."""
+    import pinocchio as pin
+    if part.kind != "capsule":
+        return [(part.name, part.kind, part.size, part.placement)]
+    r, length = part.size
+    ends = [(f"{part.name}_end{k}", "sphere", (r,),
+             part.placement * pin.SE3(np.eye(3), np.array([0.0, 0.0, (k - 0.5) * length]))) for k in (0, 1)]
+    return [(f"{part.name}_cylinder", "cylinder", part.size, part.placement)] + ends
+
+
+def _link_shapes(parts: list[Part]) -> str:
+    out = []
+    for p in parts:
+        for name, kind, size, M in visual_elements(p):
+            out.append(f'    <visual name="{name}">\n      {_origin(M)}\n      <geometry>{_geometry(kind, size)}</geometry>\n'
+                       f'      {_material(p.material)}\n    </visual>\n')
+    for p in parts:
+        out.append(f'    <collision name="{p.name}">\n      {_origin(p.placement)}\n'
+                   f'      <geometry>{_geometry(p.kind, p.size)}</geometry>\n    </collision>\n')
+    caps = [p.name for p in parts if p.kind == "capsule"]
+    if caps:
+        out.append("    <collision_checking>" + "".join(f'<capsule name="{c}"/>' for c in caps)
+                   + "</collision_checking>\n")
+    return "".join(out)
+
+
 def urdf_string(design: Design) -> str:
     """The URDF text of a design (deterministic: same design, same bytes)."""
     out = [f'<?xml version="1.0"?>\n<!-- Generated from {Path(design.source).name} by urs6_pin.urdf; '
            f'do not edit: run `urs6 urdf` -->\n<robot name="urs6">\n']
-    out.append('  <link name="base"/>\n')
+    by_link: dict[str, list[Part]] = {}
+    for p in robot_parts(design):
+        by_link.setdefault(p.link, []).append(p)
+    out.append('  <link name="base">\n' + _link_shapes(by_link.pop("base", [])) + '  </link>\n')
     out.append('  <joint name="platform_free" type="floating">\n    <parent link="base"/>\n'
-               '    <child link="platform"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n  </joint>\n')
+               f'    <child link="platform"/>\n    {_origin(design.home)}\n  </joint>\n')
     out.append('  <link name="platform">\n' + _inertial(design.platform_mass, design.platform_com,
-                                                       design.platform_inertia) + '  </link>\n')
+                                                       design.platform_inertia)
+               + _link_shapes(by_link.pop("platform", [])) + '  </link>\n')
     effort = design.motor.peak_torque
     for i in range(N_LEGS):
         n = leg_names(i)
@@ -144,20 +212,24 @@ def urdf_string(design: Design) -> str:
                    f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
         pr = design.proximal
         out.append(f'  <link name="{n["proximal"]}">\n'
-                   + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr)) + '  </link>\n')
+                   + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr))
+                   + _link_shapes(by_link.pop(n["proximal"], [])) + '  </link>\n')
         out.append(f'  <joint name="{n["elbow"]}" type="revolute">\n    <parent link="{n["proximal"]}"/>\n'
                    f'    <child link="{n["distal"]}"/>\n    <origin xyz="{_fmt(r_loc)}" rpy="0 0 0"/>\n'
                    f'    <axis xyz="{_fmt(e)}"/>\n    <limit lower="{elo:.17g}" upper="{ehi:.17g}" '
                    f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
         di = design.distal
         out.append(f'  <link name="{n["distal"]}">\n'
-                   + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd)) + '  </link>\n')
+                   + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd))
+                   + _link_shapes(by_link.pop(n["distal"], [])) + '  </link>\n')
         out.append(f'  <joint name="{n["tip"]}_fixed" type="fixed">\n    <parent link="{n["distal"]}"/>\n'
                    f'    <child link="{n["tip"]}"/>\n    <origin xyz="{_fmt(d_loc)}" rpy="0 0 0"/>\n  </joint>\n'
                    f'  <link name="{n["tip"]}"/>\n')
         out.append(f'  <joint name="{n["ball"]}_fixed" type="fixed">\n    <parent link="platform"/>\n'
                    f'    <child link="{n["ball"]}"/>\n    <origin xyz="{_fmt(design.c_platform[i])}" rpy="0 0 0"/>\n'
                    f'  </joint>\n  <link name="{n["ball"]}"/>\n')
+    if by_link:                                                          # pragma: no cover
+        raise ValueError(f"parts on links the URDF does not have: {sorted(by_link)}")
     out.append('</robot>\n')
     return "".join(out)
 

@@ -118,3 +118,17 @@ collision_shapes:
   platform_thickness: 0.006
   tool_radius: 0.005               # a 10 mm peg (the peg-in-hole scenario)
   tool_length: 0.05
+
+# The ArUco marker the vision tasks track (urs6_pin.design.MarkerPlate), m: a
+# square plate standing on a bracket at the platform's -x side, its face
+# looking along -x_P, above the ball-joint plane (no leg reaches it).
+# position / rpy_deg: the marker frame (OpenCV's: origin at the marker centre
+# on the face, z out of the face, x right, y up) in the platform frame.
+marker:
+  plate_size: 0.072                # white plate around the marker
+  plate_thickness: 0.003
+  marker_length: 0.04              # edge of the black square (OpenCV's markerLength)
+  marker_id: 0
+  dictionary: DICT_4X4_50
+  position: [-0.073, 0, 0.046]
+  rpy_deg: [90, 0, -90]
