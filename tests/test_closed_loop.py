@@ -106,3 +106,25 @@ def test_the_description_has_no_gravity_and_owners_get_their_own(design):
     m = clm.dynamics_model((1.0, 2.0, 3.0))
     assert np.array_equal(m.gravity.linear, [1.0, 2.0, 3.0]) and np.array_equal(clm.model.gravity.linear, np.zeros(3))
     assert np.array_equal(m.armature, clm.model.armature)
+
+
+def test_a_rotated_home_is_the_zero_configuration_too(design, target, rng):
+    """The same robot with its platform frame turned by R0 (home R0, the
+    ball centres, inertia and socket axes expressed in the turned frame):
+    q = 0 is still the assembled home, and a pose of the turned frame gives
+    the motor angles of the original robot at the same platform."""
+    R0 = pin.rpy.rpyToMatrix(0.2, -0.1, 0.7)
+    turned = design.replace(home=pin.SE3(design.home.rotation @ R0, design.home.translation),
+                            c_platform=design.c_platform @ R0, platform_com=R0.T @ design.platform_com,
+                            platform_inertia=R0.T @ design.platform_inertia @ R0, ball_axis=design.ball_axis @ R0)
+    clm = ClosedLoopModel(turned)
+    q0 = pin.neutral(clm.model)
+    assert np.abs(clm.constraint_residual(q0)).max() < 1e-14
+    assert np.abs(clm.platform_pose(q0).homogeneous - turned.home.homogeneous).max() < 1e-15
+    original = ClosedLoopModel(design)
+    for pose in target.sample_poses(design, 5, rng):
+        M = pose * pin.SE3(R0, np.zeros(3))
+        q = clm.q_from_pose(M)
+        assert np.abs(clm.platform_pose(q).homogeneous - M.homogeneous).max() < 1e-14
+        assert np.abs(clm.constraint_residual(q)).max() < 1e-10
+        assert np.abs(q[clm.motor_q] - original.q_from_pose(pose)[original.motor_q]).max() < 1e-10

@@ -230,7 +230,7 @@ def test_the_live_server_listens_on_loopback_only_and_stops_with_close(design):
         req = zmq.Context.instance().socket(zmq.REQ)
         req.setsockopt(zmq.LINGER, 0)
         req.setsockopt(zmq.RCVTIMEO, 10000)
-        req.connect(v._server.zmq_url)
+        req.connect(v.zmq_url)
         req.send(b"get_scene")
         server_page = req.recv().decode()
         req.close()

@@ -97,6 +97,9 @@ class ClosedLoopModel:
         # the free joint's origin (the home pose, as the URDF places it) and its inverse
         self._ff_origin = pin.SE3(m.jointPlacements[self.platform_joint])
         self._ff_origin_inv = self._ff_origin.inverse()
+        # a home without rotation (the usual case) is a translation: cheaper than an SE3 product (1.3 us)
+        self._ff_shift = (np.concatenate([self._ff_origin.translation, np.zeros(4)])    # [x y z] of 7
+                          if np.array_equal(self._ff_origin.rotation, np.eye(3)) else None)
         self.passive_v = np.sort(np.concatenate([self.spin_v, self.elbow_v]))
         self.tip_frames = [m.getFrameId(n["tip"]) for n in names]
         self.ball_frames = [m.getFrameId(n["ball"]) for n in names]
@@ -196,12 +199,16 @@ class ClosedLoopModel:
         ``q[platform_q]``."""
         if not isinstance(pose, pin.SE3):
             pose = as_pose(pose)
-        return pin.SE3ToXYZQUAT(self._ff_origin_inv * pose)
+        if self._ff_shift is None:
+            return pin.SE3ToXYZQUAT(self._ff_origin_inv * pose)
+        return pin.SE3ToXYZQUAT(pose) - self._ff_shift
 
     def platform_pose(self, q) -> pin.SE3:
         """Platform pose (base frame) encoded in a configuration ``q`` (nq,):
         the inverse of :meth:`platform_q_from_pose`."""
-        return self._ff_origin * pin.XYZQUATToSE3(np.asarray(q)[self.platform_q])
+        if self._ff_shift is None:
+            return self._ff_origin * pin.XYZQUATToSE3(np.asarray(q)[self.platform_q])
+        return pin.XYZQUATToSE3(np.asarray(q)[self.platform_q] + self._ff_shift)
 
     def theta(self, q) -> np.ndarray:
         return np.asarray(q)[self.motor_q].copy()

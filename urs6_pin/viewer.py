@@ -15,6 +15,7 @@ API (the examples call exactly this)::
     view.show_arrow(name, origin, vector, color=..., scale=...)   # wrench arrows: length |vector| * scale (m)
     view.show_camera(name, camera_pose, fov=(h_deg, v_deg), depth=...)   # a camera's frustum
     view.url                                        # http://127.0.0.1:port/static/ or None
+    view.set_camera(position, target, fov=None)     # the pages' view (base frame)
     view.close()                                    # stops the server process; also a context manager
     rec = ReplayRecorder(view, fps=30)              # rec.frame(t, q=..., pose=..., arrows={...}, frames={...})
     rec.save_html(path)                             # self-contained HTML that plays the run (no server)
@@ -309,6 +310,12 @@ class RobotViewer:
         """pid of the server process, or None."""
         return self._server.pid if self._server else None
 
+    @property
+    def zmq_url(self) -> str | None:
+        """The live server's command socket (``tcp://127.0.0.1:port``: another
+        ``meshcat.Visualizer(zmq_url=...)`` can draw into the same scene), or None."""
+        return self._server.zmq_url if self._server else None
+
     def close(self) -> None:
         """Stop the server process (if any); the in-process scene stays (idempotent)."""
         if getattr(self, "_window", None) is not None:
@@ -506,10 +513,39 @@ class RobotViewer:
             self.vis[f"{SCENE}/{group}{name}"].delete()
         self._arrows.pop(name, None)
 
+    # ----------------------------------------------------------- key frames
+    def placements(self, q=None, arrows: dict | None = None, frames: dict | None = None) -> dict:
+        """Where the moving nodes would be in a scene state, without drawing
+        it: ``{meshcat Path: {"position": [x, y, z], "quaternion": [x, y, z,
+        w], ("scale": [sx, sy, sz])}}`` (meshcat's world = base frame) for the
+        robot's links and platform at ``q`` (None: not included), the arrows
+        ``{name: (origin, vector)}`` and the frames ``{name: pose}``.  Arrows
+        and frames not drawn yet are drawn first with the default look.  What
+        :class:`ReplayRecorder` keys."""
+        out = {}
+        if q is not None:
+            out.update(self._robot_keys(self._check_q(q)))
+        for name, (origin, vector) in (arrows or {}).items():
+            if name not in self._arrows:
+                self.show_arrow(name, origin, vector)
+            out.update(self._arrow_keys(name, origin, vector))
+        for name, pose in (frames or {}).items():
+            path = self.vis[f"{SCENE}/frames/{_name(name)}"].path
+            if find_node(self._window.tree, list(path.entries)).object is None:
+                self.show_frame(name, pose)
+            out[path] = self._frame_key(pose)
+        return out
+
     # --------------------------------------------------------------- pages
+    def html(self, extra_commands=(), title: str = "urs6") -> str:
+        """The current scene as a self-contained HTML page (no server needed),
+        then ``extra_commands`` (meshcat commands: objects with ``lower()``,
+        e.g. ``meshcat.commands.SetAnimation``) applied after it."""
+        return self._window.html(extra=[umsgpack.packb(c.lower()) for c in extra_commands], title=title)
+
     def static_html(self) -> str:
         """The current scene as a self-contained HTML page (no server needed)."""
-        return self._window.html()
+        return self.html()
 
     def save_html(self, path) -> Path:
         """Write :meth:`static_html` to ``path``; returns it."""
@@ -563,21 +599,9 @@ class ReplayRecorder:
             raise InvalidInput(f"t must be a time >= 0 (s), got {t!r}")
         if q is not None and pose is not None:
             raise InvalidInput("give q or pose, not both")
-        v = self.view
-        keys = {}
         if pose is not None:
-            q = v.clm.q_from_pose(as_pose(pose))
-        if q is not None:
-            keys.update(v._robot_keys(v._check_q(q)))
-        for name, (origin, vector) in (arrows or {}).items():
-            if name not in v._arrows:
-                v.show_arrow(name, origin, vector)
-            keys.update(v._arrow_keys(name, origin, vector))
-        for name, pose_k in (frames or {}).items():
-            path = v.vis[f"{SCENE}/frames/{_name(name)}"].path
-            if find_node(v._window.tree, list(path.entries)).object is None:
-                v.show_frame(name, pose_k)
-            keys[path] = v._frame_key(pose_k)
+            q = self.view.clm.q_from_pose(as_pose(pose))
+        keys = self.view.placements(q, arrows, frames)
         self._keys.setdefault(int(round(t * self.fps)), {}).update(keys)
 
     def animation(self) -> Animation:
@@ -603,8 +627,8 @@ class ReplayRecorder:
         when ``play`` (``#t=<s>`` in the address opens it paused at that time)."""
         if not self._keys:
             raise InvalidInput("nothing recorded: call frame() first")
-        cmd = SetAnimation(self.animation(), play=bool(play), repetitions=int(repetitions)).lower()
-        return self.view._window.html(extra=[umsgpack.packb(cmd)], title="urs6 replay")
+        cmd = SetAnimation(self.animation(), play=bool(play), repetitions=int(repetitions))
+        return self.view.html([cmd], title="urs6 replay")
 
     def save_html(self, path, play: bool = True, repetitions: int = 1) -> Path:
         """Write :meth:`html` to ``path`` (a self-contained file: open it in a
