@@ -177,6 +177,35 @@ def test_geoms_are_the_parts_pinocchio_builds_from_the_urdf(design, twin, pin_si
     assert (m.geom_contype == 0).all() and (m.geom_conaffinity == 0).all()      # visual only
 
 
+def test_mujoco_reads_the_urdf_itself_with_the_same_parts_at_its_zero(design, pin_side):
+    """MuJoCo's own URDF importer on the checked-in urs6.urdf: a free joint
+    and 18 hinges, the collision elements as named geoms (the links'
+    cylinders: MuJoCo ignores Pinocchio's capsule extension) placed at qpos0
+    where Pinocchio puts the parts at q = 0, the platform at home."""
+    import coal
+
+    from urs6_pin.design import ROBOT_DESCRIPTION
+    from urs6_pin.parts import urdf_geometry_model
+    m = mujoco.MjModel.from_xml_path(str(ROBOT_DESCRIPTION / "urs6.urdf"))
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    assert sorted(m.jnt_type.tolist()) == [0] + [3] * 18                  # free + hinges
+    assert np.abs(d.xpos[m.body("platform").id] - design.home.translation).max() < 1e-15
+    pm = pin_side.model
+    gm = urdf_geometry_model(design, pm)
+    pd, gd = pm.createData(), gm.createData()
+    pin.forwardKinematics(pm, pd, pin.neutral(pm))
+    pin.updateGeometryPlacements(pm, pd, gm, gd)
+    assert m.ngeom == gm.ngeoms
+    for k, obj in enumerate(gm.geometryObjects):
+        g = m.geom(obj.name).id
+        kind = {coal.Capsule: mujoco.mjtGeom.mjGEOM_CYLINDER, coal.Cylinder: mujoco.mjtGeom.mjGEOM_CYLINDER,
+                coal.Box: mujoco.mjtGeom.mjGEOM_BOX}[type(obj.geometry)]
+        assert m.geom_type[g] == kind, obj.name
+        assert np.abs(d.geom_xpos[g] - gd.oMg[k].translation).max() < 1e-12, obj.name
+        assert np.abs(d.geom_xmat[g].reshape(3, 3) - gd.oMg[k].rotation).max() < 1e-12, obj.name
+
+
 def test_connects_tie_the_named_sites_so_a_wrong_site_reads_as_a_residual(design, pin_side):
     """Each connect names its tip and ball sites: zero residual at qpos0
     (home, 1e-15 m); the ball site of leg 3 moved by 1 mm in the file gives

@@ -8,7 +8,9 @@ taken as capsules).  The pairs are those urs6_pin.collision checks: links of
 different legs, links and the motors of the other legs (and a distal link
 and its own motor), links and the base plate, links of other legs and the
 platform disc (as a sphere), links and the tool, and the motors among
-themselves.  Distances in m, base frame.
+themselves; not the marker plate and its bracket, which stand above the
+ball-joint plane where no link reaches (the coal check includes them).
+Distances in m, base frame.
 """
 from __future__ import annotations
 
