@@ -24,6 +24,31 @@ def test_index_maps_are_looked_up_by_name(clm):
     assert np.count_nonzero(m.armature) == 6
 
 
+def test_zero_configuration_is_the_assembled_home(clm, design):
+    """q = 0 (Pinocchio's neutral) is home: zero motor angles, every ball joint
+    closed (gap 0), the platform frame at the home pose."""
+    q0 = pin.neutral(clm.model)
+    assert np.abs(clm.constraint_residual(q0)).max() < 1e-15
+    assert np.abs(clm.platform_pose(q0).homogeneous - design.home.homogeneous).max() < 1e-15
+    assert np.abs(clm.q_from_pose(design.home) - q0).max() < 1e-12
+
+
+def test_the_platform_part_of_q_is_the_pose_relative_to_home(clm, design, target, rng):
+    """platform_q_from_pose and platform_pose are inverse, and agree with the
+    platform frame Pinocchio's forward kinematics puts in the base frame."""
+    data = clm.model.createData()
+    fid = clm.model.getFrameId("platform")
+    for pose in target.sample_poses(design, 10, rng):
+        q = clm.q_from_pose(pose)
+        assert np.allclose(q[clm.platform_q], clm.platform_q_from_pose(pose), atol=0)
+        assert np.allclose(clm.platform_q_from_pose(pose.homogeneous), q[clm.platform_q], atol=0)
+        pin.framesForwardKinematics(clm.model, data, q)
+        assert np.abs(data.oMf[fid].homogeneous - pose.homogeneous).max() < 1e-14
+        assert np.abs(clm.platform_pose(q).homogeneous - pose.homogeneous).max() < 1e-14
+        rel = design.home.inverse() * pose
+        assert np.abs(pin.XYZQUATToSE3(q[clm.platform_q]).homogeneous - rel.homogeneous).max() < 1e-14
+
+
 def test_configurations_close_every_loop(clm, design, target, rng):
     lim = clm.model
     for pose in target.sample_poses(design, 200, rng, boundary_fraction=0.3):
@@ -81,3 +106,25 @@ def test_the_description_has_no_gravity_and_owners_get_their_own(design):
     m = clm.dynamics_model((1.0, 2.0, 3.0))
     assert np.array_equal(m.gravity.linear, [1.0, 2.0, 3.0]) and np.array_equal(clm.model.gravity.linear, np.zeros(3))
     assert np.array_equal(m.armature, clm.model.armature)
+
+
+def test_a_rotated_home_is_the_zero_configuration_too(design, target, rng):
+    """The same robot with its platform frame turned by R0 (home R0, the
+    ball centres, inertia and socket axes expressed in the turned frame):
+    q = 0 is still the assembled home, and a pose of the turned frame gives
+    the motor angles of the original robot at the same platform."""
+    R0 = pin.rpy.rpyToMatrix(0.2, -0.1, 0.7)
+    turned = design.replace(home=pin.SE3(design.home.rotation @ R0, design.home.translation),
+                            c_platform=design.c_platform @ R0, platform_com=R0.T @ design.platform_com,
+                            platform_inertia=R0.T @ design.platform_inertia @ R0, ball_axis=design.ball_axis @ R0)
+    clm = ClosedLoopModel(turned)
+    q0 = pin.neutral(clm.model)
+    assert np.abs(clm.constraint_residual(q0)).max() < 1e-14
+    assert np.abs(clm.platform_pose(q0).homogeneous - turned.home.homogeneous).max() < 1e-15
+    original = ClosedLoopModel(design)
+    for pose in target.sample_poses(design, 5, rng):
+        M = pose * pin.SE3(R0, np.zeros(3))
+        q = clm.q_from_pose(M)
+        assert np.abs(clm.platform_pose(q).homogeneous - M.homogeneous).max() < 1e-14
+        assert np.abs(clm.constraint_residual(q)).max() < 1e-10
+        assert np.abs(q[clm.motor_q] - original.q_from_pose(pose)[original.motor_q]).max() < 1e-10
