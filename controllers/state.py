@@ -86,6 +86,10 @@ class TickState:
     _estimator: object = field(default=None, repr=False)
     _dynamics: tuple | None = field(default=None, repr=False)
 
+    def begin_tick(self) -> None:
+        """Forget the previous tick's dynamics terms (the estimator calls this)."""
+        self._dynamics = None
+
     def dynamics(self):
         """``(M (6, 6), bias (6,) = C theta_dot + g, g (6,))`` at this state
         (:meth:`urs6_pin.feedforward.Feedforward.motor_dynamics`): computed at
@@ -153,7 +157,7 @@ class StateEstimator:
     def update(self, robot) -> TickState:
         """Read the robot's encoders and time, and bring the tick state up to date."""
         s = self.state
-        s._dynamics = None
+        s.begin_tick()
         self._dynamics_age += 1
         t = float(robot.time)
         counts = robot.read_encoders()
