@@ -38,7 +38,7 @@ from .inputs import as_float_array, as_pose
 from .kinematics import forward_kinematics, inverse_kinematics, joint_velocities, proximal_points
 from .urdf import leg_joint_geometry, leg_names, urdf_string
 
-__all__ = ["ClosedLoopModel", "LegJointFrames", "STANDARD_GRAVITY", "gravity_motion"]
+__all__ = ["ClosedLoopModel", "LegJointFrames", "OwnGravity", "STANDARD_GRAVITY", "gravity_motion"]
 
 
 def gravity_motion(gravity) -> pin.Motion:
@@ -46,6 +46,21 @@ def gravity_motion(gravity) -> pin.Motion:
     InvalidInput unless 3 finite numbers."""
     g = as_float_array(gravity, "gravity", (3,), "3 numbers (base frame, m/s^2)")
     return pin.Motion(g, np.zeros(3))
+
+
+class OwnGravity:
+    """A ``gravity`` property (3,), m/s^2, base frame, on the object's own
+    ``self.model`` (a :meth:`ClosedLoopModel.dynamics_model` copy): for the
+    owners of dynamics."""
+
+    @property
+    def gravity(self) -> np.ndarray:
+        """Gravity (3,), m/s^2, base frame, of this object's dynamics."""
+        return self.model.gravity.linear.copy()
+
+    @gravity.setter
+    def gravity(self, g) -> None:
+        self.model.gravity = gravity_motion(g)
 
 
 class LegJointFrames(NamedTuple):

@@ -30,7 +30,7 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from .closed_loop import ClosedLoopModel, gravity_motion
+from .closed_loop import ClosedLoopModel, OwnGravity
 from .conventions import GRAVITY_DOWN, N_LEGS
 from .design import Design
 from .exceptions import InvalidInput
@@ -55,7 +55,7 @@ class InverseDynamicsResult(NamedTuple):
     closure_forces: np.ndarray
 
 
-class MotorDynamics:
+class MotorDynamics(OwnGravity):
     """Motor-space dynamics of a design, on a :class:`ClosedLoopModel`."""
 
     def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None, gravity=GRAVITY_DOWN):
@@ -65,14 +65,6 @@ class MotorDynamics:
         self.data = self.model.createData()
         self._ST = self.clm.S.T
 
-    @property
-    def gravity(self) -> np.ndarray:
-        """Gravity (3,), m/s^2, base frame, of this object's dynamics."""
-        return self.model.gravity.linear.copy()
-
-    @gravity.setter
-    def gravity(self, g) -> None:
-        self.model.gravity = gravity_motion(g)
 
     # ----------------------------------------------------------- kinematics
     def tree_state(self, pose, twist=None, twist_dot=None) -> TreeState:

@@ -89,7 +89,7 @@ import numpy as np
 import pinocchio as pin
 from scipy.linalg.lapack import dgesv
 
-from .closed_loop import ClosedLoopModel, gravity_motion
+from .closed_loop import ClosedLoopModel, OwnGravity
 from .conventions import GRAVITY_DOWN, N_LEGS, leg_label
 from .design import Design
 from .exceptions import InvalidInput, SingularConfiguration
@@ -143,7 +143,7 @@ def _checked_homogeneous(pose) -> tuple:
     return pose, H, rows
 
 
-class Feedforward:
+class Feedforward(OwnGravity):
     """Inverse dynamics to the six motors, for the position controller's feedforward.
 
     ``torques(pose, twist, twist_dot, external_wrench=None, friction=True)``
@@ -270,14 +270,6 @@ class Feedforward:
         self._C4_flat = self._C4.reshape(-1)
 
     # ------------------------------------------------------------------ gravity
-    @property
-    def gravity(self) -> np.ndarray:
-        """Gravity (3,), m/s^2, base frame, of this object's dynamics."""
-        return self.model.gravity.linear.copy()
-
-    @gravity.setter
-    def gravity(self, g) -> None:
-        self.model.gravity = gravity_motion(g)
 
     # ---------------------------------------------------------------- main call
     def torques(self, pose, twist, twist_dot, external_wrench=None, friction: bool = True) -> np.ndarray:
