@@ -178,12 +178,14 @@ def figure_14(trial: PegInHoleTrial, path) -> None:
     meas = log.pose[:, :3, 3]
     target = log.extra["target"]
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    win = max(1, int(round(0.02 / (t[1] - t[0])))) if len(t) > 1 else 1      # 20 ms: the friction's chatter
+    true_force = np.array([np.convolve(f, np.ones(win) / win, mode="same") for f in log.extra["contact_force"].T]).T
     for k, (name, col) in enumerate(zip("XYZ", ("C0", "C1", "C2"))):
         ax[0].plot(t, 1e3 * (target[:, k] - target[0, k]), "--", color=col, label=f"desired {name}")
         ax[0].plot(t, 1e3 * (meas[:, k] - target[0, k]), color=col, label=f"measured {name}")
         ax[1].plot(t, -log.extra["impedance_wrench"][:, k], color=col, label=f"impedance {name}")
         ax[1].plot(t, log.wrench_estimate[:, k], ":", color=col, label=f"estimated {name}")
-        ax[1].plot(t, log.extra["contact_force"][:, k], color=col, alpha=0.35, lw=3, label=f"true contact {name}")
+        ax[1].plot(t, true_force[:, k], color=col, alpha=0.35, lw=3, label=f"true contact {name} (20 ms mean)")
     if trial.success:
         for a in ax:
             a.axvline(trial.time_to_insert, color="k", lw=0.8)
