@@ -131,9 +131,21 @@ def _print_verification(v) -> None:
     if v.home_useful_fraction < 1:
         print("    failing criteria (share of grid points): " +
               ", ".join(f"{k} {100 * f:.2f} %" for k, f in v.home_failing.items() if f > 0))
+    o = v.orientation
+    st = o["settings"]
     print(f"  tilt +-{np.degrees(t['tilt']):.0f} deg and torsion +-{np.degrees(t['torsion']):.0f} deg hold throughout "
-          f"a sphere of {200 * v.orientation_radius:.1f} cm diameter (target {200 * t['orientation_radius']:.0f} cm, "
+          f"a sphere of {200 * v.orientation_radius:.1f} cm diameter"
+          + (" with interference counted" if o["interference"] else " (interference not counted)")
+          + f", {200 * o['kinematic_radius']:.1f} cm without (target {200 * t['orientation_radius']:.0f} cm, "
           f"goal {200 * t['goal_radius']:.0f} cm)")
+    print(f"    shells: {st['radial_resolution'] * 1e3:.1f} mm radial resolution, points {st['point_spacing'] * 1e3:.0f} mm "
+          f"apart, {st['n_orientations']} orientations ({st['n_azimuth']} azimuths x {st['n_tilt']} tilts x "
+          f"{st['n_torsion']} torsions + home); {o['shells']} shells, {o['poses']} poses, {o['coal_poses']} with coal")
+    if o["binding"] is not None:
+        from .workspace import ShellFailure
+        b = o["binding"]
+        print(f"    binds at {200 * o['failing_radius']:.2f} cm: "
+              + ShellFailure(**{**b, "position": np.array(b["position"]), "offset": np.array(b["offset"])}).describe())
     print(f"    over the {200 * t['goal_radius']:.0f} cm sphere, poses of the set failing: " +
           ", ".join(f"{k} {100 * f:.2f} %" for k, f in v.orientation_failing.items()))
     print(f"  guaranteed over the 12 cm sphere at home orientation: {v.min_force:.2f} N and {v.min_moment:.3f} Nm "
@@ -156,7 +168,10 @@ def cmd_workspace(args) -> int:
     for p in paths.values():
         print(f"  {p}")
     print(f"targets of {d.source}:")
-    _print_verification(verify_design(d, coal=not args.no_coal, progress=True))
+    t0 = time.perf_counter()
+    ver = verify_design(d, coal=not args.no_coal, progress=True)
+    _print_verification(ver)
+    print(f"  checked in {time.perf_counter() - t0:.0f} s")
     return 0
 
 

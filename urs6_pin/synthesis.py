@@ -45,18 +45,22 @@ import numpy as np
 
 from .design import Design
 from .design_writer import write_design
-from .exceptions import DesignError, InvalidInput
+from .exceptions import DesignError, InvalidInput, Urs6Error
 from .geometry import LegGeometry, SymmetricGeometry, build_design
 from .workspace import (TargetWorkspace, WorkspaceClassification, _state, _dimensionless, _force_moment,
-                        _home_det_sign, ball_grid, classify, interference_free, largest_orientation_sphere,
-                        orientation_set_holds, pose_measures, tilt_torsion_set, useful_region)
+                        _home_det_sign, ball_grid, classify, fibonacci_sphere, interference_free,
+                        orientation_sphere_by_shells, pose_measures, shell_points, tilt_torsion_set, useful_region)
 from .clearance import clearances
 from .kinematics import _kin
+from .statics import load_torques_along_vertical
 
 __all__ = ["SymmetricGeometry", "Targets", "Problem", "synthesise", "SynthesisResult", "verify_design", "Verification",
            "SerialEvaluator", "ProcessEvaluator", "DaskEvaluator", "write_outputs"]
 
 BAD = 100.0        # cost of a degenerate candidate (no valid design)
+PAPER_FIG6_TORQUE = 0.1     # Nm: the paper's figure 6, 3 N on the effector, "a little more than 0.1 Nm"
+# the orientation set of verify_design's shells (workspace.orientation_sphere_by_shells): full tilt and torsion in
+SHELL_ORIENTATIONS = {"n_azimuth": 24, "n_tilt": 3, "n_torsion": 5}
 
 # bounds of SymmetricGeometry's fields (m, rad)
 SYMMETRIC_BOUNDS = np.array([(0.08, 0.22), (math.radians(5), math.radians(55)), (-math.pi, math.pi), (-1.2, 1.2),
@@ -78,10 +82,13 @@ class Targets:
     ``clearance`` (m) between parts; ``sigma_threshold`` and ``k_threshold``
     the regularity thresholds of urs6_pin.workspace.classify; ``max_height``
     (m) the home height of P above the base beyond which the size costs;
-    ``cone_margin`` (rad) and ``force_margin`` (N) are kept from the cone
-    limit and the force target during the search, because its samples miss
-    the worst pose of the dense check by a fraction of a degree and of a
-    newton."""
+    ``cone_margin`` (rad), ``elbow_margin`` (rad) and ``force_margin`` (N)
+    are kept from the cone and elbow limits and the force target during the
+    search, because its samples miss the worst pose of the dense check by a
+    fraction of a degree and of a newton; for the same reason the search
+    samples the tilt/torsion set on a sphere ``orientation_margin`` (m)
+    larger than ``orientation_radius`` (near the sphere's top the legs reach
+    full extension, where the elbow angle grows by degrees per millimetre)."""
     position_radius: float = 0.06
     orientation_radius: float = 0.05
     goal_radius: float = 0.06
@@ -94,6 +101,8 @@ class Targets:
     max_height: float = 0.50
     cone_margin: float = math.radians(0.5)
     force_margin: float = 0.2
+    elbow_margin: float = math.radians(0.5)
+    orientation_margin: float = 0.0025
 
     def as_dict(self):
         return {k: float(v) for k, v in asdict(self).items()}
@@ -109,6 +118,7 @@ class Problem:
     targets: Targets = field(default_factory=Targets)
     seed: int = 0
     n_samples: int = 3000
+    shell_samples: int = 60                  # points of the structured orientation samples (see _draw)
     start: np.ndarray | None = None          # physical parameters the free (per-leg) search is centred on
     samples: dict = field(default_factory=dict, repr=False)
 
@@ -150,12 +160,17 @@ class Problem:
     def _draw(self):
         """Pose samples relative to home (rotations relative to the home
         orientation, position offsets): ``home`` the position sphere at the
-        home orientation (60 % on its surface); ``orient`` and ``goal`` the
-        tilt/torsion set over the orientation and goal spheres, a third drawn at
-        random (30 % at the 6D corners), two thirds structured: points on the
-        sphere surface (and a third of them at 0.8 of its radius) times the corners of workspace.tilt_torsion_set (full
-        tilt at 12 azimuths with torsion -max, 0, +max), the poses the
-        verification finds hardest."""
+        home orientation (60 % on its surface); ``orient`` the tilt/torsion
+        set over the orientation sphere enlarged by the targets'
+        ``orientation_margin``: a random part (30 % on the surface, 30 % at
+        the 6D corners) and a structured part, ``shell_samples`` Fibonacci
+        points on its surface (a third of them at 0.8 of its radius) times
+        full tilt at 24 azimuths with 5 torsions from -max to +max (the
+        poses the dense check finds hardest: the legs' reach and elbows near
+        the top, the cranks against the base plate at the bottom);
+        ``goal`` the same set over the goal sphere, a third at random and
+        two thirds points of its surface times full tilt at 12 azimuths
+        with torsion -max, 0, +max."""
         rng = np.random.default_rng(self.seed)
         t = self.targets
         n = self.n_samples
@@ -163,19 +178,22 @@ class Problem:
         rel = lambda RP: (R0.T @ RP[0], RP[1] - p0)  # noqa: E731
         home = rel(TargetWorkspace(t.position_radius, 0.0, 0.0).sample(self.template, n // 4, rng,
                                                                         boundary_fraction=0.6))
-        corners = tilt_torsion_set(t.tilt, t.torsion, n_azimuth=12, n_tilt=1, n_torsion=3)[1:]   # (36, 3, 3)
 
-        def mixed(radius, count):
+        def mixed(radius, n_random, k, corners):
             Rr, Pr = rel(TargetWorkspace(radius, t.tilt, t.torsion).sample(
-                self.template, count - 2 * count // 3, rng, boundary_fraction=0.3, corner_fraction=0.3))
-            k = max(2, (2 * count // 3) // len(corners))
+                self.template, n_random, rng, boundary_fraction=0.3, corner_fraction=0.3))
             v = fibonacci_sphere(k, rng.uniform(0, 2 * math.pi))
             v *= radius * np.where(np.arange(k) % 3 == 2, 0.8, 1.0)[:, None]     # a third on an inner shell
             Rs = np.tile(corners, (k, 1, 1))
             Ps = np.repeat(v, len(corners), axis=0)
             return np.concatenate([Rr, Rs]), np.concatenate([Pr, Ps])
 
-        return {"home": home, "orient": mixed(t.orientation_radius, n // 2), "goal": mixed(t.goal_radius, n // 4)}
+        full_tilt = tilt_torsion_set(t.tilt, t.torsion, n_azimuth=24, n_tilt=1, n_torsion=5)[1:]   # (120, 3, 3)
+        corners = tilt_torsion_set(t.tilt, t.torsion, n_azimuth=12, n_tilt=1, n_torsion=3)[1:]     # (36, 3, 3)
+        goal = n // 4
+        return {"home": home,
+                "orient": mixed(t.orientation_radius + t.orientation_margin, n // 6, self.shell_samples, full_tilt),
+                "goal": mixed(t.goal_radius, goal - 2 * goal // 3, max(2, (2 * goal // 3) // len(corners)), corners)}
 
     # ---------------------------------------------------------- evaluation
     def design(self, x, name: str | None = None, source: str = "<synthesis>", dense: bool = False) -> Design:
@@ -184,7 +202,9 @@ class Problem:
         the search sees), or with ``dense`` over the poses the verification
         checks (grids of 1 cm over the position sphere at the home
         orientation and over the orientation sphere times
-        workspace.tilt_torsion_set), which is how the final design is
+        workspace.tilt_torsion_set, and the orientation set of
+        :func:`verify_design`'s shells on points 5 mm apart over the
+        sphere the search samples it on), which is how the final design is
         written."""
         d = build_design(self.geometry(x), self.template, name=name, source=source)
         if dense:
@@ -193,15 +213,20 @@ class Problem:
             Po, inside_o, _ = ball_grid(d, t.orientation_radius, 0.01)
             rot = d.home.rotation @ tilt_torsion_set(t.tilt, t.torsion)
             Po = Po[inside_o]
+            Ps = shell_points(d, t.orientation_radius + t.orientation_margin, 0.005)
+            rot_s = d.home.rotation @ tilt_torsion_set(t.tilt, t.torsion, **SHELL_ORIENTATIONS)
             R = np.concatenate([np.broadcast_to(d.home.rotation, (int(inside.sum()), 3, 3)),
-                                np.tile(rot, (len(Po), 1, 1))])
-            P = np.concatenate([Ph[inside], np.repeat(Po, len(rot), axis=0)])
+                                np.tile(rot, (len(Po), 1, 1)), np.tile(rot_s, (len(Ps), 1, 1))])
+            P = np.concatenate([Ph[inside], np.repeat(Po, len(rot), axis=0), np.repeat(Ps, len(rot_s), axis=0)])
         else:
             R, P = self._poses(d)
-        s = _state(d, R, P)
-        dl = -np.einsum("nji,nkj->nki", R, s.d)                          # C -> B in the platform frame
+        dl, reach = [], []
+        for s0 in range(0, len(P), 50_000):                                        # blocks: bounded temporaries
+            s = _state(d, R[s0:s0 + 50_000], P[s0:s0 + 50_000])
+            dl.append(-np.einsum("nji,nkj->nki", R[s0:s0 + 50_000], s.d))          # C -> B in the platform frame
+            reach.append(s.reach_margin >= 0)
+        dl, reach = np.concatenate(dl), np.concatenate(reach)
         dl /= np.linalg.norm(dl, axis=-1, keepdims=True)
-        reach = s.reach_margin >= 0
         return d.replace(ball_axes=_frozen(socket_axes(dl[reach] if reach.any() else dl)))
 
     def _poses(self, d: Design, names=("home", "orient")):
@@ -233,8 +258,9 @@ class Problem:
                  for k, v in m.items()}
             out.update({f"{name}_{k}": v for k, v in w.items()})
             terms += [(w["k_signed"] - t.k_threshold) / 0.2, (w["sigma_signed"] - t.sigma_threshold) / 0.1,
-                      (lim.theta[0, 1] - w["theta_max"]) / 0.5, (w["elbow_min"] - lim.elbow[0]) / 0.3,
-                      (lim.elbow[1] - w["elbow_max"]) / 0.3, (lim.ball_cone - t.cone_margin - w["cone"]) / 0.2,
+                      (lim.theta[0, 1] - w["theta_max"]) / 0.5, (w["elbow_min"] - lim.elbow[0] - t.elbow_margin) / 0.3,
+                      (lim.elbow[1] - t.elbow_margin - w["elbow_max"]) / 0.3,
+                      (lim.ball_cone - t.cone_margin - w["cone"]) / 0.2,
                       (w["clearance"] - t.clearance) / 0.003]
             if name == "home":
                 terms.append((w["force"] - t.force - t.force_margin) / (0.5 * t.force))
@@ -250,14 +276,6 @@ class Problem:
     def cost(self, z) -> float:
         """The score of a point of the unit cube (what the optimiser sees)."""
         return float(self.metrics(self.to_physical(z))["cost"])
-
-
-def fibonacci_sphere(k: int, phase: float = 0.0) -> np.ndarray:
-    """``k`` unit vectors (k, 3) spread evenly over the sphere (Fibonacci
-    lattice), turned by ``phase`` (rad) about z."""
-    i = np.arange(k) + 0.5
-    zf, phi = 1 - 2 * i / k, math.pi * (1 + 5 ** 0.5) * i + phase
-    return np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
 
 
 def socket_axes(directions: np.ndarray, iterations: int = 50) -> np.ndarray:
@@ -457,11 +475,13 @@ class Verification:
     sphere, at the home orientation, that are useful (classify) and free of
     interference (coal), and ``home_connected`` whether they form one region
     around home; ``orientation_radius``: the largest sphere (m) throughout
-    which the tilt/torsion set holds (workspace.largest_orientation_sphere;
-    its target is met when it exceeds the target radius and the set also
-    holds at 400 points on the target sphere itself),
-    ``orientation_failing`` the share of the poses of that set over the
-    goal sphere failing each criterion (why it stops);
+    which the tilt/torsion set is useful and free of interference
+    (workspace.orientation_sphere_by_shells, bisection on shells; without
+    coal, interference is left out), ``orientation`` that check in full
+    (:meth:`workspace.OrientationSphere.as_dict`: the radius without
+    interference, the first failing shell and what fails there, the
+    resolutions); ``orientation_failing`` the share of the poses of the set
+    over the goal sphere (1 cm grid) failing each criterion (why it stops);
     ``min_force`` / ``min_moment``: guaranteed in every direction over the
     position sphere at home orientation (N, Nm); ``met``: per target."""
     home_useful_fraction: float
@@ -474,16 +494,22 @@ class Verification:
     min_moment: float
     met: dict
     settings: dict
+    orientation: dict = field(default_factory=dict)
 
     def as_dict(self):
         return asdict(self)
 
 
 def verify_design(design: Design, targets: Targets = Targets(), *, spacing: float = 0.004,
-                  orientation_spacing: float = 0.01, coal: bool = True, progress: bool = False) -> Verification:
+                  orientation_spacing: float = 0.01, coal: bool = True, progress: bool = False,
+                  shells: dict | None = None) -> Verification:
     """Check ``design`` against ``targets`` with urs6_pin.workspace (grid of
-    ``spacing`` m over the position sphere; orientation set sampled by
-    workspace.tilt_torsion_set on a grid of ``orientation_spacing``) and coal."""
+    ``spacing`` m over the position sphere; the orientation sphere by
+    workspace.orientation_sphere_by_shells with 0.5 mm radial resolution,
+    points 5 mm apart, the set of :data:`SHELL_ORIENTATIONS`, up to 1 cm
+    beyond the goal sphere; ``shells`` overrides its keywords; the failing
+    shares on a grid of ``orientation_spacing``) and coal (interference at
+    home orientation and on the shells)."""
     t = targets
     P, inside, shape = ball_grid(design, t.position_radius, spacing)
     cls = classify(design, design.home.rotation, P, sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold)
@@ -500,28 +526,25 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     pm = pose_measures(design, design.home.rotation, P[inside])
     reach = pm.reach_margin >= 0
     f, mo = np.where(reach, pm.force, 0.0), np.where(reach, pm.moment, 0.0)     # out of reach: nothing
-    radius, Po, _ = largest_orientation_sphere(design, t.tilt, t.torsion, max_radius=t.goal_radius + 0.02,
-                                               spacing=orientation_spacing, sigma_threshold=t.sigma_threshold,
-                                               k_threshold=t.k_threshold)
+    kw = dict(SHELL_ORIENTATIONS, max_radius=t.goal_radius + 0.01, radial_resolution=0.5e-3, point_spacing=5e-3)
+    kw.update(shells or {})
+    sphere = orientation_sphere_by_shells(design, t.tilt, t.torsion, interference=coal,
+                                          sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold, **kw)
     # why it stops: the criteria failing over the orientation set within the goal sphere
-    rot_rel = tilt_torsion_set(t.tilt, t.torsion)
-    rot = design.home.rotation @ rot_rel
-    Pg = Po[np.linalg.norm(Po - design.home.translation, axis=1) <= t.goal_radius + 1e-9]
+    rot = design.home.rotation @ tilt_torsion_set(t.tilt, t.torsion)
+    Pg, inside_g, _ = ball_grid(design, t.goal_radius, orientation_spacing)
+    Pg = Pg[inside_g]
     orientation_failing = classify(design, np.tile(rot, (len(Pg), 1, 1)), np.repeat(Pg, len(rot), axis=0),
                                    sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).failing()
-    # and on the target and goal sphere surfaces themselves, 400 Fibonacci points each
-    unit = fibonacci_sphere(400)
-    on_surface = {r: bool(orientation_set_holds(design, design.home.translation + r * unit, rot_rel,
-                                                sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold).all())
-                  for r in (t.orientation_radius, t.goal_radius)}
+    eps = 1e-9                                          # radii are multiples of the radial resolution
     met = {"home_sphere_useful": frac == 1.0 and bool(region[inside.reshape(shape)].all()),
-           "orientation_sphere": radius > t.orientation_radius and on_surface[t.orientation_radius],
-           "orientation_goal": radius > t.goal_radius and on_surface[t.goal_radius],
+           "orientation_sphere": sphere.radius >= t.orientation_radius - eps,
+           "orientation_goal": sphere.radius >= t.goal_radius - eps,
            "force": float(f.min()) >= t.force}
-    return Verification(frac, bool(region[inside.reshape(shape)].all()), failing, n_coll, radius, orientation_failing,
-                        float(f.min()), float(mo.min()), met,
+    return Verification(frac, bool(region[inside.reshape(shape)].all()), failing, n_coll, sphere.radius,
+                        orientation_failing, float(f.min()), float(mo.min()), met,
                         {"spacing": spacing, "orientation_spacing": orientation_spacing, "coal": coal,
-                         "targets": t.as_dict()})
+                         "targets": t.as_dict()}, sphere.as_dict())
 
 
 # ------------------------------------------------------------------ outputs
@@ -542,9 +565,16 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
     lim = problem.template.limits
     limits = {"theta_deg": float(np.degrees(lim.theta[0, 1])), "elbow_deg": [float(np.degrees(e)) for e in lim.elbow],
               "ball_cone_deg": float(np.degrees(lim.ball_cone))}
+    try:                                                 # the paper's figure 6, to compare with it
+        _, tau = load_torques_along_vertical(d, 3.0, 0.06)
+        worst = {k: float(np.abs(v).max()) for k, v in tau.items()}
+        top = max(worst, key=worst.get)
+        fig6 = {"load": 3.0, "span": 0.06, "worst": worst[top], "worst_direction": top, "minus_x": worst["-X"]}
+    except Urs6Error as e:                               # the vertical line leaves the workspace
+        fig6 = {"load": 3.0, "span": 0.06, "error": str(e)}
     rep = {"command": command, "settings": result.settings, "limits": limits, "geometry": geo, "x": list(map(float, result.x)),
            "metrics": result.metrics, "evaluations": result.evaluations, "history": result.history,
-           "verification": None if verification is None else verification.as_dict()}
+           "verification": None if verification is None else verification.as_dict(), "figure6": fig6}
     (out / "report.json").write_text(json.dumps(rep, indent=1, default=float))
     (out / "report.md").write_text(_report_md(rep))
     return {"design": out / "design.yaml", "json": out / "report.json", "md": out / "report.md"}
@@ -581,11 +611,7 @@ def _report_md(rep: dict) -> str:
                   f"- 12 cm sphere at home orientation: {100 * v['home_useful_fraction']:.2f} % of the grid points "
                   f"useful (spacing {v['settings']['spacing'] * 1e3:.0f} mm, coal {v['settings']['coal']}, "
                   f"{v['interference_points']} points in interference); one connected region: {v['home_connected']}.",
-                  f"- tilt +-{deg(t['tilt']):.0f} deg and torsion +-{deg(t['torsion']):.0f} deg hold throughout a "
-                  f"sphere of {200 * v['orientation_radius']:.1f} cm diameter (target "
-                  f"{200 * t['orientation_radius']:.0f} cm, goal {200 * t['goal_radius']:.0f} cm). Over the "
-                  f"{200 * t['goal_radius']:.0f} cm sphere the poses of the set that fail: "
-                  + ", ".join(f"{k} {100 * f:.2f} %" for k, f in v["orientation_failing"].items()) + ".",
+                  ] + _orientation_md(v, t) + [
                   f"- guaranteed in every direction over the 12 cm sphere at home orientation: "
                   f"{v['min_force']:.2f} N and {v['min_moment']:.3f} Nm (target {t['force']:.0f} N).",
                   "", "| target | met |", "|---|---|"] + [f"| {k} | {'yes' if ok else '**no**'} |"
@@ -609,4 +635,81 @@ def _report_md(rep: dict) -> str:
             if not v["met"]["home_sphere_useful"]:
                 lines += ["Failing criteria over the 12 cm sphere at home orientation: "
                           + ", ".join(f"{k} {100 * f:.2f} %" for k, f in v["home_failing"].items() if f > 0) + "."]
+        lines += _paper_md(rep, v, t)
     return "\n".join(lines) + "\n"
+
+
+def _orientation_md(v: dict, t: dict) -> list:
+    """The report's lines on the orientation sphere (the shells' check)."""
+    deg = math.degrees
+    o = v.get("orientation") or {}
+    tilt, tor = deg(t["tilt"]), deg(t["torsion"])
+    if not o:
+        return [f"- tilt +-{tilt:.0f} deg and torsion +-{tor:.0f} deg hold throughout a sphere of "
+                f"{200 * v['orientation_radius']:.1f} cm diameter."]
+    st = o["settings"]
+    coal = "interference counted (coal)" if o["interference"] else "interference not counted"
+    top = " (the largest checked: at least)" if o["failing_radius"] is None else ""
+    out = [f"- tilt +-{tilt:.0f} deg (any azimuth) with torsion +-{tor:.0f} deg hold throughout a sphere of "
+           f"{200 * o['radius']:.1f} cm diameter{top}, {coal}; {200 * o['kinematic_radius']:.1f} cm without "
+           f"interference (target {200 * t['orientation_radius']:.0f} cm, goal {200 * t['goal_radius']:.0f} cm).",
+           f"  Resolution: bisection on spherical shells to {st['radial_resolution'] * 1e3:.1f} mm of radius, "
+           f"every shell {st['inner_step'] * 1e3:.0f} mm apart checked from the centre out, points about "
+           f"{st['point_spacing'] * 1e3:.0f} mm apart on each shell; at every point {st['n_orientations']} "
+           f"orientations: {st['n_azimuth']} azimuths ({deg(st['azimuth_step']):.0f} deg apart) x {st['n_tilt']} "
+           f"tilts ({deg(st['tilt_step']):.0f} deg steps up to {tilt:.0f} deg) x {st['n_torsion']} torsions "
+           f"({deg(st['torsion_step']):.0f} deg steps from -{tor:.0f} to +{tor:.0f} deg), the corners full tilt x "
+           f"full torsion included, and home orientation; {o['shells']} shells, {o['poses']:,} poses, coal on the "
+           f"{o['coal_poses']:,} whose capsule clearance was below {st['screen_margin'] * 1e3:.0f} mm."]
+    if o["failing_radius"] is not None:
+        out.append(f"  What fails on the first failing shell ({200 * o['failing_radius']:.2f} cm diameter), the "
+                   "worst pose of each criterion (leg indices 0..5, offsets from home; azimuth, tilt and torsion "
+                   "from home orientation):")
+        out += [f"  - {_failure_text(f)}" for f in o["failures"]]
+        if o["interference"] and o["radius"] < o["kinematic_radius"] and o["kinematic_failures"]:
+            out.append(f"  Without interference the first failing shell is at {200 * o['kinematic_failing_radius']:.2f} "
+                       "cm diameter:")
+            out += [f"  - {_failure_text(f)}" for f in o["kinematic_failures"]]
+    return out
+
+
+def _failure_text(f: dict) -> str:
+    deg = math.degrees
+    o = np.asarray(f["offset"]) * 100
+    if f["criterion"] in ("motor range", "elbow", "cone"):
+        val = f"{deg(f['value']):.2f} deg (limit {deg(f['limit']):.1f} deg)"
+    elif f["criterion"] == "interference":
+        val = f"{f['value'] * 1e3:.2f} mm (coal distance)"
+    else:
+        val = f"{f['value']:.4g} (limit {f['limit']:.4g})"
+    leg = "" if f["leg"] is None else f"leg index {f['leg']}, "
+    return (f"{f['criterion']}, {f['detail']}: {leg}{val} at ({o[0]:.2f}, {o[1]:.2f}, {o[2]:.2f}) cm, azimuth "
+            f"{deg(f['azimuth']):.0f} deg, tilt {deg(f['tilt']):.0f} deg, torsion {deg(f['torsion']):+.0f} deg "
+            f"({f['count']} poses of the shell)")
+
+
+def _paper_md(rep: dict, v: dict, t: dict) -> list:
+    """Where the design stands against the paper's robot (section 5)."""
+    f6 = rep.get("figure6")
+    if not f6:
+        return []
+    if "error" in f6:
+        return ["", "## Against the paper", "", f"Figure 6 could not be computed: {f6['error']}"]
+    ratio = f6["worst"] / PAPER_FIG6_TORQUE
+    o = v.get("orientation") or {}
+    radius = o.get("radius", v["orientation_radius"])
+    return ["", "## Against the paper", "",
+            "| | paper (Landure, Gosselin et al., section 5) | this design |", "|---|---|---|",
+            f"| tilt +-{math.degrees(t['tilt']):.0f} deg with torsion +-{math.degrees(t['torsion']):.0f} deg | "
+            f"'throughout the position workspace' (estimated) | throughout {200 * radius:.1f} cm, checked on shells "
+            f"as above, of the {200 * t['position_radius']:.0f} cm position sphere |",
+            f"| figure 6: worst motor torque holding {f6['load']:g} N along a vertical of "
+            f"+-{100 * f6['span']:.0f} cm | a little over {PAPER_FIG6_TORQUE:g} Nm (-X) | {f6['worst']:.3f} Nm "
+            f"({f6['worst_direction']}; {f6['minus_x']:.3f} Nm in -X) |",
+            "",
+            f"Per newton on the effector our motors work about {ratio:.1f} times as hard as the paper's (its "
+            f"'a little over {PAPER_FIG6_TORQUE:g} Nm' read as {PAPER_FIG6_TORQUE:g} Nm); both use 1 Nm "
+            "continuous motors (the paper's Maxon EC90 flat), so along that line the paper's robot holds about "
+            f"{ratio:.1f} times our load. The paper states no force guaranteed in every direction and no "
+            "orientation workspace checked on a grid, so these two figures are the comparison it allows."]
+

@@ -39,7 +39,9 @@ from .rotations import tilt_torsion_to_rotation
 
 __all__ = ["TargetWorkspace", "WorkspaceClassification", "PoseMeasures", "classify", "pose_measures",
            "ball_grid", "plane_slice", "useful_region", "interference_free", "shutdown_pools", "tilt_torsion_set",
-           "OrientationRange", "orientation_ranges", "orientation_set_holds", "largest_orientation_sphere"]
+           "OrientationRange", "orientation_ranges", "orientation_set_holds", "largest_orientation_sphere",
+           "fibonacci_sphere", "shell_points", "tilt_torsion_angles", "SHELL_CRITERIA", "ShellFailure",
+           "OrientationSphere", "orientation_sphere_by_shells"]
 
 CHUNK = 4096          # poses per vectorised block: the temporaries stay in cache
 
@@ -585,3 +587,401 @@ def largest_orientation_sphere(design: Design, tilt: float = math.radians(30), t
     dist = np.linalg.norm(P - design.home.translation, axis=1)
     radius = float(dist[~holds].min()) if (~holds).any() else float(max_radius)
     return radius, P, holds
+
+
+# ------------------------------------------------------------------ orientation sphere by shells
+SHELL_CRITERIA = ("reach", "motor range", "elbow", "cone", "regularity", "interference")
+
+
+def fibonacci_sphere(k: int, phase: float = 0.0) -> np.ndarray:
+    """``k`` unit vectors (k, 3) spread evenly over the sphere (Fibonacci
+    lattice), turned by ``phase`` (rad) about z."""
+    i = np.arange(k) + 0.5
+    zf, phi = 1 - 2 * i / k, math.pi * (1 + 5 ** 0.5) * i + phase
+    return np.stack([np.sqrt(1 - zf ** 2) * np.cos(phi), np.sqrt(1 - zf ** 2) * np.sin(phi), zf], 1)
+
+
+def shell_points(design: Design, radius: float, spacing: float, center=None) -> np.ndarray:
+    """Points (k, 3) on the sphere of ``radius`` (m) around ``center``
+    (default home), base frame: a Fibonacci lattice of k = ceil(4 pi r^2 /
+    spacing^2) points, so each holds about spacing^2 of the surface (its
+    neighbours are about ``spacing`` away); the centre alone at radius 0."""
+    c = design.home.translation if center is None else np.asarray(center, dtype=float)
+    if radius <= 0:
+        return c[None].copy()
+    k = max(1, math.ceil(4 * math.pi * radius ** 2 / spacing ** 2))
+    return c + radius * fibonacci_sphere(k)
+
+
+def tilt_torsion_angles(tilt: float, torsion: float, n_azimuth: int = 12, n_tilt: int = 3,
+                        n_torsion: int = 5) -> np.ndarray:
+    """(M, 3) ``[azimuth, tilt, torsion]`` (rad) of :func:`tilt_torsion_set`,
+    in its order (the identity first)."""
+    az = np.linspace(-math.pi, math.pi, n_azimuth, endpoint=False)
+    ti = np.linspace(tilt / n_tilt, tilt, n_tilt)
+    to = np.linspace(-torsion, torsion, n_torsion)
+    A, T, S = np.meshgrid(az, ti, to, indexing="ij")
+    return np.concatenate([np.zeros((1, 3)), np.stack([A.ravel(), T.ravel(), S.ravel()], 1)])
+
+
+class ShellFailure(NamedTuple):
+    """The worst pose of one criterion on a failing shell.
+
+    ``criterion``: one of :data:`SHELL_CRITERIA`; ``leg``: the leg index
+    (0..5) it fails on (None when no leg stands out: sigma_min, the sign of
+    det J, an interference between parts of no leg); ``position`` (3,) base
+    frame (m) and ``offset`` from home; ``azimuth``, ``tilt``, ``torsion``
+    (rad) relative to the home orientation; ``value`` against ``limit``:
+    reach the normalised discriminant of eq. 25 (limit 0), motor range,
+    elbow and cone the angle (rad), regularity the measure that fails
+    (k_min, sigma_min, or det J's sign against the home sign), interference
+    coal's smallest distance (m, negative: the penetration; limit 0);
+    ``detail`` says which limit or which pair of parts; ``count`` the poses
+    of the shell that fail the criterion."""
+    criterion: str
+    leg: int | None
+    position: np.ndarray
+    offset: np.ndarray
+    azimuth: float
+    tilt: float
+    torsion: float
+    value: float
+    limit: float
+    detail: str
+    count: int
+
+    def describe(self) -> str:
+        """One line: what fails, where, by how much."""
+        o = self.offset * 100
+        if self.criterion in ("motor range", "elbow", "cone"):
+            val = f"{math.degrees(self.value):.2f} deg against {math.degrees(self.limit):.1f} deg"
+        elif self.criterion == "interference":
+            val = f"{self.value * 1e3:.2f} mm"
+        else:
+            val = f"{self.value:.4g} against {self.limit:.4g}"
+        leg = "" if self.leg is None else f"leg index {self.leg}, "
+        return (f"{self.criterion} ({self.detail}): {leg}{val}, at offset ({o[0]:.2f}, {o[1]:.2f}, {o[2]:.2f}) cm "
+                f"from home, azimuth {math.degrees(self.azimuth):.0f} deg, tilt {math.degrees(self.tilt):.0f} deg, "
+                f"torsion {math.degrees(self.torsion):+.0f} deg ({self.count} poses of the shell)")
+
+
+@dataclass(frozen=True)
+class OrientationSphere:
+    """Result of :func:`orientation_sphere_by_shells`.
+
+    ``radius`` (m): every shell checked up to it holds (the set is useful
+    and, if interference was counted, free of interference); the shell at
+    ``failing_radius`` = radius + the radial resolution fails (None when
+    none fails up to the search's maximum), and ``failures`` holds its
+    worst pose per failing criterion (:class:`ShellFailure`, in the order
+    of :data:`SHELL_CRITERIA`).  ``kinematic_*``: the same without
+    interference.  ``settings`` the resolutions and the orientation set;
+    ``shells``, ``poses``, ``coal_poses``: shells, poses classified and
+    poses the capsule screen sent to coal."""
+    radius: float
+    failing_radius: float | None
+    failures: tuple
+    kinematic_radius: float
+    kinematic_failing_radius: float | None
+    kinematic_failures: tuple
+    interference: bool
+    settings: dict
+    shells: int
+    poses: int
+    coal_poses: int
+
+    def as_dict(self) -> dict:
+        """Plain data (lists, floats, str) for JSON; failures as dicts."""
+        def fail(f):
+            return {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in f._asdict().items()}
+        out = {k: getattr(self, k) for k in ("radius", "failing_radius", "kinematic_radius",
+                                              "kinematic_failing_radius", "interference", "shells", "poses",
+                                              "coal_poses")}
+        out["settings"] = dict(self.settings)
+        out["failures"] = [fail(f) for f in self.failures]
+        out["kinematic_failures"] = [fail(f) for f in self.kinematic_failures]
+        b = self.binding()
+        out["binding"] = None if b is None else fail(b)
+        return out
+
+    def binding(self) -> ShellFailure | None:
+        """The failure that sets ``radius``: interference when the kinematic
+        radius is larger, else the first failing criterion of the shell."""
+        if not self.failures:
+            return None
+        if self.radius < self.kinematic_radius:
+            return next(f for f in self.failures if f.criterion == "interference")
+        return self.failures[0]
+
+
+class _ShellCheck:
+    """Evaluates the tilt/torsion set on shells (owns the coal checker and
+    the closed-loop model it needs, and the counters)."""
+
+    def __init__(self, design, angles, point_spacing, screen_margin, classify_kw, block=120_000):
+        self.design = design
+        self.angles = angles
+        a = angles[1:]
+        self.R = design.home.rotation @ np.concatenate([np.eye(3)[None], tilt_torsion_to_rotation(*a.T)])
+        self.spacing = point_spacing
+        self.screen_margin = screen_margin
+        self.kw = classify_kw
+        self.block = max(1, block // len(angles))           # points per block
+        self.shells = self.poses = self.coal_poses = 0
+        self._coal = None
+        self._cache = {}
+        self.workers = os.cpu_count() or 1
+
+    def _coal_checker(self):
+        if self._coal is None:
+            from .closed_loop import ClosedLoopModel
+            from .collision import SelfCollisionChecker
+            clm = ClosedLoopModel(self.design)
+            self._coal = (clm, SelfCollisionChecker(self.design, model=clm.model))
+        return self._coal
+
+    def holds(self, radius: float, interference: bool) -> tuple[bool, bool]:
+        """(the set is useful on the shell, and also free of interference
+        when ``interference``; else the first again), stopping at the first
+        failure; cached by radius."""
+        key = round(radius * 1e9)
+        got = self._cache.get(key)
+        if got is None or (interference and got[1] is None):
+            kin, full, _ = self.evaluate(radius, interference, stop_early=True)
+            got = self._cache[key] = (kin, full if interference else None)
+        return got[0], (got[1] if interference else got[0])
+
+    def evaluate(self, radius: float, interference: bool, stop_early: bool):
+        """(useful, useful and free of interference, failures): with
+        ``stop_early`` the first failure ends the check (failures then
+        empty, and interference is not looked at once a pose is not
+        useful)."""
+        d = self.design
+        pts = shell_points(d, radius, self.spacing)
+        m = len(self.R)
+        self.shells += 1
+        worst = {}                                      # criterion -> (violation, ShellFailure fields)
+        counts = dict.fromkeys(SHELL_CRITERIA, 0)
+        kin = free = True
+        for s0 in range(0, len(pts), self.block):
+            Pb = pts[s0:s0 + self.block]
+            R = np.tile(self.R, (len(Pb), 1, 1))
+            P = np.repeat(Pb, m, axis=0)
+            c = classify(d, R, P, **self.kw)
+            self.poses += len(P)
+            ok = c.ok
+            if not ok.all():
+                kin = False
+                if stop_early:
+                    return False, False, ()
+                self._kinematic_failures(c, R, P, worst, counts)
+            if not interference or not ok.any() or (stop_early and not free):
+                continue
+            cand = self._screen(R, P, np.flatnonzero(ok))
+            if not cand:
+                continue
+            clm, chk = self._coal_checker()
+            self.coal_poses += len(cand)
+            for i, th in cand:
+                rep = chk.check(clm.q_from_pose(pin.SE3(R[i], P[i]), th))
+                if rep.min_distance < 0.0:
+                    free = False
+                    if stop_early:
+                        break
+                    counts["interference"] += 1
+                    leg = next((int(n[3]) - 1 for n in rep.pair if n.startswith("leg")), None)
+                    self._keep(worst, "interference", -rep.min_distance, i, P, leg, rep.min_distance, 0.0,
+                               " / ".join(rep.pair))
+        fails = tuple(ShellFailure(k, *worst[k][1:], counts[k]) for k in SHELL_CRITERIA if k in worst)
+        return kin, kin and free, fails
+
+    def _screen(self, R, P, idx):
+        """(pose index, theta) of the poses ``idx`` whose capsule clearance is
+        below the screen margin, in blocks spread over the CPUs."""
+        from .clearance import smallest_clearance
+        d = self.design
+
+        def block(ib):
+            st = _state(d, R[ib], P[ib])
+            b = d.a + st.bma
+            sel = smallest_clearance(d, b, b + st.d, P[ib], R[ib]) < self.screen_margin
+            return list(zip(ib[sel], st.theta[sel], strict=True))
+
+        blocks = [idx[s0:s0 + 1024] for s0 in range(0, len(idx), 1024)]      # the temporaries stay in cache
+        if self.workers > 1 and len(blocks) > 1:
+            with ThreadPoolExecutor(max_workers=self.workers) as ex:
+                parts = list(ex.map(block, blocks))
+        else:
+            parts = [block(ib) for ib in blocks]
+        return [c for part in parts for c in part]
+
+    def _keep(self, worst, crit, violation, i, P, leg, value, limit, detail):
+        if crit in worst and worst[crit][0] >= violation:
+            return
+        az, ti, to = self.angles[i % len(self.angles)]
+        p = P[i].copy()
+        worst[crit] = (violation, leg, p, p - self.design.home.translation, float(az), float(ti), float(to),
+                       float(value), float(limit), detail)
+
+    def _kinematic_failures(self, c, R, P, worst, counts):
+        """Worst pose and leg of each kinematic criterion failing in a block."""
+        d = self.design
+        k = _kin(d)
+        lim = d.limits
+        reach = c.reachable
+        groups = {"reach": ~reach, "motor range": reach & ~c.theta_ok, "elbow": reach & ~c.elbow_ok,
+                  "cone": reach & ~c.cone_ok, "regularity": reach & ~c.regular}
+        for crit, mask in groups.items():
+            idx = np.flatnonzero(mask)
+            if not len(idx):
+                continue
+            counts[crit] += len(idx)
+            st = _state(d, R[idx], P[idx])
+            if crit == "reach":
+                ca = st.bma + st.d                                    # C - A
+                Kq = np.einsum("nij,ij->ni", ca, k.klm[0]) + k.k0 - np.einsum("nij,nij->ni", ca, ca)
+                Lq = np.einsum("nij,ij->ni", ca, k.klm[1])
+                Mq = np.einsum("nij,ij->ni", ca, k.klm[2])
+                v = (Lq * Lq + Mq * Mq - Kq * Kq) / (2 * k.norm_k) ** 2
+                viol, lim_v, det = -v, np.zeros(6), "eq. 25 discriminant < 0"
+            elif crit == "motor range":
+                v = st.theta
+                viol = np.maximum(v - lim.theta[:, 1], lim.theta[:, 0] - v)
+                lim_v, det = None, "motor angle"
+            elif crit == "elbow":
+                v = np.arccos(np.clip(-np.einsum("nij,nij->ni", st.bma, st.d) / (k.blen * k.h), -1, 1))
+                viol = np.maximum(v - lim.elbow[1], lim.elbow[0] - v)
+                lim_v, det = None, "elbow interior angle"
+            elif crit == "cone":
+                v = np.arccos(np.clip(-np.einsum("nij,nij->ni", st.Rax, st.d) / k.h, -1, 1))
+                viol, lim_v, det = v - lim.ball_cone, np.full(6, lim.ball_cone), "ball-joint cone"
+            else:
+                self._regularity(st, idx, P, worst)
+                continue
+            n, leg = np.unravel_index(np.argmax(viol), viol.shape)
+            if crit == "motor range":
+                lim_v = np.where(v[n] > 0, lim.theta[:, 1], lim.theta[:, 0])
+            elif crit == "elbow":
+                lim_v = np.where(v[n] > lim.elbow[1], lim.elbow[1], lim.elbow[0])
+                det = "elbow above its limit" if v[n, leg] > lim.elbow[1] else "elbow below its limit"
+            self._keep(worst, crit, float(viol[n, leg]), int(idx[n]), P, int(leg), v[n, leg], lim_v[leg], det)
+
+    def _regularity(self, st, idx, P, worst):
+        d = self.design
+        k = _kin(d)
+        sig_t, k_t = self.kw.get("sigma_threshold", 0.05), self.kw.get("k_threshold", 0.1)
+        flip = np.sign(np.linalg.det(st.J)) != _home_det_sign(d)
+        km = np.abs(st.Kd) / k.norm_k
+        sig = np.linalg.svd(_dimensionless(d, st.J), compute_uv=False)[:, -1]
+        # violation as a share of the threshold; a flipped det J counts most
+        viol = np.where(flip, 2.0, np.maximum((k_t - km.min(1)) / k_t, (sig_t - sig) / sig_t))
+        n = int(np.argmax(viol))
+        if flip[n]:
+            self._keep(worst, "regularity", float(viol[n]), int(idx[n]), P, None, -_home_det_sign(d),
+                       _home_det_sign(d), "det J sign differs from home")
+        elif km[n].min() <= k_t:
+            leg = int(np.argmin(km[n]))
+            self._keep(worst, "regularity", float(viol[n]), int(idx[n]), P, leg, km[n, leg], k_t,
+                       "min |K_ii|/(b h)")
+        else:
+            self._keep(worst, "regularity", float(viol[n]), int(idx[n]), P, None, sig[n], sig_t,
+                       "sigma_min of the dimensionless J")
+
+
+def _bisect(holds, lo: int, hi: int) -> int:
+    """Largest i in [lo, hi) with ``holds(i)``, given holds(lo) and not holds(hi)."""
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+    return lo
+
+
+def orientation_sphere_by_shells(design: Design, tilt: float = math.radians(30), torsion: float = math.radians(60),
+                                 *, max_radius: float = 0.07, radial_resolution: float = 0.5e-3,
+                                 point_spacing: float = 5e-3, inner_step: float | None = None,
+                                 n_azimuth: int = 24, n_tilt: int = 3, n_torsion: int = 5,
+                                 interference: bool = True, screen_margin: float = 1e-3,
+                                 sigma_threshold: float = 0.05, k_threshold: float = 0.1) -> OrientationSphere:
+    """Largest sphere around home throughout which the tilt/torsion set
+    (tilt <= ``tilt`` at any azimuth, |torsion| <= ``torsion``, rad) is
+    useful (:func:`classify`) and, with ``interference``, free of
+    interference (coal), by bisection on spherical shells.
+
+    Resolution: radii are multiples of ``radial_resolution`` (m) up to
+    ``max_radius``; each shell carries :func:`shell_points` about
+    ``point_spacing`` apart, and every point the :func:`tilt_torsion_set`
+    of ``n_azimuth`` azimuths x ``n_tilt`` tilts (tilt/n_tilt .. tilt) x
+    ``n_torsion`` torsions (-torsion .. torsion, both ends: the corners full
+    tilt x full torsion are in), plus the identity: steps of 360/n_azimuth,
+    tilt/n_tilt and 2 torsion/(n_torsion - 1).  The shells ``inner_step``
+    apart (default ``point_spacing``: the ball sampled about as densely
+    along the radius as on the shells) are checked from the centre out
+    until one fails; between it and the last one that holds, bisection to
+    the radial resolution (assuming the set does not fail and hold again
+    within that one step).  So every coarse shell inside the radius holds,
+    and the bisection's shells too.
+
+    Interference: :func:`classify` first; on the poses that pass, the
+    capsule clearances of urs6_pin.clearance (lower bounds of coal's
+    distance over every pair it checks), and coal
+    (urs6_pin.collision.SelfCollisionChecker, margin 0) only where they are
+    below ``screen_margin`` (m): a pose the screen passes has every coal
+    distance >= its clearance >= ``screen_margin`` > 0, so the screen cannot
+    miss an interference (the margin covers coal's GJK tolerance).  Both
+    radii come from the same outward scan: interference is looked at until
+    a shell has one, the set's usefulness until it fails.  Returns an
+    :class:`OrientationSphere`."""
+    if not (radial_resolution > 0 and point_spacing > 0 and max_radius >= radial_resolution):
+        raise InvalidInput("radial_resolution and point_spacing must be > 0 and max_radius >= radial_resolution")
+    if screen_margin <= 0:
+        raise InvalidInput(f"screen_margin must be > 0 (m) for the screen to be safe, got {screen_margin!r}")
+    if n_torsion < 2 or n_azimuth < 1 or n_tilt < 1:
+        raise InvalidInput("need n_azimuth >= 1, n_tilt >= 1 and n_torsion >= 2 (the two torsion ends)")
+    inner_step = point_spacing if inner_step is None else float(inner_step)
+    angles = tilt_torsion_angles(tilt, torsion, n_azimuth, n_tilt, n_torsion)
+    chk = _ShellCheck(design, angles, point_spacing, screen_margin,
+                      dict(sigma_threshold=sigma_threshold, k_threshold=k_threshold))
+    res = float(radial_resolution)
+    upper = int(math.floor(max_radius / res + 1e-9))
+    inner = max(1, int(round(inner_step / res)))
+
+    # from the centre out, every inner-th shell (both criteria while interference has not failed)
+    coarse = list(range(0, upper + 1, inner)) + ([upper] if upper % inner else [])
+    fail_k = fail_i = None
+    good_k = good_i = None
+    for j in coarse:
+        look = interference and fail_i is None
+        kin, full = chk.holds(j * res, look)
+        if look and not full:
+            fail_i = j
+        if not kin:
+            fail_k = j
+            break
+        good_k = j
+        if look and full:
+            good_i = j
+
+    def finish(good, fail, with_coal):
+        if fail is None:
+            return good * res, None, ()
+        if good is None:                               # home itself fails
+            lo = None
+        else:
+            lo = _bisect(lambda i: chk.holds(i * res, with_coal)[1 if with_coal else 0], good, fail)
+        hi = fail if lo is None else lo + 1
+        return (0.0 if lo is None else lo * res), hi * res, chk.evaluate(hi * res, with_coal, stop_early=False)[2]
+
+    r_k, f_k, fails_k = finish(good_k, fail_k, False)
+    r, f, fails = r_k, f_k, fails_k
+    if interference:
+        if fail_i is None or fail_i == fail_k:          # free of interference wherever the set is useful
+            good_i, fail_i = (good_k, fail_k)
+        r, f, fails = finish(good_i, fail_i, True)
+    settings = {"radial_resolution": res, "point_spacing": float(point_spacing), "inner_step": inner * res,
+                "max_radius": upper * res, "n_azimuth": n_azimuth, "n_tilt": n_tilt, "n_torsion": n_torsion,
+                "n_orientations": len(angles), "azimuth_step": 2 * math.pi / n_azimuth,
+                "tilt_step": tilt / n_tilt, "torsion_step": 2 * torsion / (n_torsion - 1),
+                "tilt": float(tilt), "torsion": float(torsion), "screen_margin": float(screen_margin),
+                "sigma_threshold": float(sigma_threshold), "k_threshold": float(k_threshold)}
+    return OrientationSphere(float(r), f, fails, float(r_k), f_k, fails_k, bool(interference), settings,
+                             chk.shells, chk.poses, chk.coal_poses)
