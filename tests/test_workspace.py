@@ -244,3 +244,131 @@ def test_gram_inverse_and_sigma_tests_against_lapack(rng):
     inv = np.linalg.inv(A)[:, :3, :]
     well = sig > 1e-3
     assert np.allclose(X.transpose(2, 0, 1)[well], inv[well], rtol=0, atol=1e-9 * np.abs(inv).max())
+
+
+# ------------------------------------------------------------------ orientation sphere by shells
+def _failure_value(design, f):
+    """The value of a ShellFailure recomputed at its pose with the pose-by-pose
+    functions (kinematics, coal), not the vectorised classification."""
+    from urs6_pin.collision import SelfCollisionChecker
+    pose = pin.SE3(design.home.rotation @ u.tilt_torsion_to_rotation(f.azimuth, f.tilt, f.torsion), f.position)
+    assert np.allclose(f.position - design.home.translation, f.offset)
+    if f.criterion == "reach":
+        with pytest.raises(u.UnreachablePose, match=f"leg {f.leg}:"):
+            u.inverse_kinematics(design, pose)
+        return f.value
+    if f.criterion == "interference":
+        rep = SelfCollisionChecker(design).check_pose(pose)
+        assert " / ".join(rep.pair) == f.detail
+        return rep.min_distance
+    theta = u.inverse_kinematics(design, pose)
+    b, c = u.proximal_points(design, theta), u.platform_points(design, pose)
+    if f.criterion == "motor range":
+        return theta[f.leg]
+    if f.criterion == "elbow":
+        ba, bc = design.a - b, c - b
+        cos = (ba * bc).sum(1) / np.linalg.norm(ba, axis=1) / np.linalg.norm(bc, axis=1)
+        return math.acos(cos[f.leg])
+    if f.criterion == "cone":
+        dl = (pose.rotation.T @ (b - c).T).T / design.h[:, None]
+        return math.acos(float(dl[f.leg] @ design.ball_axis[f.leg]))
+    m = u.singularity_measures(design, pose, theta)
+    return {"min |K_ii|/(b h)": m.k_min, "sigma_min of the dimensionless J": m.sigma_min}.get(f.detail, np.sign(m.det_J))
+
+
+def _violates(f, value):
+    if f.criterion in ("reach", "interference"):
+        return value < f.limit
+    if f.criterion == "regularity":
+        return value <= f.limit if f.detail != "det J sign differs from home" else value != f.limit
+    return value > f.limit if value > 0 and f.criterion != "elbow" or value > math.pi / 2 else value < f.limit
+
+
+COARSE = dict(point_spacing=0.02, n_azimuth=6, n_tilt=1, n_torsion=3)      # cheap: 79 points x 19 orientations at 5 cm
+
+
+def test_shells_bisection_against_pose_by_pose_truth(design):
+    """The shells' search at a coarse resolution: every coarse shell inside
+    the radius and the shell at it hold (classify pose by pose through
+    orientation_set_holds, coal on every pose, no screen), the next shell
+    fails, and each reported worst pose fails its criterion by the value
+    the kinematics and coal give at that pose."""
+    s = ws.orientation_sphere_by_shells(design, radial_resolution=2e-3, inner_step=0.01, max_radius=0.08, **COARSE)
+    st = s.settings
+    assert st["n_orientations"] == 6 * 1 * 3 + 1 and st["torsion_step"] == pytest.approx(math.radians(60))
+    assert s.kinematic_radius >= s.radius and s.failing_radius == pytest.approx(s.radius + 2e-3)
+    rot = ws.tilt_torsion_set(math.radians(30), math.radians(60), 6, 1, 3)
+
+    def truth(r):
+        P = ws.shell_points(design, r, 0.02)
+        ok = ws.orientation_set_holds(design, P, rot).all()
+        Rw = design.home.rotation @ rot
+        free = ws.interference_free(design, np.tile(Rw, (len(P), 1, 1)), np.repeat(P, len(rot), axis=0)).all()
+        return ok, ok and free
+
+    for r in [*np.arange(0.0, s.radius, 0.01), s.radius]:
+        assert truth(r) == (True, True), r
+    kin, full = truth(s.failing_radius)
+    assert not full and kin == (s.radius < s.kinematic_radius)
+    assert s.failures and any(f is s.binding() for f in s.failures)
+    for f in s.failures:
+        value = _failure_value(design, f)
+        tol = 1e-6 if f.criterion == "interference" else 1e-9         # coal's penetration depth: to about a micron
+        assert value == pytest.approx(f.value, abs=tol) and _violates(f, value), f.describe()
+    # the one-shell check agrees with the search on the failing shell
+    one = ws.check_orientation_shell(design, s.failing_radius, **COARSE)
+    assert not one.free and [f.describe() for f in one.failures] == [f.describe() for f in s.failures]
+
+
+def test_the_capsule_screen_never_misses_a_coal_interference(design, rng):
+    """smallest_clearance is a lower bound of coal's distance over every
+    checked pair (the capsules hold the coal shapes), so a pose coal finds in
+    interference always has a clearance below 0, below any screen margin;
+    poses at the bottom and top of the 12 cm sphere with full tilt, where
+    the cranks meet the base plate, give real interferences."""
+    from urs6_pin.clearance import smallest_clearance
+    from urs6_pin.collision import SelfCollisionChecker
+    n = 400
+    az = rng.uniform(-math.pi, math.pi, n)
+    tor = rng.choice(np.radians([-60, -30, 0, 30, 60]), n)
+    R = design.home.rotation @ u.tilt_torsion_to_rotation(az, np.full(n, math.radians(30)), tor)
+    v = rng.normal(size=(n, 3)) * [0.3, 0.3, 1.0]
+    P = design.home.translation + 0.06 * v / np.linalg.norm(v, axis=1, keepdims=True)
+    reach = ws.classify(design, R, P).reachable
+    R, P = R[reach], P[reach]
+    s = ws._state(design, R, P)
+    b = design.a + s.bma
+    cl = smallest_clearance(design, b, b + s.d, P, R)
+    chk = SelfCollisionChecker(design)
+    coal_min = np.array([chk.check_pose(pin.SE3(r, p)).min_distance for r, p in zip(R, P, strict=True)])
+    assert (coal_min < 0).sum() >= 5                          # the set holds real interferences
+    assert (cl <= coal_min + 1e-9).all()
+    assert (cl[coal_min < 0] < 0).all()
+    assert np.array_equal(ws.interference_free(design, R, P, screen=1e-3), coal_min >= 0)
+
+
+def test_clearances_cover_the_platform_against_the_base(design, rng):
+    """The platform (as a sphere) and the tool against the motors and the
+    base plate, pairs coal checks: the capsule clearance never exceeds
+    coal's distance of those pairs, over platform poses low over the base
+    (the legs left out: these pairs do not involve them), some of them in
+    contact."""
+    from urs6_pin.clearance import clearances
+    from urs6_pin.collision import SelfCollisionChecker
+    chk = SelfCollisionChecker(design)
+    base, moving = {"base_plate"} | {f"motor{i + 1}" for i in range(6)}, {"platform", "tool"}
+    sel = [k for k, (a, b) in enumerate(chk.pairs) if {a, b} & base and {a, b} & moving]
+    assert len(sel) == 14
+    n = 60
+    R = u.tilt_torsion_to_rotation(rng.uniform(-math.pi, math.pi, n), rng.uniform(0, 1.5, n), rng.uniform(-1, 1, n))
+    P = np.column_stack([rng.uniform(-0.2, 0.2, (n, 2)), rng.uniform(-0.06, 0.08, n)])
+    coal_min = []
+    for r, p in zip(R, P, strict=True):
+        q = pin.neutral(chk.model)
+        q[chk.platform_q] = pin.SE3ToXYZQUAT(pin.SE3(r, p))
+        coal_min.append(chk.distances(q)[sel].min())
+    coal_min = np.array(coal_min)
+    b = np.broadcast_to(design.b0, (n, 6, 3))
+    cl = clearances(design, b, b + [0, 0, 0.01], P, R)["platform_base"]
+    assert (coal_min < 0).sum() >= 5 and (coal_min > 0).sum() >= 5
+    assert (cl <= coal_min + 1e-9).all() and (cl[coal_min < 0] < 0).all()

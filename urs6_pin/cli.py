@@ -64,12 +64,15 @@ def cmd_demo(args) -> int:
         ax[0].plot(t, np.degrees(theta))
         ax[0].set_ylabel("theta_i (deg)")
         ax[0].legend([f"leg {i + 1}" for i in range(6)], ncol=3, fontsize=8)
-        ax[1].plot(t, sig, label="sigma_min(J)")
+        ax[0].set_title(f"{d.name}: circle of radius {radius * 100:.0f} cm with +-20 deg tilt at 1 kHz\n"
+                        "motor angles (IKP) and singularity margins along it", fontsize=10)
+        ax[1].plot(t, sig, label="sigma_min(J), dimensionless J")
         ax[1].plot(t, kmin, label="min |K_ii|/(b h)")
         ax[1].set_xlabel("t (s)")
-        ax[1].legend()
+        ax[1].set_ylabel("margin (dimensionless)")
+        ax[1].legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(args.plot, dpi=120)
+        fig.savefig(args.plot, dpi=100)
         print(f"  plot saved to {args.plot}")
     return 0
 

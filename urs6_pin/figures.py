@@ -20,6 +20,8 @@ from .design import Design
 from .rotations import tilt_torsion_to_rotation
 from . import workspace as ws
 
+DPI = 100        # the figures shipped with the repository stay small
+
 __all__ = ["workspace_3d", "det_sign_slice", "load_torques", "force_ratio_slice", "orientation_map",
            "orientation_failures", "force_map", "all_figures"]
 
@@ -53,18 +55,19 @@ def workspace_3d(design: Design, path, torsion: float = math.radians(80), half_w
         return (mask & ~inner).ravel()
 
     rel = (P - design.home.translation) * 100
-    fig = plt.figure(figsize=(7, 6))
+    fig = plt.figure(figsize=(6.4, 5.6))
     ax = fig.add_subplot(projection="3d")
-    ax.scatter(*rel[boundary(reach)].T, s=1, c="tab:blue", alpha=0.08, label="boundary of the reachable set")
-    ax.scatter(*rel[boundary(useful)].T, s=2, c="tab:orange", alpha=0.5,
+    ax.scatter(*rel[boundary(reach)].T, s=3, c="tab:blue", alpha=0.35, depthshade=False, linewidths=0,
+               label="boundary of the reachable set")
+    ax.scatter(*rel[boundary(useful)].T, s=5, c="tab:orange", alpha=0.9, depthshade=False, linewidths=0,
                label="boundary of the useful region around home")
     ax.set_xlabel("x (cm)"), ax.set_ylabel("y (cm)"), ax.set_zlabel("z (cm)")
     ax.set_title(f"workspace boundary at {math.degrees(torsion):.0f} deg torsion (paper fig. 3)\n"
                  f"{reach.sum() * (spacing * 100) ** 3:.0f} cm^3 reachable, {useful.sum() * (spacing * 100) ** 3:.0f}"
                  " cm^3 useful (connected to home)")
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="upper left", fontsize=8, markerscale=3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path)
 
@@ -104,7 +107,7 @@ def det_sign_slice(design: Design, path, torsion: float = math.radians(80), half
                  + ", red dashed: useful region", fontsize=9)
     ax.set_aspect("equal")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path)
 
@@ -123,7 +126,7 @@ def load_torques(design: Design, path, load: float = 3.0, span: float = 0.06) ->
     ax.legend([f"motor {i + 1}" for i in range(6)], ncol=3, fontsize=8)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path)
 
@@ -150,7 +153,7 @@ def force_ratio_slice(design: Design, path, torsion: float = math.radians(80), d
     ax.set_title(f"force ratio along {list(direction)}\nat {math.degrees(torsion):.0f} deg torsion (paper fig. 7)")
     ax.set_aspect("equal")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path)
 
@@ -176,11 +179,11 @@ def orientation_map(design: Design, path, half_width: float = 0.07, spacing: flo
             ax.contour(U * 100, V * 100, Z, levels=[math.degrees(target)], colors="c", linewidths=1.5)
         t = np.linspace(0, 2 * np.pi, 200)
         ax.plot(6 * np.cos(t), 6 * np.sin(t), "w--", lw=1)
-        ax.set_title(f"{title}; cyan: {math.degrees(target):.0f} deg, white: 12 cm sphere", fontsize=9)
+        ax.set_title(f"{title}\ncyan: {math.degrees(target):.0f} deg, white dashed: 12 cm sphere", fontsize=9)
         ax.set_xlabel(f"{names[plane[0]]} - home (cm)"), ax.set_ylabel(f"{names[plane[1]]} - home (cm)")
         ax.set_aspect("equal")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path), rng
 
@@ -193,21 +196,28 @@ def force_map(design: Design, path, half_width: float = 0.07, spacing: float = 0
     P, U, V, plane = ws.plane_slice(design, normal, half_width, spacing)
     m = ws.pose_measures(design, design.home.rotation, P)
     reach = m.reach_margin >= 0
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.8))
+    fig, axs = plt.subplots(1, 2, figsize=(10.5, 5.4), layout="constrained")
     names = "xyz"
     for ax, val, title in ((axs[0], m.force, "guaranteed force (N)"), (axs[1], m.moment, "guaranteed moment (Nm)")):
         Z = np.where(reach, val, np.nan).reshape(U.shape)
         cs = ax.contourf(U * 100, V * 100, Z, levels=20, cmap="viridis")
         fig.colorbar(cs, ax=ax)
-        if ax is axs[0] and np.nanmin(Z) < target < np.nanmax(Z):
-            ax.contour(U * 100, V * 100, Z, levels=[target], colors="r", linewidths=1.5)
+        note = ""
+        if ax is axs[0]:
+            if np.nanmin(Z) < target < np.nanmax(Z):
+                ax.contour(U * 100, V * 100, Z, levels=[target], colors="r", linewidths=1.5)
+                note = f"\nred: the {target:g} N contour"
+            else:
+                side = "above" if np.nanmin(Z) >= target else "below"
+                note = f"\nevery value {side} {target:g} N: no {target:g} N contour"
         t = np.linspace(0, 2 * np.pi, 200)
         ax.plot(6 * np.cos(t), 6 * np.sin(t), "w--", lw=1)
-        ax.set_title(f"{title}, home orientation" + (f"; red: {target:g} N" if ax is axs[0] else ""), fontsize=9)
+        ax.set_title(title + note, fontsize=9)
         ax.set_xlabel(f"{names[plane[0]]} - home (cm)"), ax.set_ylabel(f"{names[plane[1]]} - home (cm)")
         ax.set_aspect("equal")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.suptitle(f"in every direction, motors at {design.motor.continuous_torque:g} Nm, home orientation, slice "
+                 f"{normal} = home; white dashed: the 12 cm sphere", fontsize=10)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path)
 
@@ -218,24 +228,30 @@ def orientation_failures(design: Design, path, radius: float = 0.06, tilt: float
     |torsion| <= ``torsion``, workspace.tilt_torsion_set) fails inside the
     ball of ``radius``: the grid positions with a failing pose, coloured by
     the first criterion that fails (reach, motor range, elbow, cone,
-    regularity), and the share of the set's poses failing each criterion."""
+    regularity, then interference, coal, on the poses that pass the others),
+    and the share of the set's poses failing each criterion."""
     plt = _plt()
     P, inside, _ = ws.ball_grid(design, radius, spacing)
     P = P[inside]
     rot = design.home.rotation @ ws.tilt_torsion_set(tilt, torsion)
     m = len(rot)
-    c = ws.classify(design, np.tile(rot, (len(P), 1, 1)), np.repeat(P, m, axis=0))
-    names = ["reachable", "theta_ok", "elbow_ok", "cone_ok", "regular"]
-    labels = ["out of reach", "motor range", "elbow", "ball-joint cone", "singularity margin"]
+    Rs, Ps = np.tile(rot, (len(P), 1, 1)), np.repeat(P, m, axis=0)
+    c = ws.classify(design, Rs, Ps)
+    names = ["reachable", "theta_ok", "elbow_ok", "cone_ok", "regular", "interference"]
+    labels = ["out of reach", "motor range", "elbow", "ball-joint cone", "singularity margin", "interference (coal)"]
     reach = c.reachable.reshape(len(P), m)
-    fail = np.stack([~reach] + [~getattr(c, k).reshape(len(P), m) & reach for k in names[1:]])   # (5, N, m)
+    collide = np.zeros(len(Ps), dtype=bool)
+    idx = np.flatnonzero(c.ok)                     # interference where the set is otherwise useful
+    collide[idx] = ~ws.interference_free(design, Rs[idx], Ps[idx], screen=1e-3)
+    fail = np.stack([~reach] + [~getattr(c, k).reshape(len(P), m) & reach for k in names[1:-1]]
+                    + [collide.reshape(len(P), m)])                                                   # (6, N, m)
     first = np.full(len(P), -1)
     for k in range(len(names) - 1, -1, -1):                                       # the first in the list wins
         first[fail[k].any(1)] = k
     rel = (P - design.home.translation) * 100
     fig = plt.figure(figsize=(11, 4.8))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    colours = ["tab:red", "tab:purple", "tab:orange", "tab:blue", "k"]
+    colours = ["tab:red", "tab:purple", "tab:orange", "tab:blue", "k", "tab:green"]
     ax.scatter(*rel[first < 0].T, s=1, c="0.8", alpha=0.15, label="the whole set holds")
     for k in range(len(names)):
         sel = first == k
@@ -247,13 +263,16 @@ def orientation_failures(design: Design, path, radius: float = 0.06, tilt: float
     ax2 = fig.add_subplot(1, 2, 2)
     share = [100 * f.mean() for f in fail]
     ax2.barh(labels, share, color=colours)
-    ax2.set_xlabel("share of the set's poses failing (%; limits counted on reachable poses)")
+    ax2.set_xlabel("share of the set's poses failing (%)\nlimits: on the reachable poses; "
+                   "interference: on the poses\nthat pass every other criterion", fontsize=9)
     dist = np.linalg.norm(rel, axis=1)
     bad = first >= 0
-    ax2.set_title(f"tilt {math.degrees(tilt):.0f} / torsion {math.degrees(torsion):.0f} deg: holds within "
-                  f"{2 * dist[bad].min():.1f} cm" if bad.any() else "holds everywhere", fontsize=9)
+    ax2.set_title(f"tilt {math.degrees(tilt):.0f} / torsion {math.degrees(torsion):.0f} deg on a "
+                  f"{spacing * 100:g} cm grid:\n" + (f"nearest failing point {dist[bad].min():.2f} cm from home"
+                                                     if bad.any() else "holds at every point")
+                  + "\n(the sphere it holds in: report.md, checked on shells)", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return Path(path)
 

@@ -518,7 +518,7 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     n_coll = 0
     if coal:
         idx = np.flatnonzero(ok)
-        free = interference_free(design, design.home.rotation, P[idx], margin=0.0, progress=progress)
+        free = interference_free(design, design.home.rotation, P[idx], margin=0.0, progress=progress, screen=1e-3)
         n_coll = int((~free).sum())
         ok[idx[~free]] = False
     region = useful_region(ok | ~inside, shape) & inside.reshape(shape)

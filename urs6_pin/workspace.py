@@ -41,7 +41,7 @@ __all__ = ["TargetWorkspace", "WorkspaceClassification", "PoseMeasures", "classi
            "ball_grid", "plane_slice", "useful_region", "interference_free", "shutdown_pools", "tilt_torsion_set",
            "OrientationRange", "orientation_ranges", "orientation_set_holds", "largest_orientation_sphere",
            "fibonacci_sphere", "shell_points", "tilt_torsion_angles", "SHELL_CRITERIA", "ShellFailure",
-           "OrientationSphere", "orientation_sphere_by_shells"]
+           "OrientationSphere", "orientation_sphere_by_shells", "ShellCheck", "check_orientation_shell"]
 
 CHUNK = 4096          # poses per vectorised block: the temporaries stay in cache
 
@@ -475,16 +475,33 @@ def useful_region(ok: np.ndarray, shape, start=None) -> np.ndarray:
 
 
 def interference_free(design: Design, rotations, positions, *, margin: float = 0.0, progress: bool = False,
-                      checker=None) -> np.ndarray:
+                      checker=None, screen: float | None = None) -> np.ndarray:
     """(N,) bool: no pair of parts of urs6_pin.collision closer than ``margin``
     (m), with coal, at each pose (poses out of reach are False).  About 60 us
-    a pose; ``progress`` shows a bar."""
+    a pose; ``progress`` shows a bar.  With ``screen`` (m, > 0) coal runs
+    only where the capsule clearance of urs6_pin.clearance (a lower bound of
+    coal's distance over every pair it checks) is below ``margin +
+    screen``: the others are free by that bound."""
     from .collision import SelfCollisionChecker
     from .exceptions import UnreachablePose
     R, P = _as_poses(rotations, positions)
     chk = checker or SelfCollisionChecker(design, margin=margin)
     free = np.zeros(len(P), dtype=bool)
-    it = range(len(P))
+    todo = np.arange(len(P))
+    if screen is not None:
+        if not screen > 0:
+            raise InvalidInput(f"screen must be > 0 (m), got {screen!r}")
+        from .clearance import smallest_clearance
+        near = []
+        for s0 in range(0, len(P), 1024):
+            st = _state(design, R[s0:s0 + 1024], P[s0:s0 + 1024])
+            b = design.a + st.bma
+            cl = smallest_clearance(design, b, b + st.d, P[s0:s0 + 1024], R[s0:s0 + 1024])
+            reach = st.reach_margin >= 0
+            free[s0:s0 + 1024] = reach & (cl >= margin + screen)
+            near.append(s0 + np.flatnonzero(reach & (cl < margin + screen)))
+        todo = np.concatenate(near) if near else todo[:0]
+    it = todo
     if progress:
         from tqdm import tqdm
         it = tqdm(it, desc="interference (coal)", unit="pose")
@@ -886,6 +903,35 @@ class _ShellCheck:
         else:
             self._keep(worst, "regularity", float(viol[n]), int(idx[n]), P, None, sig[n], sig_t,
                        "sigma_min of the dimensionless J")
+
+
+class ShellCheck(NamedTuple):
+    """One shell of :func:`check_orientation_shell`: ``useful`` every pose of
+    the set is useful, ``free`` and free of interference (False when
+    interference was not looked at), ``failures`` the worst pose per
+    failing criterion (:class:`ShellFailure`), ``poses`` and ``coal_poses``
+    the poses classified and checked with coal."""
+    useful: bool
+    free: bool
+    failures: tuple
+    poses: int
+    coal_poses: int
+
+
+def check_orientation_shell(design: Design, radius: float, tilt: float = math.radians(30),
+                            torsion: float = math.radians(60), *, point_spacing: float = 5e-3, n_azimuth: int = 24,
+                            n_tilt: int = 3, n_torsion: int = 5, interference: bool = True,
+                            screen_margin: float = 1e-3, sigma_threshold: float = 0.05,
+                            k_threshold: float = 0.1) -> ShellCheck:
+    """The tilt/torsion set on one shell of :func:`orientation_sphere_by_shells`
+    (same points, orientations and criteria; arguments as there), every pose
+    looked at."""
+    if screen_margin <= 0:
+        raise InvalidInput(f"screen_margin must be > 0 (m) for the screen to be safe, got {screen_margin!r}")
+    chk = _ShellCheck(design, tilt_torsion_angles(tilt, torsion, n_azimuth, n_tilt, n_torsion), point_spacing,
+                      screen_margin, dict(sigma_threshold=sigma_threshold, k_threshold=k_threshold))
+    useful, free, fails = chk.evaluate(float(radius), interference, stop_early=False)
+    return ShellCheck(useful, free and interference, fails, chk.poses, chk.coal_poses)
 
 
 def _bisect(holds, lo: int, hi: int) -> int:
