@@ -1,12 +1,13 @@
 """Why the orientation target and the force target pull against each other:
 the same synthesis (three-fold symmetric, same seed and budget) for a range
 of force targets, each result checked with the full tools; plots the largest
-sphere where tilt +-30 deg / torsion +-60 deg hold against the guaranteed
-force, and saves the numbers.
+sphere where tilt +-30 deg / torsion +-60 deg hold (on shells, interference
+not counted: coal is left out for speed) against the guaranteed force, and
+saves the numbers.
 
     python examples/design_tradeoff.py [--evaluations 12000] [--forces 6 8 10 12] [--out DIR]
 
-About 12 minutes per force target on 2 cores at the default budget (the
+About 35 minutes per force target on 2 cores at the default budget (the
 shipped design's); a smaller budget leaves the searches unconverged and the
 curve noisy.
 """
@@ -54,7 +55,7 @@ for r in rows:
 ax.axhline(10, color="r", ls="--", lw=1, label="orientation target: 10 cm sphere")
 ax.axvline(10, color="g", ls="--", lw=1, label="force target: 10 N")
 ax.set_xlabel("guaranteed force over the 12 cm sphere, home orientation (N)")
-ax.set_ylabel("sphere where tilt 30 / torsion 60 hold (cm)")
+ax.set_ylabel("sphere where tilt 30 / torsion 60 hold (cm, no interference)")
 ax.set_title("force against orientation workspace (same synthesis, varied force target)", fontsize=9)
 ax.grid(True, alpha=0.3)
 ax.legend(fontsize=8)

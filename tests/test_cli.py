@@ -17,7 +17,7 @@ def test_workspace_command_writes_every_figure_and_the_targets(tmp_path, capsys)
 def test_design_command_writes_a_design_a_report_and_figures(tmp_path, capsys):
     out = tmp_path / "syn"
     assert main(["design", "--evaluations", "12", "--restarts", "0", "--samples", "200", "--workers", "1",
-                 "--out", str(out), "--name", "tiny"]) == 0
+                 "--out", str(out), "--name", "tiny", "--no-coal"]) == 0
     d = load_design(out / "design.yaml")
     assert d.name == "tiny" and (out / "report.md").exists() and (out / "report.json").exists()
     assert {p.stem for p in (out / "figures").glob("*.png")} == FIGURES
@@ -28,7 +28,7 @@ def test_design_command_writes_a_design_a_report_and_figures(tmp_path, capsys):
 def test_design_command_on_a_dask_cluster_gives_the_pool_result(tmp_path, capsys):
     import json
     from distributed import LocalCluster
-    args = ["design", "--evaluations", "12", "--restarts", "0", "--samples", "200"]
+    args = ["design", "--evaluations", "12", "--restarts", "0", "--samples", "200", "--no-coal"]
     with LocalCluster(n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster:
         assert main(args + ["--scheduler", cluster.scheduler_address, "--out", str(tmp_path / "dask")]) == 0
     assert main(args + ["--workers", "2", "--out", str(tmp_path / "pool")]) == 0

@@ -409,18 +409,20 @@ def test_free_fall_with_motors_unpowered(design, pin_side, baumgarte):
 
 
 def test_gravity_compensation_plus_a_small_sinusoid(design, pin_side, baumgarte):
-    """1 s from the asymmetric start with tau_i = g_i(theta) + 0.02 cos(w_i t) Nm,
+    """0.9 s from the asymmetric start with tau_i = g_i(theta) + 0.02 cos(w_i t) Nm,
     w_i / 2 pi = 1.5, 2, 2.5, 1.7, 2.2, 1.9 Hz (cosines: no net drift);
     ``MotorDynamics.gravity_torques`` on each engine's own state, held over
-    each 1 ms step (|tau| < 0.1 Nm).  The motors swing over -12..+20 deg, the
-    platform over 4.4 cm of height, sigma_min of J stays above 0.09, no joint
-    limit is reached.  Same integrators as the free fall; seen 3e-9 m on the
-    platform and 1.1e-7 rad on the motors; tolerances 5e-7 m and 1e-6 rad."""
+    each 1 ms step (|tau| < 0.1 Nm).  The motors swing over -8..+32 deg, the
+    platform over 2.8 cm of height, sigma_min of J stays above 0.08, no joint
+    limit is reached (with the synthesised design of robot_description/synthesis
+    the free drift meets a parallel singularity, sigma_min 0.01, at 0.96 s:
+    hence 0.9 s).  Same integrators as the free fall; seen 7e-9 m on the
+    platform and 2.6e-7 rad on the motors; tolerances 5e-7 m and 1e-6 rad."""
     md = pin_side.md
     w = 2 * np.pi * np.array([1.5, 2.0, 2.5, 1.7, 2.2, 1.9])
     q0, v0 = asymmetric_start(design, pin_side)
     log_pin, log_mj, res, sigma = simulate_both(
-        design, pin_side, q0, v0, lambda t, q: md.gravity_torques(q) + 0.02 * np.cos(w * t), 1.0)
+        design, pin_side, q0, v0, lambda t, q: md.gravity_torques(q) + 0.02 * np.cos(w * t), 0.9)
     assert np.ptp(log_pin[:, 3:], axis=0).min() > np.radians(5.0)            # every motor moved
     assert sigma > 0.05
     assert np.abs(log_pin[:, :3] - log_mj[:, :3]).max() < TRAJ_POS_TOL

@@ -12,7 +12,7 @@ from urs6_pin.design import load_design
 
 @pytest.fixture(scope="module")
 def problem(design):
-    return syn.Problem(design, seed=3, n_samples=200)
+    return syn.Problem(design, seed=3, n_samples=200, shell_samples=6)
 
 
 def _run(problem, evaluator, n=36):
@@ -36,11 +36,30 @@ def test_the_metrics_are_the_worst_values_over_the_samples(problem, design):
     assert problem.metrics(np.array([0.1, 0.5, 0, 0, 1e-7, 0, 0.02, 0.3, 0.3]))["cost"] == syn.BAD
 
 
+def test_the_orientation_samples_hold_the_hardest_poses_of_the_dense_check(problem, design):
+    """Structured orientation samples: full tilt at 24 azimuths x 5 torsions
+    (-60..60 deg, so +-30 deg too) at Fibonacci points on the sphere the
+    targets' orientation margin beyond the orientation radius (a third at
+    0.8 of it), after the random part."""
+    t = problem.targets
+    R, P = problem.samples["orient"]
+    k = problem.shell_samples
+    Rs, Ps = R[-120 * k:], P[-120 * k:]
+    az, tilt, tor = u.rotation_to_tilt_torsion(Rs)
+    assert np.allclose(tilt, t.tilt)
+    assert set(np.round(np.degrees(tor)).astype(int)) == {-60, -30, 0, 30, 60}
+    assert len(set(np.round(np.degrees(az)).astype(int) % 360)) == 24
+    r = np.linalg.norm(Ps, axis=1)
+    R_s = t.orientation_radius + t.orientation_margin
+    assert np.isclose(r, R_s).sum() == 120 * (k - k // 3) and np.isclose(r, 0.8 * R_s).sum() == 120 * (k // 3)
+    assert len(R) == 120 * k + problem.n_samples // 6
+
+
 def test_a_run_is_reproducible_from_its_seed(problem, design):
     a = _run(problem, syn.SerialEvaluator(problem))
     b = _run(problem, syn.SerialEvaluator(problem))
     assert np.array_equal(a.x, b.x) and a.history == b.history and a.evaluations == 36
-    other = syn.Problem(design, seed=4, n_samples=200)
+    other = syn.Problem(design, seed=4, n_samples=200, shell_samples=6)
     assert not np.array_equal(_run(other, syn.SerialEvaluator(other)).x, a.x)
     assert all(h1 >= h2 for h1, h2 in zip(a.history, a.history[1:]))           # best so far
 
@@ -70,7 +89,7 @@ def test_free_legs_search_needs_a_start_and_keeps_its_bounds(design):
     with pytest.raises(u.InvalidInput, match="start"):
         syn.Problem(design, symmetric=False, n_samples=100)
     start = syn.SymmetricGeometry(0.1277, 0.5076, -1.794, -0.4348, 0.0766, -1.308, 0.02366, 0.2526, 0.4).legs()
-    p = syn.Problem(design, symmetric=False, n_samples=100, start=start.to_vector())
+    p = syn.Problem(design, symmetric=False, n_samples=100, shell_samples=6, start=start.to_vector())
     assert p.dimension == 49
     assert np.allclose(p.to_physical(np.full(49, 0.5)), start.to_vector())
     r = syn.synthesise(p, max_evaluations=16, popsize=8, restarts=0, progress=False)

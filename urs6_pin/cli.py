@@ -7,7 +7,7 @@
     urs6 workspace [--design FILE] [--out DIR] [--torsion DEG] [--no-coal]
                                               workspace figures and the targets of the design
     urs6 design [--seed N] [--evaluations N] [--workers N | --scheduler ADDR] [--free-legs REPORT]
-                [--out DIR] [--install]       design synthesis (CMA-ES), design file + report
+                [--out DIR] [--install] [--no-coal]   design synthesis (CMA-ES), design file + report
 """
 from __future__ import annotations
 
@@ -166,7 +166,7 @@ def cmd_workspace(args) -> int:
     d = _design(args.design)
     out = Path(args.out)
     t0 = time.perf_counter()
-    paths = all_figures(d, out, math.radians(args.torsion))
+    paths = all_figures(d, out, math.radians(args.torsion), coal=not args.no_coal)
     print(f"{len(paths)} figures in {time.perf_counter() - t0:.1f} s:")
     for p in paths.values():
         print(f"  {p}")
@@ -218,11 +218,12 @@ def cmd_design(args) -> int:
     print(f"  {res.evaluations} evaluations in {time.perf_counter() - t0:.0f} s, cost {res.metrics['cost']:.4f}")
     design = problem.design(res.x, name=args.name, dense=True)
     print("checking the result with the full tools (grids, coal):")
-    ver = syn.verify_design(design, problem.targets, progress=True)
+    ver = syn.verify_design(design, problem.targets, progress=True, coal=not args.no_coal)
     _print_verification(ver)
     command = "urs6 design " + " ".join(args.argv)
-    paths = syn.write_outputs(res, problem, args.out, name=args.name, verification=ver, command=command)
-    all_figures(load_design(paths["design"]), Path(args.out) / "figures")
+    paths = syn.write_outputs(res, problem, args.out, name=args.name, verification=ver, command=command,
+                              design=design)
+    all_figures(load_design(paths["design"]), Path(args.out) / "figures", coal=not args.no_coal)
     print(f"wrote {paths['design']}, {paths['md']}, {paths['json']} and figures/")
     if args.install:
         import shutil
@@ -275,6 +276,7 @@ def main(argv=None) -> int:
     p.add_argument("--name", default="urs6-synthesised")
     p.add_argument("--out", default="synthesis", help="output folder (default: synthesis/)")
     p.add_argument("--install", action="store_true", help="also install the result as the shipped design")
+    p.add_argument("--no-coal", action="store_true", help="check the result without coal (interference not counted)")
     p.set_defaults(func=cmd_design)
     args = ap.parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)[1:]

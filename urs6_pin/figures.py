@@ -223,13 +223,14 @@ def force_map(design: Design, path, half_width: float = 0.07, spacing: float = 0
 
 
 def orientation_failures(design: Design, path, radius: float = 0.06, tilt: float = math.radians(30),
-                         torsion: float = math.radians(60), spacing: float = 0.01) -> Path:
+                         torsion: float = math.radians(60), spacing: float = 0.01, interference: bool = True) -> Path:
     """Where and why the orientation set (tilt <= ``tilt`` at any azimuth,
     |torsion| <= ``torsion``, workspace.tilt_torsion_set) fails inside the
     ball of ``radius``: the grid positions with a failing pose, coloured by
     the first criterion that fails (reach, motor range, elbow, cone,
-    regularity, then interference, coal, on the poses that pass the others),
-    and the share of the set's poses failing each criterion."""
+    regularity, then interference, coal, on the poses that pass the others;
+    without ``interference`` that one is left out), and the share of the
+    set's poses failing each criterion."""
     plt = _plt()
     P, inside, _ = ws.ball_grid(design, radius, spacing)
     P = P[inside]
@@ -241,17 +242,20 @@ def orientation_failures(design: Design, path, radius: float = 0.06, tilt: float
     labels = ["out of reach", "motor range", "elbow", "ball-joint cone", "singularity margin", "interference (coal)"]
     reach = c.reachable.reshape(len(P), m)
     collide = np.zeros(len(Ps), dtype=bool)
-    idx = np.flatnonzero(c.ok)                     # interference where the set is otherwise useful
-    collide[idx] = ~ws.interference_free(design, Rs[idx], Ps[idx], screen=1e-3)
-    fail = np.stack([~reach] + [~getattr(c, k).reshape(len(P), m) & reach for k in names[1:-1]]
-                    + [collide.reshape(len(P), m)])                                                   # (6, N, m)
+    if interference:
+        idx = np.flatnonzero(c.ok)                 # interference where the set is otherwise useful
+        collide[idx] = ~ws.interference_free(design, Rs[idx], Ps[idx], screen=1e-3)
+    else:
+        names, labels = names[:-1], labels[:-1]
+    fail = np.stack([~reach] + [~getattr(c, k).reshape(len(P), m) & reach for k in names[1:5]]
+                    + ([collide.reshape(len(P), m)] if interference else []))                         # (6, N, m)
     first = np.full(len(P), -1)
     for k in range(len(names) - 1, -1, -1):                                       # the first in the list wins
         first[fail[k].any(1)] = k
     rel = (P - design.home.translation) * 100
     fig = plt.figure(figsize=(11, 4.8))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    colours = ["tab:red", "tab:purple", "tab:orange", "tab:blue", "k", "tab:green"]
+    colours = ["tab:red", "tab:purple", "tab:orange", "tab:blue", "k", "tab:green"][:len(names)]
     ax.scatter(*rel[first < 0].T, s=1, c="0.8", alpha=0.15, label="the whole set holds")
     for k in range(len(names)):
         sel = first == k
@@ -277,9 +281,10 @@ def orientation_failures(design: Design, path, radius: float = 0.06, tilt: float
     return Path(path)
 
 
-def all_figures(design: Design, out_dir, torsion: float = math.radians(80), progress: bool = True) -> dict:
-    """Every figure of this module into ``out_dir``; returns name -> path and
-    the orientation ranges of the map."""
+def all_figures(design: Design, out_dir, torsion: float = math.radians(80), progress: bool = True,
+                coal: bool = True) -> dict:
+    """Every figure of this module into ``out_dir`` (``coal``: count
+    interference in the failure map); returns name -> path."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     steps = [("fig3_workspace_3d", lambda p: workspace_3d(design, p, torsion)),
@@ -287,7 +292,7 @@ def all_figures(design: Design, out_dir, torsion: float = math.radians(80), prog
              ("fig6_load_torques", lambda p: load_torques(design, p)),
              ("fig7_force_ratio_x", lambda p: force_ratio_slice(design, p, torsion)),
              ("orientation_map", lambda p: orientation_map(design, p)[0]),
-             ("orientation_failures", lambda p: orientation_failures(design, p)),
+             ("orientation_failures", lambda p: orientation_failures(design, p, interference=coal)),
              ("force_map", lambda p: force_map(design, p))]
     it = steps
     bar = None

@@ -118,11 +118,14 @@ class Problem:
     targets: Targets = field(default_factory=Targets)
     seed: int = 0
     n_samples: int = 3000
-    shell_samples: int = 60                  # points of the structured orientation samples (see _draw)
+    shell_samples: int | None = None         # points of the structured orientation samples (see _draw); None:
+                                             # n_samples // 50 (60 for the default 3000), at least 6
     start: np.ndarray | None = None          # physical parameters the free (per-leg) search is centred on
     samples: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self):
+        if self.shell_samples is None:
+            self.shell_samples = max(6, self.n_samples // 50)
         if not self.samples:
             self.samples = self._draw()
         if not self.symmetric and self.start is None:
@@ -549,12 +552,14 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
 
 # ------------------------------------------------------------------ outputs
 def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: str = "urs6-synthesised",
-                  verification: Verification | None = None, command: str = "") -> dict:
+                  verification: Verification | None = None, command: str = "", design: Design | None = None) -> dict:
     """Write ``design.yaml``, ``report.json`` and ``report.md`` to
-    ``out_dir``; returns their paths."""
+    ``out_dir``; returns their paths.  ``design``: the written design if
+    already built (``problem.design(result.x, name=name, dense=True)``)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    d = problem.design(result.x, name=name, source=str(out / "design.yaml"), dense=True)
+    d = problem.design(result.x, name=name, dense=True) if design is None else design
+    d = d.replace(source=str(out / "design.yaml"))
     geo = result.geometry.as_dict()
     header = (f"Geometry from the design synthesis (urs6_pin.synthesis, CMA-ES), seed {problem.seed}:\n"
               f"  {command or 'urs6 design'}\n"

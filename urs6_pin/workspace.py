@@ -14,7 +14,12 @@ A pose is *useful* when all of these hold (:func:`classify`):
   :func:`interference_free`, coal distances of urs6_pin.collision.
 
 The *useful workspace* at one orientation is the connected region of useful
-grid points around home (:func:`useful_region`).
+grid points around home (:func:`useful_region`).  The *orientation sphere*
+is the largest ball around home throughout which the tilt/torsion set is
+useful and free of interference, found by bisection on spherical shells
+(:func:`orientation_sphere_by_shells`, with its radial and angular
+resolution; :func:`largest_orientation_sphere` is the older, coarser grid
+version).
 
 The target is a ball of 12 cm diameter around the home position, with the
 platform tilted by up to 30 deg (any azimuth) and twisted by up to 60 deg

@@ -4,17 +4,17 @@
 # urs6_pin.load_design(); regenerate the URDF after editing: `urs6 urdf`.
 #
 # Geometry from the design synthesis (urs6_pin.synthesis, CMA-ES), seed 0:
-#   urs6 design --seed 0 --evaluations 12000 --name urs6-default --out robot_description/synthesis
+#   urs6 design --seed 0 --evaluations 12000 --name urs6-default --out robot_description/synthesis --install
 # three-fold symmetric parameters (m, rad):
-#   base_radius = 0.17058748696578702
-#   base_half_angle = 0.4084661515585908
-#   axis_azimuth = 1.899332024413586
-#   axis_elevation = 0.48533068649390865
-#   crank_length = 0.07714588836308453
-#   crank_angle = -1.306594252798315
-#   platform_radius = 0.025568368234777764
-#   platform_half_angle = 0.8289547331054287
-#   home_height = 0.4999992539054612
+#   base_radius = 0.16283340717569145
+#   base_half_angle = 0.6545348926475236
+#   axis_azimuth = -2.0481137173960775
+#   axis_elevation = -0.4331009461585714
+#   crank_length = 0.07842751221839786
+#   crank_angle = -1.2668967213157887
+#   platform_radius = 0.023126841545454475
+#   platform_half_angle = 0.2374627885704197
+#   home_height = 0.49999958039606796
 # See report.md beside the synthesis output for the targets and what was reached.
 name: urs6-default
 
@@ -25,42 +25,42 @@ name: urs6-default
 #   ball_axis  (optional) unit axis of the ball-joint socket, platform frame;
 #              without it the socket is centred on the home distal link
 legs:
-  - {a: [0.156553450592571, -0.0677577140764214, 0], u: [0.654975973685925, -0.594460595087939, 0.466500884009739],
-     b0: [0.19964278234646, -0.00629823898423385, 0.0178193855597096], h: 0.515667435735547,
-     c: [0.0172751842993824, -0.0188496541509802, 0],
-     ball_axis: [0.251967470044998, 0.0119302014673067, -0.967662164359066]}
-  - {a: [0.156553450592571, 0.0677577140764214, 0], u: [-0.654975973685925, -0.594460595087939, -0.466500884009739],
-     b0: [0.19964278234646, 0.00629823898423385, 0.0178193855597096], h: 0.515667435735547,
-     c: [0.0172751842993824, 0.0188496541509802, 0],
-     ball_axis: [0.251967470044998, -0.0119302014673069, -0.967662164359066]}
-  - {a: [-0.019596823603742, 0.169458122301489, 0], u: [0.187329990052008, 0.864456129624428, 0.466500884009739],
-     b0: [-0.0943669562137778, 0.176044840686358, 0.0178193855597096], h: 0.515667435735547,
-     c: [0.0076866871976084, 0.0243855755338133, 0],
-     ball_axis: [-0.137829817688048, 0.215186655478121, -0.966797623424996]}
-  - {a: [-0.136956626988829, 0.101700408225068, 0], u: [0.842305963737932, -0.26999553453649, -0.466500884009739],
-     b0: [-0.105275826132682, 0.169746601702125, 0.0178193855597096], h: 0.515667435735547,
-     c: [-0.0249618714969908, 0.0055359213828332, 0],
-     ball_axis: [-0.113193183116252, 0.220224230544174, -0.968859428182044]}
-  - {a: [-0.136956626988829, -0.101700408225067, 0], u: [-0.842305963737932, -0.269995534536489, 0.466500884009739],
-     b0: [-0.105275826132682, -0.169746601702125, 0.0178193855597096], h: 0.515667435735547,
-     c: [-0.0249618714969908, -0.00553592138283318, 0],
-     ball_axis: [-0.113193183116252, -0.220224230544173, -0.968859428182044]}
-  - {a: [-0.019596823603742, -0.169458122301489, 0], u: [-0.187329990052007, 0.864456129624429, -0.466500884009739],
-     b0: [-0.0943669562137778, -0.176044840686358, 0.0178193855597096], h: 0.515667435735547,
-     c: [0.00768668719760837, -0.0243855755338134, 0],
-     ball_axis: [-0.137829817688048, -0.21518665547812, -0.966797623424996]}
+  - {a: [0.129180816901605, -0.0991314028806138, 0], u: [-0.893452810526502, 0.160014129980016, -0.419687447476134],
+     b0: [0.106292936654909, -0.171056672883857, 0.0213019986278388], h: 0.513424898611604,
+     c: [0.0224778549515201, -0.00544029747780217, 0],
+     ball_axis: [0.111559256592026, -0.213844774264256, -0.970476658549037]}
+  - {a: [0.129180816901605, 0.0991314028806138, 0], u: [0.893452810526502, 0.160014129980016, 0.419687447476134],
+     b0: [0.106292936654909, 0.171056672883857, 0.0213019986278388], h: 0.513424898611604,
+     c: [0.0224778549515201, 0.00544029747780217, 0],
+     ball_axis: [0.110857284481592, 0.213038507931009, -0.970734390353972]}
+  - {a: [0.021259904756599, 0.161439570558723, 0], u: [0.308150103736092, -0.853759895988564, -0.419687447476134],
+     b0: [0.0949929558768103, 0.17758071982793, 0.0213019986278388], h: 0.513424898611604,
+     c: [-0.00652749165583897, 0.0221865421494994, 0],
+     ball_axis: [0.128764840807174, 0.202023368459509, -0.970879072989101]}
+  - {a: [-0.150440721658204, 0.0623081676781091, 0], u: [-0.58530270679041, 0.693745766008548, 0.419687447476134],
+     b0: [-0.201285892531719, 0.00652404694407302, 0.0213019986278388], h: 0.513424898611604,
+     c: [-0.0159503632956812, 0.0167462446716972, 0],
+     ball_axis: [-0.240429566781829, -0.0105013538296049, -0.970609779975891]}
+  - {a: [-0.150440721658204, -0.062308167678109, 0], u: [0.58530270679041, 0.693745766008548, -0.419687447476134],
+     b0: [-0.201285892531719, -0.00652404694407279, 0.0213019986278388], h: 0.513424898611604,
+     c: [-0.0159503632956812, -0.0167462446716972, 0],
+     ball_axis: [-0.239185111612249, 0.0105349890489648, -0.970916832889807]}
+  - {a: [0.021259904756599, -0.161439570558723, 0], u: [-0.308150103736093, -0.853759895988563, 0.419687447476134],
+     b0: [0.0949929558768102, -0.17758071982793, 0.0213019986278388], h: 0.513424898611604,
+     c: [-0.00652749165583899, -0.0221865421494994, 0],
+     ball_axis: [0.12823434818121, -0.201174744764326, -0.971125467700003]}
 platform:
   # reference point P (the pose's origin) in the platform body frame: the
   # centre of the ball-joint circle.  The tool point is set by the controllers.
   reference_point: [0.0, 0.0, 0.0]
   # pocketed aluminium plate with tool flange, estimate: 50 g, as a disc of
-  # radius 0.036 m (I_zz = m r^2 / 2, I_xx = I_yy = m r^2 / 4)
+  # radius 0.034 m (I_zz = m r^2 / 2, I_xx = I_yy = m r^2 / 4)
   mass: 0.050
   com: [0, 0, 0]
-  inertia: [[1.62e-05, 0, 0], [0, 1.62e-05, 0], [0, 0, 3.24e-05]]
+  inertia: [[1.445e-05, 0, 0], [0, 1.445e-05, 0], [0, 0, 2.89e-05]]
 
 home:
-  position: [0, 0, 0.499999253905461]
+  position: [0, 0, 0.499999580396068]
   rpy_deg: [0, 0, 0]
 
 # IKP branch of each leg in the working mode (0: eq. 10 root, K_ii > 0;
@@ -84,12 +84,12 @@ limits:
 links:
   # U-joint cross and pins at A_i (estimate: 4 g steel, about a point)
   yoke: {mass: 0.004, com_fraction: 0, inertia_axial: 2.000000e-07, inertia_transverse: 2.000000e-07}
-  # aluminium tube 10/8 mm, 0.077 m (12 g), plus bearing and clevis at B_i
+  # aluminium tube 10/8 mm, 0.078 m (12 g), plus bearing and clevis at B_i
   # (6 g): estimate 18 g; I_t = m L^2 / 12, I_a = m r^2
-  proximal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 4.100000e-07, inertia_transverse: 8.927231e-06}
-  # carbon tube 8/6 mm, 0.516 m (12 g), with an aluminium clevis and a
+  proximal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 4.100000e-07, inertia_transverse: 9.226311e-06}
+  # carbon tube 8/6 mm, 0.513 m (12 g), with an aluminium clevis and a
   # ball-joint housing at the ends (6 g): estimate 18 g
-  distal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 1.500000e-07, inertia_transverse: 6.647822e-04}
+  distal: {mass: 0.018, com_fraction: 0.5, inertia_axial: 1.500000e-07, inertia_transverse: 6.590128e-04}
 
 motor:
   # Maxon EC 90 flat, 260 W, direct drive (paper sec. 6)
@@ -112,9 +112,9 @@ collision_shapes:
   distal_radius: 0.004             # 8 mm tube
   motor_radius: 0.045              # Maxon EC 90 flat: 90 mm diameter (paper sec. 6)
   motor_length: 0.035              # EC 90 flat with encoder, approximate
-  base_plate_radius: 0.221         # covers the motors
+  base_plate_radius: 0.213         # covers the motors
   base_plate_thickness: 0.008
-  platform_radius: 0.036           # the plate of `platform` above
+  platform_radius: 0.034           # the plate of `platform` above
   platform_thickness: 0.006
   tool_radius: 0.005               # a 10 mm peg (the peg-in-hole scenario)
   tool_length: 0.05
