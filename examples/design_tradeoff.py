@@ -16,11 +16,12 @@ import json
 from pathlib import Path
 
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from urs6_pin.design import Design  # noqa: E402
 from urs6_pin import synthesis as syn  # noqa: E402
+from urs6_pin.design import Design  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--evaluations", type=int, default=12000)

@@ -27,6 +27,7 @@ def test_design_command_writes_a_design_a_report_and_figures(tmp_path, capsys):
 
 def test_design_command_on_a_dask_cluster_gives_the_pool_result(tmp_path, capsys):
     import json
+
     from distributed import LocalCluster
     args = ["design", "--evaluations", "12", "--restarts", "0", "--samples", "200", "--no-coal"]
     with LocalCluster(n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster:

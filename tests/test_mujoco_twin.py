@@ -14,13 +14,13 @@ import pytest
 
 mujoco = pytest.importorskip("mujoco", minversion="3.7")
 
-import urs6_pin as u                                       # noqa: E402
-from urs6_pin.closed_loop import ClosedLoopModel          # noqa: E402
-from urs6_pin.dynamics import MotorDynamics               # noqa: E402
-from urs6_pin.kinematics import singularity_measures      # noqa: E402
-from urs6_pin.mjcf import StateMap, mjcf_string           # noqa: E402
-from urs6_pin.urdf import leg_names                       # noqa: E402
-from urs6_pin.workspace import TargetWorkspace            # noqa: E402
+import urs6_pin as u  # noqa: E402
+from urs6_pin.closed_loop import ClosedLoopModel  # noqa: E402
+from urs6_pin.dynamics import MotorDynamics  # noqa: E402
+from urs6_pin.kinematics import singularity_measures  # noqa: E402
+from urs6_pin.mjcf import StateMap, mjcf_string  # noqa: E402
+from urs6_pin.urdf import leg_names  # noqa: E402
+from urs6_pin.workspace import TargetWorkspace  # noqa: E402
 
 N_EQ_ROWS = 18          # 6 connect constraints x 3 rows: more rows means a joint limit is active
 

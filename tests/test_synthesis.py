@@ -61,7 +61,7 @@ def test_a_run_is_reproducible_from_its_seed(problem, design):
     assert np.array_equal(a.x, b.x) and a.history == b.history and a.evaluations == 36
     other = syn.Problem(design, seed=4, n_samples=200, shell_samples=6)
     assert not np.array_equal(_run(other, syn.SerialEvaluator(other)).x, a.x)
-    assert all(h1 >= h2 for h1, h2 in zip(a.history, a.history[1:]))           # best so far
+    assert all(h1 >= h2 for h1, h2 in zip(a.history, a.history[1:], strict=False))           # best so far
 
 
 def test_process_pool_and_dask_cluster_give_the_serial_result(problem):

@@ -46,7 +46,7 @@ def test_cone_and_elbow_limits(design):
     poses = [pin.SE3(u.tilt_torsion_to_rotation(az, math.radians(t), 0.0), design.home.translation)
              for t in (10, 40, 60) for az in (0.0, 2.0)]
     c = _cls(design, poses)
-    for M, reach, cone in zip(poses, c.reachable, c.cone_ok):
+    for M, reach, cone in zip(poses, c.reachable, c.cone_ok, strict=True):
         if not reach:
             continue
         theta = u.inverse_kinematics(design, M)
@@ -76,7 +76,8 @@ def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
         c3 = ws.classify(design, R, P, force_threshold=3.0, processes=2)
     finally:
         ws.shutdown_pools()
-    assert all(np.array_equal(a, b) for a, b in zip(c1, c2)) and all(np.array_equal(a, b) for a, b in zip(c1, c3))
+    assert all(np.array_equal(a, b) for a, b in zip(c1, c2, strict=True)) and all(
+        np.array_equal(a, b) for a, b in zip(c1, c3, strict=True))
     reach = c1.reachable
     assert 0.2 < reach.mean() < 0.99 and 0.05 < c1.ok.mean() < 0.95        # the set straddles every boundary
     from urs6_pin.kinematics import singularity_measures_batch
@@ -97,7 +98,8 @@ def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
     assert np.array_equal(c1.cone_ok[reach], cone_ok[reach])
     d = np.array([0.3, -1.0, 0.2, 0.0, 0.01, 0.0])
     fr = force_ratio_batch(design, R[reach][:50], P[reach][:50], d)
-    assert np.allclose(fr, [force_ratio(design, pin.SE3(r, p), d) for r, p in zip(R[reach][:50], P[reach][:50])])
+    assert np.allclose(fr, [force_ratio(design, pin.SE3(r, p), d) for r, p in zip(R[reach][:50], P[reach][:50],
+                                                                                         strict=True)])
 
 
 def test_a_constructed_singular_pose_is_not_regular(design):
@@ -176,7 +178,7 @@ def test_clearances_are_conservative_against_coal(design, rng):
     cl = clearances(design, b, b + s.d, P, R)
     worst = np.minimum.reduce([cl[k] for k in ("links", "link_motor", "base_plate", "platform_tool")])
     chk = SelfCollisionChecker(design)
-    coal_min = np.array([chk.check_pose(pin.SE3(r, p)).min_distance for r, p in zip(R, P)])
+    coal_min = np.array([chk.check_pose(pin.SE3(r, p)).min_distance for r, p in zip(R, P, strict=True)])
     assert (worst <= coal_min + 1e-9).all()
     assert np.corrcoef(worst, coal_min)[0, 1] > 0.5                       # and it follows it
 
@@ -210,12 +212,12 @@ def test_orientation_ranges_are_the_first_failures(design):
         t = rg.tilt[i]
         assert t > math.radians(10)
         az = np.linspace(-math.pi, math.pi, 12, endpoint=False)
-        ok_at = lambda tilt: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
-            az, np.full(12, tilt), np.zeros(12)), np.tile(P[i], (12, 1))).ok
+        ok_at = lambda tilt, az=az, p=P[i]: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
+            az, np.full(12, tilt), np.zeros(12)), np.tile(p, (12, 1))).ok
         assert ok_at(t).all() and not ok_at(t + step).all()
         for side, lim in ((1, rg.torsion_max[i]), (-1, rg.torsion_min[i])):
-            okt = lambda tor: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
-                0.0, 0.0, tor), P[i][None]).ok[0]
+            okt = lambda tor, p=P[i]: ws.classify(design, design.home.rotation @ u.tilt_torsion_to_rotation(  # noqa: E731
+                0.0, 0.0, tor), p[None]).ok[0]
             assert okt(lim) and (abs(lim) >= math.radians(120) - 1e-9 or not okt(lim + side * step))
 
 
@@ -273,7 +275,8 @@ def _failure_value(design, f):
         dl = (pose.rotation.T @ (b - c).T).T / design.h[:, None]
         return math.acos(float(dl[f.leg] @ design.ball_axis[f.leg]))
     m = u.singularity_measures(design, pose, theta)
-    return {"min |K_ii|/(b h)": m.k_min, "sigma_min of the dimensionless J": m.sigma_min}.get(f.detail, np.sign(m.det_J))
+    by_detail = {"min |K_ii|/(b h)": m.k_min, "sigma_min of the dimensionless J": m.sigma_min}
+    return by_detail.get(f.detail, np.sign(m.det_J))
 
 
 def _violates(f, value):

@@ -87,7 +87,8 @@ def _pair_groups(design: Design, b, c, P, R):
         "platform_tool": ([(aT, bT, PT, tool1, rp + s.tool_radius), (bT, cT, PT, tool1, rd + s.tool_radius),
                            (aT, bT, PT, PT, rp + r_disc)], []),
         # the platform (a sphere about P holding its disc) and the tool against the motors and the base plate
-        "platform_base": ([(PT, PT, m0, m1, r_plat + s.motor_radius), (PT, tool1, m0, m1, s.tool_radius + s.motor_radius)],
+        "platform_base": ([(PT, PT, m0, m1, r_plat + s.motor_radius),
+                           (PT, tool1, m0, m1, s.tool_radius + s.motor_radius)],
                           [P[:, 2] - r_plat - z_plate,
                            np.minimum(P[:, 2], tool1[2, :, 0]) - s.tool_radius - z_plate]),
     }, n

@@ -18,7 +18,7 @@ import time
 import numpy as np
 import pinocchio as pin
 
-from .design import Design, load_design, ROBOT_DESCRIPTION
+from .design import ROBOT_DESCRIPTION, Design, load_design
 from .exceptions import Urs6Error
 
 
@@ -81,8 +81,8 @@ def cmd_loads(args) -> int:
     """The paper's figure 6 for our design: motor torques that hold a load on
     the effector along a vertical displacement, and the gravity torques of the
     moving parts themselves (Pinocchio model) along the same path."""
-    from .statics import load_torques_along_vertical, AXIS_DIRECTIONS
     from .dynamics import MotorDynamics
+    from .statics import AXIS_DIRECTIONS, load_torques_along_vertical
     d = _design(args.design)
     z, tau = load_torques_along_vertical(d, args.load, args.span)
     dyn = MotorDynamics(d)
@@ -107,6 +107,7 @@ def cmd_loads(args) -> int:
 def _write_generated(d: Design, out) -> list:
     """The URDF, closures and MuJoCo twin of ``d`` into folder ``out``; their paths."""
     from pathlib import Path
+
     from .mjcf import MJCF_NAME, write_mjcf
     from .urdf import write_robot_description
     return list(write_robot_description(d, out)) + [write_mjcf(d, Path(out) / MJCF_NAME)]
@@ -141,7 +142,8 @@ def _print_verification(v) -> None:
           + (" with interference counted" if o["interference"] else " (interference not counted)")
           + f", {200 * o['kinematic_radius']:.1f} cm without (target {200 * t['orientation_radius']:.0f} cm, "
           f"goal {200 * t['goal_radius']:.0f} cm)")
-    print(f"    shells: {st['radial_resolution'] * 1e3:.1f} mm radial resolution, points {st['point_spacing'] * 1e3:.0f} mm "
+    print(f"    shells: {st['radial_resolution'] * 1e3:.1f} mm radial resolution, "
+          f"points {st['point_spacing'] * 1e3:.0f} mm "
           f"apart, {st['n_orientations']} orientations ({st['n_azimuth']} azimuths x {st['n_tilt']} tilts x "
           f"{st['n_torsion']} torsions + home); {o['shells']} shells, {o['poses']} poses, {o['coal_poses']} with coal")
     if o["binding"] is not None:
@@ -161,6 +163,7 @@ def cmd_workspace(args) -> int:
     maps, and the design's targets (synthesis.verify_design)."""
     import math
     from pathlib import Path
+
     from .figures import all_figures
     from .synthesis import verify_design
     d = _design(args.design)
@@ -184,6 +187,7 @@ def cmd_design(args) -> int:
     checks the result with the full tools and draws its figures."""
     import json
     from pathlib import Path
+
     from . import synthesis as syn
     from .figures import all_figures
     template = _design(args.template)

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
+from . import workspace as ws
 from .design import Design
 from .rotations import tilt_torsion_to_rotation
-from . import workspace as ws
 
 DPI = 100        # the figures shipped with the repository stay small
 

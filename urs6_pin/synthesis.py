@@ -33,26 +33,40 @@ dense grids, coal for interference): :func:`verify_design`.
 """
 from __future__ import annotations
 
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field, asdict
 import json
 import math
 import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
+from .clearance import clearances
 from .design import Design
 from .design_writer import write_design
 from .exceptions import DesignError, InvalidInput, Urs6Error
 from .geometry import LegGeometry, SymmetricGeometry, build_design
-from .workspace import (TargetWorkspace, WorkspaceClassification, _state, _dimensionless, _force_moment,
-                        _home_det_sign, ball_grid, classify, fibonacci_sphere, interference_free,
-                        orientation_sphere_by_shells, pose_measures, shell_points, tilt_torsion_set, useful_region)
-from .clearance import clearances
 from .kinematics import _kin
 from .statics import load_torques_along_vertical
+from .workspace import (
+    TargetWorkspace,
+    WorkspaceClassification,
+    _dimensionless,
+    _force_moment,
+    _home_det_sign,
+    _state,
+    ball_grid,
+    classify,
+    fibonacci_sphere,
+    interference_free,
+    orientation_sphere_by_shells,
+    pose_measures,
+    shell_points,
+    tilt_torsion_set,
+    useful_region,
+)
 
 __all__ = ["SymmetricGeometry", "Targets", "Problem", "synthesise", "SynthesisResult", "verify_design", "Verification",
            "SerialEvaluator", "ProcessEvaluator", "DaskEvaluator", "write_outputs"]
@@ -672,8 +686,8 @@ def _orientation_md(v: dict, t: dict) -> list:
                    "from home orientation):")
         out += [f"  - {_failure_text(f)}" for f in o["failures"]]
         if o["interference"] and o["radius"] < o["kinematic_radius"] and o["kinematic_failures"]:
-            out.append(f"  Without interference the first failing shell is at {200 * o['kinematic_failing_radius']:.2f} "
-                       "cm diameter:")
+            out.append("  Without interference the first failing shell is at "
+                       f"{200 * o['kinematic_failing_radius']:.2f} cm diameter:")
             out += [f"  - {_failure_text(f)}" for f in o["kinematic_failures"]]
     return out
 

@@ -28,10 +28,10 @@ urs6_pin.rotations).  Positions in m, base frame; angles in rad.
 """
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
 import math
 import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -334,9 +334,9 @@ def _classify_in_processes(design, rotations, positions, n, kw) -> WorkspaceClas
     cuts = np.linspace(0, len(P), n + 1).astype(int)
     one = R.shape == (3, 3)
     futures = [_process_pool(n).submit(_classify_part, design, R if one else R[a:b], P[a:b], kw)
-               for a, b in zip(cuts[:-1], cuts[1:])]
+               for a, b in zip(cuts[:-1], cuts[1:], strict=True)]
     parts = [f.result() for f in futures]
-    return WorkspaceClassification(*[np.concatenate(c) for c in zip(*parts)])
+    return WorkspaceClassification(*[np.concatenate(c) for c in zip(*parts, strict=True)])
 
 
 def _classify_block(design, R, P, blk, out, vals, sigma_threshold, k_threshold, force_threshold, tau_max):
@@ -428,7 +428,7 @@ def pose_measures(design: Design, rotations, positions, *, tau_max: float | None
                       np.arccos(cc.min(1)), np.linalg.det(s.J), sig, (np.abs(s.Kd) / k.norm_k).min(1), f, mo))
     if not parts:
         return PoseMeasures(*[np.zeros(0)] * len(PoseMeasures._fields))
-    return PoseMeasures(*[np.concatenate(c) for c in zip(*parts)])
+    return PoseMeasures(*[np.concatenate(c) for c in zip(*parts, strict=True)])
 
 
 # ------------------------------------------------------------------ grids and regions
