@@ -280,11 +280,13 @@ def _failure_value(design, f):
 
 
 def _violates(f, value):
+    """Whether ``value`` breaks the failure's limit (the limit is the bound on the side it fails)."""
     if f.criterion in ("reach", "interference"):
         return value < f.limit
     if f.criterion == "regularity":
         return value <= f.limit if f.detail != "det J sign differs from home" else value != f.limit
-    return value > f.limit if value > 0 and f.criterion != "elbow" or value > math.pi / 2 else value < f.limit
+    upper = f.limit > 0 if f.criterion == "motor range" else f.limit > math.pi / 4     # elbow: 165 or 15 deg
+    return value > f.limit if upper else value < f.limit
 
 
 COARSE = dict(point_spacing=0.02, n_azimuth=6, n_tilt=1, n_torsion=3)      # cheap: 79 points x 19 orientations at 5 cm
