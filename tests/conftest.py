@@ -14,8 +14,9 @@ def design():
 @pytest.fixture(scope="session")
 def target():
     """The 6D target the shipped design meets: tilt <= 30 deg at any azimuth
-    and torsion <= 60 deg throughout the 10 cm sphere (the 12 cm sphere is
-    the stretch goal; robot_description/synthesis/report.md)."""
+    and torsion <= 60 deg throughout the 10 cm sphere, interference counted
+    (checked on shells: 10.5 cm; the 12 cm sphere is the stretch goal;
+    robot_description/synthesis/report.md)."""
     return TargetWorkspace(radius=0.05)
 
 
@@ -24,6 +25,6 @@ def rng():
     return np.random.default_rng(20261213)
 
 
-def random_pose(design, rng, target=TargetWorkspace()):
-    R, p = target.sample(design, 1, rng)
+def random_pose(design, rng, target=None):
+    R, p = (TargetWorkspace() if target is None else target).sample(design, 1, rng)
     return pin.SE3(R[0], p[0])

@@ -16,11 +16,12 @@ Score of a candidate (lower is better)::
 (feasibility first: the worst margin, the soft minimum spreading the effort
 over the others).  ``margins`` are normalised so that 0 is the target and 1 comfortable: on the
 12 cm sphere at the home orientation ("home") and on the tilt/torsion set
-over the orientation sphere ("orient"), the leg margin min |K_ii|/(b h), the
-sigma_min of the dimensionless J (with the home sign of det J), the motor
-range, the elbow range, the ball-joint cone, the clearance between parts
-(urs6_pin.clearance, conservative against the coal shapes), and on "home"
-the force guaranteed in every direction.  ``goal_fraction`` is the share of
+over the orientation sphere, enlarged by the targets' ``orientation_margin``
+("orient"), the leg margin min |K_ii|/(b h), the sigma_min of the
+dimensionless J (with the home sign of det J), the motor range, the elbow
+range and the ball-joint cone (each with its margin), the clearance between
+parts (urs6_pin.clearance, conservative against the coal shapes), and on
+"home" the force guaranteed in every direction (with its margin).  ``goal_fraction`` is the share of
 the stretch-goal samples (the tilt/torsion set over the 12 cm sphere) that
 pass every criterion.  The last term keeps the robot compact (a person
 carries it on a passive arm): a home height above ``max_height`` costs.  Each
@@ -29,7 +30,7 @@ ball-joint socket is centred on the distal directions the samples need
 is how a designer mounts it.
 
 The result is checked afterwards with the full tools (urs6_pin.workspace on
-dense grids, coal for interference): :func:`verify_design`.
+dense grids and on shells, coal for interference): :func:`verify_design`.
 """
 from __future__ import annotations
 
@@ -526,7 +527,9 @@ def verify_design(design: Design, targets: Targets = Targets(), *, spacing: floa
     points 5 mm apart, the set of :data:`SHELL_ORIENTATIONS`, up to 1 cm
     beyond the goal sphere; ``shells`` overrides its keywords; the failing
     shares on a grid of ``orientation_spacing``) and coal (interference at
-    home orientation and on the shells)."""
+    home orientation and on the shells, where the capsule clearances come
+    within 1 mm: they bound coal's distance from below, so nothing is
+    missed)."""
     t = targets
     P, inside, shape = ball_grid(design, t.position_radius, spacing)
     cls = classify(design, design.home.rotation, P, sigma_threshold=t.sigma_threshold, k_threshold=t.k_threshold)
