@@ -60,7 +60,12 @@ def test_rcc_steady_deflection_is_the_stiffness_about_the_centre(design, offset)
         er_pred = (Rc.T @ (M - np.cross(d, F))) / c.stiffness[1]
         assert np.abs(e_r - er_pred).max() <= 0.05 * np.abs(er_pred).max()
     else:
-        assert np.abs(e_r).max() < 2e-3                    # no moment about P: no rotation (to the quantisation)
+        # no moment about P: no rotation, to the encoders' quantisation (half a count on every motor,
+        # mapped through J^-1 K: 4-9 mrad; a centre 5 cm off would turn it by d x F / k = 80 mrad)
+        K, J = u.kinematics.jacobians(design, design.home)[:2]
+        half_count = math.pi / design.motor.encoder_counts
+        quantum = (np.abs(np.linalg.solve(J, K)[3:]) * half_count).sum(1)
+        assert (np.abs(e_r) <= quantum).all(), (e_r, quantum)
 
 
 def _predicted_mode(design, c, axis):

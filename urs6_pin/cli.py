@@ -7,7 +7,7 @@
     urs6 workspace [--design FILE] [--out DIR] [--torsion DEG] [--no-coal]
                                               workspace figures and the targets of the design
     urs6 design [--seed N] [--evaluations N] [--workers N | --scheduler ADDR] [--free-legs REPORT]
-                [--out DIR] [--install]       design synthesis (CMA-ES), design file + report
+                [--out DIR] [--install] [--no-coal]   design synthesis (CMA-ES), design file + report
 
 Every user error (a missing or unwritable file, a bad number, a scheduler
 that cannot be reached) is reported as one line on stderr, exit status 2,
@@ -141,12 +141,15 @@ def cmd_demo(args) -> int:
         ax[0].plot(t, np.degrees(theta))
         ax[0].set_ylabel("theta_i (deg)")
         ax[0].legend([f"leg {i + 1}" for i in range(6)], ncol=3, fontsize=8)
-        ax[1].plot(t, sig, label="sigma_min(J)")
+        ax[0].set_title(f"{d.name}: circle of radius {radius * 100:.0f} cm with +-20 deg tilt at 1 kHz\n"
+                        "motor angles (IKP) and singularity margins along it", fontsize=10)
+        ax[1].plot(t, sig, label="sigma_min(J), dimensionless J")
         ax[1].plot(t, kmin, label="min |K_ii|/(b h)")
         ax[1].set_xlabel("t (s)")
-        ax[1].legend()
+        ax[1].set_ylabel("margin (dimensionless)")
+        ax[1].legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(args.plot, dpi=120)
+        fig.savefig(args.plot, dpi=100)
         print(f"  plot saved to {args.plot}")
     return 0
 
@@ -207,9 +210,22 @@ def _print_verification(v) -> None:
     if v.home_useful_fraction < 1:
         print("    failing criteria (share of grid points): " +
               ", ".join(f"{k} {100 * f:.2f} %" for k, f in v.home_failing.items() if f > 0))
+    o = v.orientation
+    st = o["settings"]
     print(f"  tilt +-{np.degrees(t['tilt']):.0f} deg and torsion +-{np.degrees(t['torsion']):.0f} deg hold throughout "
-          f"a sphere of {200 * v.orientation_radius:.1f} cm diameter (target {200 * t['orientation_radius']:.0f} cm, "
+          f"a sphere of {200 * v.orientation_radius:.1f} cm diameter"
+          + (" with interference counted" if o["interference"] else " (interference not counted)")
+          + f", {200 * o['kinematic_radius']:.1f} cm without (target {200 * t['orientation_radius']:.0f} cm, "
           f"goal {200 * t['goal_radius']:.0f} cm)")
+    print(f"    shells: {st['radial_resolution'] * 1e3:.1f} mm radial resolution, "
+          f"points {st['point_spacing'] * 1e3:.0f} mm "
+          f"apart, {st['n_orientations']} orientations ({st['n_azimuth']} azimuths x {st['n_tilt']} tilts x "
+          f"{st['n_torsion']} torsions + home); {o['shells']} shells, {o['poses']} poses, {o['coal_poses']} with coal")
+    if o["binding"] is not None:
+        from .workspace import ShellFailure
+        b = o["binding"]
+        print(f"    binds at {200 * o['failing_radius']:.2f} cm: "
+              + ShellFailure(**{**b, "position": np.array(b["position"]), "offset": np.array(b["offset"])}).describe())
     print(f"    over the {200 * t['goal_radius']:.0f} cm sphere, poses of the set failing: " +
           ", ".join(f"{k} {100 * f:.2f} %" for k, f in v.orientation_failing.items()))
     print(f"  guaranteed over the 12 cm sphere at home orientation: {v.min_force:.2f} N and {v.min_moment:.3f} Nm "
@@ -227,12 +243,15 @@ def cmd_workspace(args) -> int:
     d = _design(args.design)
     out = Path(args.out)
     t0 = time.perf_counter()
-    paths = all_figures(d, out, math.radians(args.torsion))
+    paths = all_figures(d, out, math.radians(args.torsion), coal=not args.no_coal)
     print(f"{len(paths)} figures in {time.perf_counter() - t0:.1f} s:")
     for p in paths.values():
         print(f"  {p}")
     print(f"targets of {d.source}:")
-    _print_verification(verify_design(d, coal=not args.no_coal, progress=True))
+    t0 = time.perf_counter()
+    ver = verify_design(d, coal=not args.no_coal, progress=True)
+    _print_verification(ver)
+    print(f"  checked in {time.perf_counter() - t0:.0f} s")
     return 0
 
 
@@ -281,11 +300,12 @@ def cmd_design(args) -> int:
     print(f"  {res.evaluations} evaluations in {time.perf_counter() - t0:.0f} s, cost {res.metrics['cost']:.4f}")
     design = problem.design(res.x, name=args.name, dense=True)
     print("checking the result with the full tools (grids, coal):")
-    ver = syn.verify_design(design, problem.targets, progress=True)
+    ver = syn.verify_design(design, problem.targets, progress=True, coal=not args.no_coal)
     _print_verification(ver)
     command = "urs6 design " + " ".join(args.argv)
-    paths = syn.write_outputs(res, problem, args.out, name=args.name, verification=ver, command=command)
-    all_figures(load_design(paths["design"]), Path(args.out) / "figures")
+    paths = syn.write_outputs(res, problem, args.out, name=args.name, verification=ver, command=command,
+                              design=design)
+    all_figures(load_design(paths["design"]), Path(args.out) / "figures", coal=not args.no_coal)
     print(f"wrote {paths['design']}, {paths['md']}, {paths['json']} and figures/")
     if args.install:
         import shutil
@@ -346,6 +366,7 @@ def main(argv=None) -> int:
     p.add_argument("--name", default="urs6-synthesised", help="name written in the design file")
     p.add_argument("--out", type=_output_dir, default="synthesis", help="output folder (default: synthesis/)")
     p.add_argument("--install", action="store_true", help="also install the result as the shipped design")
+    p.add_argument("--no-coal", action="store_true", help="check the result without coal (interference not counted)")
     p.set_defaults(func=cmd_design)
     args = ap.parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)[1:]

@@ -254,10 +254,11 @@ class ProxqpBackend(Backend):
 
 
 #: tolerances given to qpsolvers' one-shot path, per solver, to reach 1e-6 agreement (OSQP tighter than its
-#: persistent adapter: started cold every call, its polishing did not always reach 1e-9 at 1e-8)
+#: persistent adapter: started cold every call, its polishing did not always reach 1e-9 at 1e-8; 4000
+#: iterations left an ill-conditioned wrench problem (cond J 147) "solved inaccurate", 20000 solve it)
 QPSOLVERS_OPTIONS = {
     "daqp": dict(primal_tol=1e-10, eps_prox=0.0),
-    "osqp": dict(eps_abs=1e-10, eps_rel=1e-10, polishing=True, max_iter=4000, raise_error=False),
+    "osqp": dict(eps_abs=1e-10, eps_rel=1e-10, polishing=True, max_iter=20000, raise_error=False),
     "proxqp": dict(eps_abs=1e-12, eps_rel=0.0),
 }
 
