@@ -1,6 +1,9 @@
 """The urs6 command.
 
-    urs6 demo [--design FILE] [--plot FILE]   kinematics demo on a circle (main job for now)
+    urs6 demo [--seed N] [--no-viewer] [--out DIR] [--plot FILE] [--design FILE]
+                                              the main job: the whole scenario on the simulator (operator,
+                                              vision-guided approach, RCC spiral search and insertion)
+    urs6 kinematics [--design FILE] [--plot FILE]   kinematics demo on a circle
     urs6 loads [--load N] [--plot FILE]       the paper's figure 6: torques for a load on the effector
     urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF, closures and MuJoCo twin from the design
     urs6 check-design [FILE]                  validate a design file and report its figures
@@ -103,7 +106,70 @@ def _positive_float(text: str) -> float:
     return x
 
 
+def _live_viewer(design: Design):
+    """A RobotViewer serving meshcat on 127.0.0.1 (nothing waits for a browser), or None with a note when
+    this installation has no viewer or the server cannot start."""
+    try:
+        from .viewer import RobotViewer
+    except ImportError:
+        print("viewer: urs6_pin.viewer is not installed here: no live view (the run and its plots go on)")
+        return None
+    try:
+        view = RobotViewer(design, open=False)
+    except Exception as e:              # noqa: BLE001 - a viewer problem must not stop the demo
+        print(f"viewer: could not start meshcat ({type(e).__name__}: {e}); going on without it")
+        return None
+    print(f"viewer: meshcat at {view.url} (127.0.0.1 only; live while the demo runs)")
+    return view
+
+
 def cmd_demo(args) -> int:
+    """The main job: the whole scenario on the simulator (controllers.demo): the operator brings the base
+    near the task, vision (in its own process, UDP on 127.0.0.1) guides the peg over the hole, an RCC spiral
+    search inserts it; prints the phases and a summary, writes plots and the HTML replay."""
+    import shutil
+
+    from controllers import demo
+    d = _design(args.design)
+    out = Path(args.out)
+    print(f"urs6 demo: design {d.name!r}, seed {args.seed}; the robot on its side on a passive arm, a fixed "
+          f"camera, a hole block fixed in the world (simulated)")
+    view = None if args.no_viewer else _live_viewer(d)
+    titles = demo.PHASE_TITLES
+
+    def on_phase(name, t):
+        print(f"  t = {t:5.2f} s  " + ("done" if name == "done" else f"phase: {titles[name]}"), flush=True)
+
+    def on_frame(t, pose, frames):
+        view.display_pose(pose)
+
+    try:
+        r = demo.run_demo(d, demo.DemoSettings(seed=args.seed), on_phase=on_phase,
+                          on_frame=on_frame if view is not None else None)
+        for line in demo.summary_lines(r, d):
+            print(line)
+        paths = demo.write_plots(r, out)
+        replay = demo.write_replay(r, d, out / "replay.html", view=view)
+    finally:
+        if view is not None:
+            view.close()
+    summary = out / "summary.txt"
+    summary.write_text("\n".join(demo.summary_lines(r, d)) + "\n")
+    if args.plot:
+        shutil.copyfile(paths[0], args.plot)
+        paths.append(Path(args.plot))
+    print("wrote " + ", ".join(str(p) for p in [*paths, summary]))
+    if replay is None:
+        print("replay: not written: this installation has no urs6_pin.viewer (HOOK: controllers.demo.write_replay)")
+    else:
+        print(f"replay: {replay} (open it in a browser; no server needed)")
+    if not r.success:
+        print(f"urs6 demo: failed: {r.message}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_kinematics(args) -> int:
     """IKP along a circle in the target workspace, DKP back from the angles
     warm-started from the previous tick, and the singularity margins."""
     from . import kinematics as kin
@@ -300,10 +366,19 @@ def main(argv=None) -> int:
     ap = _Parser(prog="urs6", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
     design_help = "design YAML file (default: the shipped robot_description/urs6.yaml)"
-    p = sub.add_parser("demo", help="kinematics demo on a circle")
+    p = sub.add_parser("demo", help="the main job: operator, vision-guided approach, RCC insertion (simulated)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the camera noise and the search (default 0)")
+    p.add_argument("--no-viewer", action="store_true", help="no meshcat server (headless runs); the replay is "
+                   "still written")
+    p.add_argument("--out", type=_output_dir, default="demo-output",
+                   help="folder for the plots, the replay and the summary (default: demo-output/)")
+    p.add_argument("--plot", type=_output_file, help="also copy the marker-error plot (PNG) to this file")
+    p.add_argument("--design", type=_existing_file, help=design_help)
+    p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("kinematics", help="kinematics demo on a circle (IKP, warm DKP, singularity margins)")
     p.add_argument("--design", type=_existing_file, help=design_help)
     p.add_argument("--plot", type=_output_file, help="save a plot (PNG) of joint angles and margins")
-    p.set_defaults(func=cmd_demo)
+    p.set_defaults(func=cmd_kinematics)
     p = sub.add_parser("loads", help="the paper's figure 6: torques for a load on the effector")
     p.add_argument("--design", type=_existing_file, help=design_help)
     p.add_argument("--load", type=_positive_float, default=3.0, help="N (default 3, the paper's)")

@@ -1,0 +1,413 @@
+"""Vision-guided control (paper sec. 7.3, eqs. 47-50, fig. 12-13): a fixed
+camera measures the marker on the platform; the robot brings the marker to a
+target pose given in the camera frame, whatever the (moving) base does.
+
+The algebra in SE3 form (eqs. 47-50).  Frames: camera C (fixed in the world),
+base B (moved by the operator on the passive arm), platform P, marker M.
+Known: ``T_P_M``, the marker's fixed placement on the platform
+(:func:`marker_on_platform`); measured: ``T_C_M``, the marker in the camera
+(the vision packet), and ``T_B_P``, the platform in the base (the DKP from the
+encoders) *at the capture time of that image*.  The camera in the base frame
+closes the loop camera -> marker -> platform -> base (eqs. 48-49)::
+
+    T_B_C = T_B_P  T_P_M  T_C_M^-1
+
+and the target marker pose ``T_C_M*`` (camera frame) gives the target pose of
+the platform in the base frame (eqs. 47, 50)::
+
+    T_B_P* = T_B_C  T_C_M*  T_P_M^-1.
+
+The paper's eq. 50 is the position part of this with the orientation held
+constant: ``m_o = p + R_BP m_m|P + R_BC (m_o|C - m_m|C)``, the target
+marker point in the base frame.  Here (decision, as the paper) **the
+platform keeps the home orientation** ``R_h``: the target position of P is
+the one that puts the marker's origin on its target point,
+``p* = T_B_C t_C_M* - R_h t_P_M`` (:func:`target_platform_position`), so the
+marker reaches the image point and depth it should (the paper's test: the
+image centre at 0.55 m), and its orientation in the image is whatever the base
+rotation makes it.  Why not follow the target orientation: the paper does not
+(a constant orientation keeps the workspace a sphere); the marker's rotation is
+the noisiest part of the measurement (0.07 deg median, 0.2-0.5 deg p95 near
+face-on views, benchmarks/RESULTS.md), which a 6 cm lever (marker to P) would
+turn into ~0.5 mm of position noise; and a round peg needs only its axis
+aligned, which the passive arm's rotation about the tool axis keeps.  The full
+pose is :func:`target_platform_pose`, for a caller who wants it.
+
+Vision is not synchronised with control (paper: two machines): a packet
+arrives one to a few camera periods after its image was taken, and the robot
+moved in between.  The controller keeps the DKP pose of every tick for
+``history`` s (:class:`PoseHistory`) and uses the one at the packet's capture
+time (interpolated between ticks), so that ``T_B_C`` is consistent: with a
+still base the target is then independent of the robot's own motion (no
+delayed feedback through the robot).  What cannot be corrected is the base's
+own motion during the latency: the target lags the base by the vision latency.
+
+Time base: the controller works in robot time (``robot.time``); a packet's
+capture time must be on the same clock.  On hardware that means the vision
+machine's clock synchronised to the controller's (NTP/PTP, docs in the
+README); in the simulated scene (:mod:`controllers.vision_link`) the
+simulator's time is sent to the vision process with each frame request and
+comes back as the packet's capture time.
+
+Each tick (:meth:`VisionGuidedController.control`): record the DKP pose,
+poll the receiver (non-blocking), turn a new visible sample into a target,
+clamp its position into the sphere of ``sphere_radius`` (0.05 m: the paper's
+10 cm diameter) around home (flag ``clamped``: the paper's "pushed too far,
+the sphere stops the robot short"), hand it to the online trajectory
+generator (:class:`OnlineTrajectory`, ruckig, jerk-limited, 1 ms), and track
+the generator's pose, twist and acceleration with the law of
+:class:`~controllers.position.PositionController` (IKP, joint PID, dynamic
+feedforward).  No target to track (not engaged, marker lost: a packet with
+``visible`` False, the last packet older than the receiver's ``max_age``, or
+none yet) -> **hold**: the generator stops smoothly under its limits
+(ruckig's velocity interface to zero velocity) and stays where it stopped.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ruckig, Synchronization
+
+from urs6_pin.design import Design
+from urs6_pin.exceptions import InvalidInput, Urs6Error
+from urs6_pin.inputs import as_float_array, as_pose, finite_number
+
+from .position import PositionController
+from .state import TickState
+
+__all__ = ["MARKER_ON_PLATFORM", "marker_on_platform", "camera_in_base", "target_platform_pose",
+           "target_platform_position", "clamp_to_sphere", "PoseHistory", "OnlineTrajectory",
+           "VisionGuidedController", "SPHERE_RADIUS"]
+
+#: The marker frame M in the platform frame P (OpenCV's ArUco frame: origin at the marker centre on the face,
+#: z out of the face, x right and y up as the marker is read).  A 72 mm plate holding the 40 mm marker stands on
+#: a bracket at the platform's -x_P side, its face looking along -x_P, 46 mm above P (above the ball-joint plane:
+#: the distal links leave the platform downwards, so no leg reaches it; checked over the workspace in
+#: tests/test_vision_guided.py), 73 mm from the tool axis (the peg along +z_P stays free).  The same numbers as the
+#: ``marker`` section the viewer branch adds to the design (Design.marker.pose): :func:`marker_on_platform` is the
+#: one place that chooses between the two.
+MARKER_ON_PLATFORM = pin.SE3(np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
+                             np.array([-0.073, 0.0, 0.046]))
+MARKER_LENGTH = 0.04          # m, the black square's edge
+MARKER_PLATE = 0.072          # m, the white plate's side
+MARKER_ID = 0                 # DICT_4X4_50
+SPHERE_RADIUS = 0.05          # m: the paper's 10 cm diameter sphere around home
+
+
+def marker_on_platform(design: Design | None = None) -> pin.SE3:
+    """``T_P_M``: the marker's placement in the platform frame: ``design.marker.pose`` when the design
+    describes its marker (the design's ``marker`` section), else :data:`MARKER_ON_PLATFORM`."""
+    marker = getattr(design, "marker", None)
+    pose = getattr(marker, "pose", None)
+    return pin.SE3(MARKER_ON_PLATFORM if pose is None else as_pose(pose, "design.marker.pose"))
+
+
+def camera_in_base(T_B_P, T_P_M, T_C_M) -> pin.SE3:
+    """``T_B_C = T_B_P T_P_M T_C_M^-1`` (eqs. 48-49): the camera in the base frame from the platform pose
+    (DKP, at the capture time), the marker on the platform and the measured marker in the camera."""
+    return as_pose(T_B_P, "T_B_P") * as_pose(T_P_M, "T_P_M") * as_pose(T_C_M, "T_C_M").inverse()
+
+
+def target_platform_pose(T_B_C, T_C_M_target, T_P_M) -> pin.SE3:
+    """``T_B_P* = T_B_C T_C_M* T_P_M^-1`` (eqs. 47, 50 in full): the platform pose that puts the marker at its
+    target pose ``T_C_M*`` in the camera frame."""
+    return as_pose(T_B_C, "T_B_C") * as_pose(T_C_M_target, "T_C_M_target") * as_pose(T_P_M, "T_P_M").inverse()
+
+
+def target_platform_position(T_B_C, marker_target_in_camera, T_P_M, rotation) -> np.ndarray:
+    """Position (3,) of P, base frame, that puts the marker origin at ``marker_target_in_camera`` (3,), m,
+    camera frame, with the platform at orientation ``rotation`` (3, 3; the home orientation):
+    ``p* = T_B_C m* - R t_P_M`` (eq. 50 with a constant orientation)."""
+    m = as_pose(T_B_C, "T_B_C").act(as_float_array(marker_target_in_camera, "marker_target_in_camera", (3,)))
+    return m - np.asarray(rotation, dtype=float) @ as_pose(T_P_M, "T_P_M").translation
+
+
+def clamp_to_sphere(p, centre, radius: float):
+    """``(q, clamped)``: ``p`` (3,) if within ``radius`` of ``centre`` (3,), else the point of the sphere on
+    the way from the centre to it; ``clamped`` says which."""
+    d = np.asarray(p, dtype=float) - centre
+    n = math.sqrt(float(d @ d))
+    if n <= radius:
+        return np.array(p, dtype=float), False
+    return centre + d * (radius / n), True
+
+
+class PoseHistory:
+    """The DKP poses of the last ``capacity`` ticks (a ring of preallocated arrays), by robot time.
+
+    :meth:`at` gives the pose at a time between two recorded ticks (translation linear, rotation on the
+    geodesic), or None when the time lies outside what is recorded (older than the oldest, or later than the
+    newest by more than ``tolerance`` s)."""
+
+    def __init__(self, capacity: int, tolerance: float = 1e-6):
+        if not (isinstance(capacity, int) and capacity >= 2):
+            raise InvalidInput(f"PoseHistory capacity must be an integer >= 2, got {capacity!r}")
+        self.capacity, self.tolerance = capacity, float(tolerance)
+        self._t = np.full(capacity, -math.inf)
+        self._p = np.zeros((capacity, 3))
+        self._R = np.zeros((capacity, 3, 3))
+        self.clear()
+
+    def clear(self) -> None:
+        self._t[:] = -math.inf
+        self._n = 0
+        self._k = -1
+
+    def append(self, t: float, pose: pin.SE3) -> None:
+        """Record the pose of the tick at time ``t`` (s); times must increase."""
+        k = (self._k + 1) % self.capacity
+        self._t[k] = t
+        self._p[k] = pose.translation
+        self._R[k] = pose.rotation
+        self._k = k
+        self._n = min(self._n + 1, self.capacity)
+
+    def at(self, t: float) -> pin.SE3 | None:
+        """The pose at time ``t`` (s), or None if ``t`` is not covered (see the class docstring)."""
+        if self._n == 0:
+            return None
+        k = self._k
+        t_new = self._t[k]
+        if t > t_new + self.tolerance:
+            return None
+        if t >= t_new:
+            return pin.SE3(self._R[k].copy(), self._p[k].copy())
+        # walk back from the newest: packets are a few camera periods old, so this is a short walk
+        for j in range(1, self._n):
+            i = (k - j) % self.capacity
+            ti = self._t[i]
+            if ti <= t:
+                i1 = (i + 1) % self.capacity
+                t1 = self._t[i1]
+                a = (t - ti) / (t1 - ti) if t1 > ti else 0.0
+                if a <= self.tolerance:
+                    return pin.SE3(self._R[i].copy(), self._p[i].copy())
+                R0 = self._R[i]
+                R = R0 @ pin.exp3(a * pin.log3(R0.T @ self._R[i1]))
+                return pin.SE3(R, (1.0 - a) * self._p[i] + a * self._p[i1])
+        return None
+
+
+class OnlineTrajectory:
+    """Online jerk-limited trajectory of the platform's reference point P (ruckig, position control of the
+    three position DOFs), the orientation held at ``rotation``; a trajectory object of
+    :mod:`controllers.trajectory`'s kind (``sample(t) -> (pose, twist, twist_dot)``, here the generator's
+    current state whatever ``t``) whose target changes while it runs.
+
+    ``max_speed`` (m/s), ``max_acceleration`` (m/s^2), ``max_jerk`` (m/s^3) are bounds on the *norms* of
+    the Cartesian velocity, acceleration and jerk of P.  ruckig bounds each axis; so each new target sets the
+    per-axis limits to ``limit * w_i / |w|`` with ``w_i = max(|u_i|, min_share)``, ``u`` the unit vector
+    towards the target: a box whose corner lies on the sphere of the limit, so every vector in it has a norm
+    within the limit; with phase synchronisation a move from rest is a straight line along ``u`` whose
+    speed reaches the limit.  ``min_share`` (0.1) keeps a tenth of the limits across the direction of motion
+    for a target that moves sideways.
+
+    :meth:`set_target` (position control to rest at a point), :meth:`hold` (velocity control to zero: stop
+    under the limits, stay), :meth:`step` (advance one period ``dt``).  State: ``position``, ``velocity``,
+    ``acceleration``, ``jerk`` (3,), base frame."""
+
+    def __init__(self, start_position, rotation, *, max_speed: float, max_acceleration: float, max_jerk: float,
+                 dt: float = 1e-3, min_share: float = 0.1):
+        self.max_speed = finite_number(max_speed, "max_speed", positive=True)
+        self.max_acceleration = finite_number(max_acceleration, "max_acceleration", positive=True)
+        self.max_jerk = finite_number(max_jerk, "max_jerk", positive=True)
+        self.dt = finite_number(dt, "dt", positive=True)
+        self.min_share = finite_number(min_share, "min_share", positive=True)
+        if self.min_share > 1.0:
+            raise InvalidInput(f"min_share must be in (0, 1], got {min_share!r}")
+        self.rotation = np.array(rotation, dtype=float)
+        self._otg = Ruckig(3, self.dt)
+        self._inp = InputParameter(3)
+        self._out = OutputParameter(3)
+        self.reset(start_position)
+
+    def reset(self, position) -> None:
+        """At rest at ``position`` (3,), m, holding."""
+        p = as_float_array(position, "position", (3,))
+        inp = self._inp
+        inp.current_position = p.tolist()
+        inp.current_velocity = [0.0, 0.0, 0.0]
+        inp.current_acceleration = [0.0, 0.0, 0.0]
+        inp.target_position = p.tolist()
+        inp.target_velocity = [0.0, 0.0, 0.0]
+        inp.target_acceleration = [0.0, 0.0, 0.0]
+        inp.synchronization = Synchronization.Phase
+        self._set_limits(np.ones(3))
+        inp.control_interface = ControlInterface.Velocity
+        self._otg.reset()
+        self.position, self.velocity = p.copy(), np.zeros(3)
+        self.acceleration, self.jerk = np.zeros(3), np.zeros(3)
+        self.target = p.copy()
+        self.holding = True
+
+    def _set_limits(self, direction: np.ndarray) -> None:
+        w = np.maximum(np.abs(direction), self.min_share)
+        w /= math.sqrt(float(w @ w))
+        inp = self._inp
+        inp.max_velocity = (self.max_speed * w).tolist()
+        inp.max_acceleration = (self.max_acceleration * w).tolist()
+        inp.max_jerk = (self.max_jerk * w).tolist()
+
+    def set_target(self, position) -> None:
+        """Move to ``position`` (3,), m, base frame, arriving at rest."""
+        p = np.asarray(position, dtype=float)
+        d = p - self.position
+        n = math.sqrt(float(d @ d))
+        if n > 1e-9:
+            self._set_limits(d / n)
+        inp = self._inp
+        inp.control_interface = ControlInterface.Position
+        inp.target_position = p.tolist()
+        inp.target_velocity = [0.0, 0.0, 0.0]
+        inp.target_acceleration = [0.0, 0.0, 0.0]
+        self.target = p.copy()
+        self.holding = False
+
+    def hold(self) -> None:
+        """Stop as the limits allow and stay there (the target becomes where it stops)."""
+        inp = self._inp
+        inp.control_interface = ControlInterface.Velocity
+        inp.target_velocity = [0.0, 0.0, 0.0]
+        inp.target_acceleration = [0.0, 0.0, 0.0]
+        self.holding = True
+
+    def step(self) -> None:
+        """Advance the generator by ``dt``; raises :class:`Urs6Error` if ruckig refuses the input."""
+        res = self._otg.update(self._inp, self._out)
+        if res != Result.Working and res != Result.Finished:
+            raise Urs6Error(f"ruckig refused the trajectory input ({res.name}): target {self.target.tolist()}, "
+                            f"state {self.position.tolist()}, {self.velocity.tolist()}")
+        out = self._out
+        out.pass_to_input(self._inp)
+        self.position = np.array(out.new_position)
+        self.velocity = np.array(out.new_velocity)
+        self.acceleration = np.array(out.new_acceleration)
+        self.jerk = np.array(out.new_jerk)
+        if self.holding:
+            self.target = self.position
+
+    @property
+    def duration(self) -> float:
+        return math.inf
+
+    def sample(self, t: float):
+        """``(pose, twist, twist_dot)`` of the generator's current state (``t`` is not used: the state is the
+        one of the tick :meth:`step` last advanced to)."""
+        twist = np.zeros(6)
+        twist[:3] = self.velocity
+        twist_dot = np.zeros(6)
+        twist_dot[:3] = self.acceleration
+        return pin.SE3(self.rotation, self.position.copy()), twist, twist_dot
+
+
+class VisionGuidedController(PositionController):
+    """Brings the marker to ``marker_target`` (``T_C_M*``, pin.SE3 or 4x4, marker in the camera frame; only
+    its position is used, see the module docstring) from the packets of ``receiver``.
+
+    ``receiver``: a :class:`urs6_pin.pose_link.PoseReceiver` (or an object with the same ``poll(now)``,
+    ``fresh(now)``, ``latest`` and ``max_age``), polled once a tick with the robot's time, which must be the
+    clock of the packets' capture times.  ``marker_pose``: ``T_P_M`` (default :func:`marker_on_platform`).
+    ``max_speed``, ``max_acceleration``, ``max_jerk``: the Cartesian limits of the generator (norms, m/s,
+    m/s^2, m/s^3).  ``sphere_radius`` (m) around ``centre`` (default the home position): where the target
+    may lie.  ``history`` (s): how old a packet may be and still find its DKP pose.  ``engaged``: track from
+    the first tick (else hold until :meth:`engage`).  Other keywords: those of
+    :class:`~controllers.position.PositionController` (gains, feedforward, estimator, qp, gravity...).
+
+    After each tick: ``tracking`` (a target is being tracked), ``target`` (3,) the clamped target of P,
+    ``raw_target`` (3,) before clamping, ``clamped``, ``camera_pose`` (``T_B_C``) and ``measured_error``
+    (m, the marker's distance from its target point as the last visible packet saw it); counters
+    ``packets_used``, ``unmatched`` (packets whose capture time was outside the history) and
+    ``clamped_packets``."""
+
+    def __init__(self, design: Design, receiver, marker_target, *, marker_pose=None, max_speed: float = 0.05,
+                 max_acceleration: float = 0.25, max_jerk: float = 2.5, sphere_radius: float = SPHERE_RADIUS,
+                 centre=None, history: float = 0.5, engaged: bool = True, dt: float = 1e-3, **kw):
+        for name in ("poll", "fresh"):
+            if not callable(getattr(receiver, name, None)):
+                raise InvalidInput(f"receiver must have poll(now) and fresh(now) (a PoseReceiver); it has no {name}")
+        self.receiver = receiver
+        self.marker_target = as_pose(marker_target, "marker_target")
+        self.marker_pose = marker_on_platform(design) if marker_pose is None else as_pose(marker_pose, "marker_pose")
+        self.sphere_radius = finite_number(sphere_radius, "sphere_radius", positive=True)
+        self.centre = design.home.translation.copy() if centre is None else as_float_array(centre, "centre", (3,))
+        self.rotation = design.home.rotation.copy()
+        self.max_age = float(getattr(receiver, "max_age", 0.2))
+        self._engaged_at_reset = bool(engaged)
+        dt = finite_number(dt, "dt", positive=True)
+        self.generator = OnlineTrajectory(self.centre, self.rotation, max_speed=max_speed,
+                                          max_acceleration=max_acceleration, max_jerk=max_jerk, dt=dt)
+        self.history = PoseHistory(max(2, int(math.ceil(finite_number(history, "history", positive=True) / dt)) + 2))
+        super().__init__(design, self.generator, dt=dt, **kw)
+
+    def reset_law(self) -> None:
+        super().reset_law()
+        self.history.clear()
+        self.engaged = self._engaged_at_reset
+        self.tracking = False
+        self.target = None
+        self.raw_target = None
+        self.clamped = False
+        self.camera_pose = None
+        self.measured_error = math.nan
+        self.packets_used = 0
+        self.unmatched = 0
+        self.clamped_packets = 0
+        self._target_capture = -math.inf
+        self._started = False
+
+    def engage(self) -> None:
+        """Start tracking (from the next tick on which a target is known)."""
+        self.engaged = True
+
+    def disengage(self) -> None:
+        """Hold (stop smoothly where the limits allow)."""
+        self.engaged = False
+
+    def _use(self, sample) -> None:
+        """A new visible packet -> camera in base, target of P (clamped)."""
+        T_B_P = self.history.at(sample.capture_time)
+        if T_B_P is None:
+            self.unmatched += 1
+            return
+        T_B_C = T_B_P * self.marker_pose * sample.pose.inverse()
+        m_target = self.marker_target.translation
+        raw = T_B_C.act(m_target) - self.rotation @ self.marker_pose.translation
+        self.target, self.clamped = clamp_to_sphere(raw, self.centre, self.sphere_radius)
+        self.clamped_packets += self.clamped
+        d = sample.pose.translation - m_target
+        self.raw_target, self.camera_pose = raw, T_B_C
+        self.measured_error = math.sqrt(float(d @ d))
+        self._target_capture = sample.capture_time
+        self.packets_used += 1
+        self._new_target = True
+
+    def control(self, s: TickState):
+        if not self._started:               # the generator starts where the robot is
+            self.generator.reset(s.pose.translation)
+            self._started = True
+        self.history.append(s.t, s.pose)
+        self._new_target = False
+        sample = self.receiver.poll(s.t)
+        if sample is not None and sample.visible:
+            self._use(sample)
+        track = (self.engaged and self.target is not None and self.receiver.fresh(s.t)
+                 and s.t - self._target_capture <= self.max_age)
+        if track:
+            if self._new_target or not self.tracking:
+                self.generator.set_target(self.target)
+        elif self.tracking or not self.generator.holding:
+            self.generator.hold()
+        self.tracking = track
+        self.generator.step()
+        return super().control(s)
+
+    def record_extra(self) -> dict:
+        nan3 = np.full(3, math.nan)
+        g = self.generator
+        return {"target": nan3 if self.target is None else self.target,
+                "raw_target": nan3 if self.raw_target is None else self.raw_target,
+                "command": g.position, "command_velocity": g.velocity, "command_acceleration": g.acceleration,
+                "tracking": float(self.tracking), "clamped": float(self.clamped),
+                "measured_error": self.measured_error}
