@@ -14,12 +14,13 @@ import time
 
 import numpy as np
 import pinocchio as pin
-from timing import median_us
 
 import urs6_pin as u
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.sim import Simulator
 from urs6_pin.workspace import VERIFIED_WORKSPACE
+
+from timing import median_us
 
 
 def main():

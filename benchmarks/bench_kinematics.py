@@ -17,12 +17,13 @@ import time
 import numpy as np
 import pinocchio as pin
 from scipy.optimize import root
-from timing import median_us
 from tqdm import tqdm
 
 import urs6_pin as u
 from urs6_pin import kinematics as kin
 from urs6_pin.workspace import VERIFIED_WORKSPACE
+
+from timing import median_us
 
 
 def scipy_dkp(design, theta, guess: pin.SE3, analytic_jacobian: bool = False) -> pin.SE3:

@@ -13,7 +13,7 @@ Phases (each ends on what the robot can know: vision and encoders)
 1. *operator*: the base moves on the passive arm from where the operator
    picked the robot up to near the task (:data:`OPERATOR_WAYPOINTS`, two
    minimum-jerk segments, 2.4 s, translations of up to 11 cm and a rotation
-   of 14 deg about the arm's axis, parallel to the tool axis); the robot
+   of 15 deg about the arm's axis, parallel to the tool axis); the robot
    holds home (the vision-guided controller is not engaged; vision runs);
 2. *approach*: engaged, the vision-guided controller
    (:class:`~controllers.vision_guided.VisionGuidedController`) brings the
@@ -28,9 +28,10 @@ Phases (each ends on what the robot can know: vision and encoders)
    layer, so the switch is smooth) pushes the peg along the tool axis onto
    the block (``gap`` + ``push_depth``) and follows an Archimedean spiral
    (pitch 2 mm, 1 cm/s, out to 9 mm) from where vision left it.  The
-   operator's final rotation differs from the taught one by 2 deg, so the
-   constant-orientation vision target leaves the peg ~2.5 mm (the marker's
-   73 mm lever times 2 deg) off the hole: the search finds it.  The phase
+   operator's final rotation differs from the taught one by 3 deg, so the
+   constant-orientation vision target leaves the peg ~3.8 mm (the marker's
+   73 mm lever times 3 deg) off the hole, beyond what the chamfer catches
+   (1.7 mm): the search finds it.  The phase
    ends when the encoders (DKP) show the platform advanced ``gap`` +
    ``success_depth`` along the tool axis (the peg went in); the spiral then
    stops (the target keeps its depth, ``push_depth`` past the face, and takes
@@ -74,7 +75,7 @@ PHASE_TITLES = {"operator": "operator brings the base near the task", "approach"
 #: (time s, translation m (world), angle about the arm axis rad) of the operator's motion
 OPERATOR_WAYPOINTS = ((0.0, (-0.06, 0.04, -0.11), math.radians(-12.0)),
                       (1.3, (-0.025, 0.015, -0.045), math.radians(-3.0)),
-                      (2.4, (-0.015, 0.01, -0.015), math.radians(2.0)))
+                      (2.4, (-0.015, 0.01, -0.015), math.radians(3.0)))
 REPLAY_FPS = 30.0
 
 
@@ -257,6 +258,11 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
             # ---- the tick
             vision.on_tick(k, t, lambda: scene.marker_in_camera(sim.base_pose, sim.platform_pose))
             ctl.step(sim)
+            if ctl is rcc:                  # vision still watches: keep the link drained, log what it sees
+                sample = vision.receiver.poll(t)
+                if sample is not None and sample.visible:
+                    vgc.measured_error = float(np.linalg.norm(sample.pose.translation
+                                                              - scene.marker_target.translation))
             _record(log, k, t, PHASES.index(phase), sim, ctl, vgc, rcc, scene, design, contact)
             if k % every == 0:
                 replay.append((t, sim.platform_pose, sim.base_pose, ctl.desired_pose_now))
@@ -381,7 +387,8 @@ def summary_lines(r: DemoResult, design: Design) -> list[str]:
         + ", ".join(f"{k} {v}" for k, v in lost.items()),
     ]
     if w:
-        lines.append(f"  vision process: {w['frames']} frames, marker found in {w['found']}; render "
+        who = f"vision process (pid {r.vision_pid})" if r.vision_pid else "vision (in this process)"
+        lines.append(f"  {who}: {w['frames']} frames, marker found in {w['found']}; render "
                      f"{w['render_median_s'] * 1e3:.1f} ms, detect + pose {w['detect_median_s'] * 1e3:.1f} ms median "
                      f"(wall time; the simulation models a fixed latency of 66 ms)")
     return lines

@@ -5,7 +5,7 @@ target pose given in the camera frame, whatever the (moving) base does.
 The algebra in SE3 form (eqs. 47-50).  Frames: camera C (fixed in the world),
 base B (moved by the operator on the passive arm), platform P, marker M.
 Known: ``T_P_M``, the marker's fixed placement on the platform
-(:func:`marker_on_platform`); measured: ``T_C_M``, the marker in the camera
+(:func:`marker_on_platform`: the design's ``marker``); measured: ``T_C_M``, the marker in the camera
 (the vision packet), and ``T_B_P``, the platform in the base (the DKP from the
 encoders) *at the capture time of that image*.  The camera in the base frame
 closes the loop camera -> marker -> platform -> base (eqs. 48-49)::
@@ -77,31 +77,20 @@ from urs6_pin.inputs import as_float_array, as_pose, finite_number
 from .position import PositionController
 from .state import TickState
 
-__all__ = ["MARKER_ON_PLATFORM", "marker_on_platform", "camera_in_base", "target_platform_pose",
+__all__ = ["marker_on_platform", "camera_in_base", "target_platform_pose",
            "target_platform_position", "clamp_to_sphere", "PoseHistory", "OnlineTrajectory",
            "VisionGuidedController", "SPHERE_RADIUS"]
 
-#: The marker frame M in the platform frame P (OpenCV's ArUco frame: origin at the marker centre on the face,
-#: z out of the face, x right and y up as the marker is read).  A 72 mm plate holding the 40 mm marker stands on
-#: a bracket at the platform's -x_P side, its face looking along -x_P, 46 mm above P (above the ball-joint plane:
-#: the distal links leave the platform downwards, so no leg reaches it; checked over the workspace in
-#: tests/test_vision_guided.py), 73 mm from the tool axis (the peg along +z_P stays free).  The same numbers as the
-#: ``marker`` section the viewer branch adds to the design (Design.marker.pose): :func:`marker_on_platform` is the
-#: one place that chooses between the two.
-MARKER_ON_PLATFORM = pin.SE3(np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
-                             np.array([-0.073, 0.0, 0.046]))
-MARKER_LENGTH = 0.04          # m, the black square's edge
-MARKER_PLATE = 0.072          # m, the white plate's side
-MARKER_ID = 0                 # DICT_4X4_50
 SPHERE_RADIUS = 0.05          # m: the paper's 10 cm diameter sphere around home
+_ISOTROPIC = np.full(3, 1.0 / math.sqrt(3.0))
 
 
-def marker_on_platform(design: Design | None = None) -> pin.SE3:
-    """``T_P_M``: the marker's placement in the platform frame: ``design.marker.pose`` when the design
-    describes its marker (the design's ``marker`` section), else :data:`MARKER_ON_PLATFORM`."""
-    marker = getattr(design, "marker", None)
-    pose = getattr(marker, "pose", None)
-    return pin.SE3(MARKER_ON_PLATFORM if pose is None else as_pose(pose, "design.marker.pose"))
+def marker_on_platform(design: Design) -> pin.SE3:
+    """``T_P_M``: the marker's placement in the platform frame, ``design.marker.pose`` (the design file's
+    ``marker`` section, :class:`urs6_pin.design.MarkerPlate`: a 72 mm plate holding the 40 mm marker on a
+    bracket at the platform's -x side, its face looking along -x_P, 46 mm above P and 73 mm from the tool
+    axis; the collision model checks it against the legs, tests/test_collision.py)."""
+    return pin.SE3(as_pose(design.marker.pose, "design.marker.pose"))
 
 
 def camera_in_base(T_B_P, T_P_M, T_C_M) -> pin.SE3:
@@ -197,24 +186,39 @@ class OnlineTrajectory:
     current state whatever ``t``) whose target changes while it runs.
 
     ``max_speed`` (m/s), ``max_acceleration`` (m/s^2), ``max_jerk`` (m/s^3) are bounds on the *norms* of
-    the Cartesian velocity, acceleration and jerk of P.  ruckig bounds each axis; so each new target sets the
-    per-axis limits to ``limit * w_i / |w|`` with ``w_i = max(|u_i|, min_share)``, ``u`` the unit vector
-    towards the target: a box whose corner lies on the sphere of the limit, so every vector in it has a norm
-    within the limit; with phase synchronisation a move from rest is a straight line along ``u`` whose
-    speed reaches the limit.  ``min_share`` (0.1) keeps a tenth of the limits across the direction of motion
-    for a target that moves sideways.
+    the Cartesian velocity, acceleration and jerk of P.  ruckig bounds each axis, so each new target sets
+    the per-axis limits to ``limit * w_i`` with ``|w| = 1``: a box whose corner lies on the sphere of the
+    limit, so that every vector in it has a norm within the limit.  ``w`` leans towards the target
+    direction ``u`` and keeps room for the current state: ``w_i = sqrt(c_i^2 + beta u'_i^2)`` with ``c_i =
+    max(|v_i| / v_max, |a_i| / a_max, |v_i + a_i |a_i| / (2 j_i)| / v_max)`` (the box holds the present
+    velocity and acceleration and the velocity reached while the jerk limit ``j_i`` brings the acceleration
+    to zero, so ruckig never has to brake a state beyond its limits), ``u'_i = max(|u_i|, min_share)`` and ``beta`` making
+    ``|w| = 1``.  From rest ``w = u'``: each axis's limits and displacement are the same profile scaled by
+    ``u_i``, so with the axes unsynchronised (ruckig's ``Synchronization.No``) they finish together, the
+    move is a straight line and its speed reaches the limit; while moving, the box follows the new
+    direction as the state allows (time synchronisation would stretch every axis to the slowest one).
+    When the velocity and the acceleration point in different directions near both limits (``|c| > 1``)
+    no unit box holds both: the present box (which holds the state: ruckig keeps a state that starts
+    within its limits within them) is kept until a later target (``kept_limits`` counts these).  So the
+    norms never exceed their limits (to rounding).  ``min_share``
+    (0.1) keeps a tenth of the limits across the direction of motion for a target that moves sideways.
+    A move shorter than ``straight_min`` (5 mm: corrections, the vision target's jitter) uses the
+    isotropic direction ``(1, 1, 1) / sqrt 3`` instead: a box turned towards each small random step would
+    leave a tenth of the limits across it and the corrections would ring (measured: 2.1 mm against 0.7 mm
+    of marker error in the hold after a moving base, tests/test_vision_guided.py).
 
     :meth:`set_target` (position control to rest at a point), :meth:`hold` (velocity control to zero: stop
     under the limits, stay), :meth:`step` (advance one period ``dt``).  State: ``position``, ``velocity``,
     ``acceleration``, ``jerk`` (3,), base frame."""
 
     def __init__(self, start_position, rotation, *, max_speed: float, max_acceleration: float, max_jerk: float,
-                 dt: float = 1e-3, min_share: float = 0.1):
+                 dt: float = 1e-3, min_share: float = 0.1, straight_min: float = 0.005):
         self.max_speed = finite_number(max_speed, "max_speed", positive=True)
         self.max_acceleration = finite_number(max_acceleration, "max_acceleration", positive=True)
         self.max_jerk = finite_number(max_jerk, "max_jerk", positive=True)
         self.dt = finite_number(dt, "dt", positive=True)
         self.min_share = finite_number(min_share, "min_share", positive=True)
+        self.straight_min = finite_number(straight_min, "straight_min", nonnegative=True)
         if self.min_share > 1.0:
             raise InvalidInput(f"min_share must be in (0, 1], got {min_share!r}")
         self.rotation = np.array(rotation, dtype=float)
@@ -233,7 +237,9 @@ class OnlineTrajectory:
         inp.target_position = p.tolist()
         inp.target_velocity = [0.0, 0.0, 0.0]
         inp.target_acceleration = [0.0, 0.0, 0.0]
-        inp.synchronization = Synchronization.Phase
+        inp.synchronization = Synchronization.No
+        self.velocity, self.acceleration = np.zeros(3), np.zeros(3)
+        self.kept_limits = 0
         self._set_limits(np.ones(3))
         inp.control_interface = ControlInterface.Velocity
         self._otg.reset()
@@ -243,8 +249,25 @@ class OnlineTrajectory:
         self.holding = True
 
     def _set_limits(self, direction: np.ndarray) -> None:
-        w = np.maximum(np.abs(direction), self.min_share)
-        w /= math.sqrt(float(w @ w))
+        u = np.maximum(np.abs(direction), self.min_share)
+        uu = float(u @ u)
+        v, a = self.velocity, self.acceleration
+        coast = a * np.abs(a) * (0.5 / self.max_jerk)          # velocity gained while the jerk brings a to 0
+        c = np.maximum(np.abs(v) / self.max_speed, np.abs(a) / self.max_acceleration)
+        for _ in range(4):                                     # the coast depends on the axis's own jerk limit
+            c2 = float(c @ c)
+            if c2 > 1.0:                  # no unit box holds this state: the present one does, keep it
+                self.kept_limits += 1
+                return
+            w = np.sqrt(c * c + ((1.0 - c2) / uu) * u * u)
+            need = np.abs(v + coast / np.maximum(w, 1e-300)) / self.max_speed
+            if (need <= w).all():
+                break
+            c = np.maximum(c, need)
+        else:
+            self.kept_limits += 1
+            return
+        w *= 1.0 + 1e-12
         inp = self._inp
         inp.max_velocity = (self.max_speed * w).tolist()
         inp.max_acceleration = (self.max_acceleration * w).tolist()
@@ -255,8 +278,10 @@ class OnlineTrajectory:
         p = np.asarray(position, dtype=float)
         d = p - self.position
         n = math.sqrt(float(d @ d))
-        if n > 1e-9:
+        if n > self.straight_min:
             self._set_limits(d / n)
+        elif n > 1e-9:
+            self._set_limits(_ISOTROPIC)
         inp = self._inp
         inp.control_interface = ControlInterface.Position
         inp.target_position = p.tolist()
@@ -317,7 +342,8 @@ class VisionGuidedController(PositionController):
 
     After each tick: ``tracking`` (a target is being tracked), ``target`` (3,) the clamped target of P,
     ``raw_target`` (3,) before clamping, ``clamped``, ``camera_pose`` (``T_B_C``) and ``measured_error``
-    (m, the marker's distance from its target point as the last visible packet saw it); counters
+    (m, the marker's distance from its target point as the last visible packet saw it),
+    ``target_capture_time`` (s, the capture time of the packet behind ``target``); counters
     ``packets_used``, ``unmatched`` (packets whose capture time was outside the history) and
     ``clamped_packets``."""
 
@@ -354,7 +380,7 @@ class VisionGuidedController(PositionController):
         self.packets_used = 0
         self.unmatched = 0
         self.clamped_packets = 0
-        self._target_capture = -math.inf
+        self.target_capture_time = -math.inf
         self._started = False
 
     def engage(self) -> None:
@@ -379,7 +405,7 @@ class VisionGuidedController(PositionController):
         d = sample.pose.translation - m_target
         self.raw_target, self.camera_pose = raw, T_B_C
         self.measured_error = math.sqrt(float(d @ d))
-        self._target_capture = sample.capture_time
+        self.target_capture_time = sample.capture_time
         self.packets_used += 1
         self._new_target = True
 
@@ -393,7 +419,7 @@ class VisionGuidedController(PositionController):
         if sample is not None and sample.visible:
             self._use(sample)
         track = (self.engaged and self.target is not None and self.receiver.fresh(s.t)
-                 and s.t - self._target_capture <= self.max_age)
+                 and s.t - self.target_capture_time <= self.max_age)
         if track:
             if self._new_target or not self.tracking:
                 self.generator.set_target(self.target)

@@ -21,7 +21,8 @@ worker's wall-clock times are measured and reported (``worker_stats``).
 Modes (``mode``):
 
 * ``"process"`` (the demo): the worker runs in its own process
-  (``multiprocessing``, spawn), requests over a ``Pipe``, packets over UDP on
+  (``multiprocessing``: fork on Linux, spawn elsewhere; :data:`START_METHOD`),
+  requests over a ``Pipe``, packets over UDP on
   127.0.0.1 with a fresh key (:func:`urs6_pin.pose_link.generate_key`); the
   worker renders while the simulation runs (two cores: in parallel);
 * ``"inprocess"``: the same worker object in this process (fast tests, no
@@ -44,6 +45,7 @@ from __future__ import annotations
 import math
 import multiprocessing as mp
 import select
+import sys
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -56,6 +58,9 @@ from urs6_pin.pose_link import LinkCounters, PoseReceiver, PoseSender, decode_pa
 
 __all__ = ["CameraConfig", "SimulatedVision", "DirectLink", "VisionLinkError"]
 
+#: how the vision process starts: fork on Linux (fast; no helper process: the spawn method also starts
+#: multiprocessing's resource tracker, which outlives the vision process until Python exits), spawn elsewhere
+START_METHOD = "fork" if sys.platform.startswith("linux") else "spawn"
 WAIT_TIMEOUT = 30.0          # s of wall time the simulation waits for the worker before it calls it dead
 START_TIMEOUT = 120.0        # s for the worker process to start (imports of cv2 and pinocchio, spawn)
 
@@ -69,7 +74,7 @@ class CameraConfig:
     """What the vision worker needs (plain data: it crosses to the worker process).
 
     ``K`` (3, 3) and ``dist`` of the camera (:class:`urs6_pin.vision.Camera`), ``size`` (w, h) px;
-    ``marker_id``, ``marker_length`` and ``plate_size`` (m) of the marker; ``blur`` (px) and ``noise``
+    ``marker_id``, ``marker_length`` and ``plate_size`` (m) and ``dictionary`` (OpenCV's name) of the marker; ``blur`` (px) and ``noise``
     (grey levels) of the renderer; ``seed`` of the renderer's noise and background; ``render`` False: the
     ideal camera (the true pose is the measurement)."""
     K: tuple
@@ -78,6 +83,7 @@ class CameraConfig:
     marker_id: int = 0
     marker_length: float = 0.04
     plate_size: float = 0.072
+    dictionary: str = "DICT_4X4_50"
     blur: float = 0.8
     noise: float = 3.0
     seed: int = 0
@@ -110,13 +116,16 @@ class _Worker:
     """Renders and detects frames; keeps each result until it is released."""
 
     def __init__(self, cfg: CameraConfig):
+        import cv2
+
         from urs6_pin.vision import Camera, MarkerDetector, VirtualCamera, marker_target
         self.cfg = cfg
         self.camera = Camera(np.array(cfg.K), np.array(cfg.dist), cfg.size)
         if cfg.render:
-            target = marker_target(cfg.marker_id, cfg.marker_length, cfg.plate_size)
+            dictionary = getattr(cv2.aruco, cfg.dictionary)
+            target = marker_target(cfg.marker_id, cfg.marker_length, cfg.plate_size, dictionary)
             self.vcam = VirtualCamera(self.camera, target, seed=cfg.seed)
-            self.detector = MarkerDetector(self.camera, cfg.marker_id, cfg.marker_length)
+            self.detector = MarkerDetector(self.camera, cfg.marker_id, cfg.marker_length, dictionary)
         self.results: dict = {}
         self.stats = WorkerStats()
 
@@ -265,7 +274,7 @@ class SimulatedVision:
 
     # ------------------------------------------------------------ the worker process
     def _start_process(self) -> None:
-        ctx = mp.get_context("spawn")
+        ctx = mp.get_context(START_METHOD)
         parent, child = ctx.Pipe()
         self._conn = parent
         self._proc = ctx.Process(target=_worker_main, args=(child, self.receiver.address, self.key, self.camera),

@@ -45,7 +45,7 @@ from urs6_pin.sim import BaseMotion, Simulator
 from urs6_pin.vision import Camera
 
 from .state import StateEstimator
-from .vision_guided import MARKER_ID, MARKER_LENGTH, MARKER_PLATE, VisionGuidedController, marker_on_platform
+from .vision_guided import VisionGuidedController, marker_on_platform
 from .vision_link import CameraConfig, SimulatedVision
 
 __all__ = ["WORLD_GRAVITY", "VisionScene", "default_scene", "OperatorMotion", "ARM_AXIS", "ARM_AXIS_POINT",
@@ -104,8 +104,9 @@ class VisionScene:
 
     def camera_config(self, **kw) -> CameraConfig:
         """The :class:`~controllers.vision_link.CameraConfig` of this camera and marker."""
-        return CameraConfig.of(self.camera, marker_id=MARKER_ID, marker_length=MARKER_LENGTH,
-                               plate_size=MARKER_PLATE, **kw)
+        mk = self.design.marker
+        return CameraConfig.of(self.camera, marker_id=mk.marker_id, marker_length=mk.marker_length,
+                               plate_size=mk.plate_size, dictionary=mk.dictionary, **kw)
 
 
 def default_scene(design: Design, *, taught_offset=(0.01, 0.01, 0.0), distance: float = 0.55,
@@ -192,9 +193,9 @@ def moving_base_motion(start: float = 0.3) -> OperatorMotion:
 
 
 def pushed_too_far_motion(start: float = 0.3, push: float = 0.07) -> OperatorMotion:
-    """The base pushed ``push`` m along +X_W in 1.2 s: the target of P then lies ~8 cm from home, outside
-    the 10 cm sphere."""
-    return OperatorMotion([(start, (0.0, 0.0, 0.0), 0.0), (start + 1.2, (push, 0.0, 0.0), 0.0)])
+    """The base pushed ``push`` m along -X_W (towards the camera) in 1.2 s: the target of P then lies
+    ``push`` + 1 cm along +X_B from home (8 cm for the default), outside the 10 cm sphere."""
+    return OperatorMotion([(start, (0.0, 0.0, 0.0), 0.0), (start + 1.2, (-push, 0.0, 0.0), 0.0)])
 
 
 def base_gravity(motion: BaseMotion, world_gravity=WORLD_GRAVITY):
