@@ -52,6 +52,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from urs6_pin.contact import HoleBlock
 from urs6_pin.design import Design
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.sim import BaseMotion, Simulator
@@ -67,7 +68,7 @@ from .vision_link import SimulatedVision
 from .vision_scene import OperatorMotion, VisionScene, base_gravity, block_contact, default_scene
 
 __all__ = ["DemoSettings", "DemoResult", "run_demo", "OPERATOR_WAYPOINTS", "summary_lines", "write_plots",
-           "write_replay", "PHASES"]
+           "write_replay", "draw_scene", "operator_end_pose", "block_gap", "PHASES", "PHASE_TITLES"]
 
 PHASES = ("operator", "approach", "insertion")
 PHASE_TITLES = {"operator": "operator brings the base near the task", "approach": "vision-guided approach",
@@ -112,8 +113,9 @@ class DemoResult:
     ``phases`` ``{name: (t_start, t_end)}`` s; ``insertion_time`` (s, when the encoders saw the peg go in;
     NaN if not); ``tip_depth`` and ``tip_radial`` (m, the peg tip in the hole's frame at the end);
     ``marker_error`` (m, true, camera frame, at the end of the approach) and ``measured_marker_error`` (what
-    vision saw then); ``peak_torque`` (Nm), ``peak_current`` (A); ``qp_saturation``, ``drive_saturation``,
-    ``stop_ticks`` (ticks with a limit hit); ``fault``; ``link`` (the receiver's counters), ``worker``
+    vision saw then); ``peak_torque`` (Nm), ``peak_current`` (A); ticks with a limit hit: ``qp_saturation``
+    (the limit layer held a motor at its torque or current limit), ``qp_rate`` (at the torque-rate limit
+    only), ``drive_saturation`` (the drive clipped a current), ``stop_ticks`` (a motor touched an end stop); ``fault``; ``link`` (the receiver's counters), ``worker``
     (vision worker times); ``peak_contact_force`` (N); ``log``: arrays (``t``, ``phase``, ``error`` (N, 3),
     ``position``, ``desired`` (N, 3), ``torques``, ``currents`` (N, 6), ...); ``replay``: the frames kept
     for the replay; ``wall_s`` the run's wall time."""
@@ -128,6 +130,7 @@ class DemoResult:
     peak_torque: float
     peak_current: float
     qp_saturation: int
+    qp_rate: int
     drive_saturation: int
     stop_ticks: int
     fault: str | None
@@ -162,6 +165,7 @@ class _Log:
         z3, z6 = (lambda: np.full((n, 3), np.nan)), (lambda: np.zeros((n, 6)))
         self.a = dict(t=np.zeros(n), phase=np.zeros(n, np.int8), error=z3(), position=z3(), dkp=z3(), desired=z3(),
                       vision_target=z3(), torques=z6(), currents=z6(), qp_saturated=np.zeros(n, bool),
+                      qp_rate=np.zeros(n, bool),
                       drive_saturated=np.zeros(n, bool), at_stop=np.zeros(n, bool), measured_error=np.full(n, np.nan),
                       impedance=z6(), wrench_estimate=np.full((n, 6), np.nan), contact=z6(), tip=z3(),
                       pose=np.full((n, 4, 4), np.nan), tick_s=np.zeros(n))
@@ -293,7 +297,8 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
                      tip_depth=depth, tip_radial=radial,
                      peak_torque=float(np.abs(arrays["torques"]).max(initial=0.0)),
                      peak_current=float(np.abs(arrays["currents"]).max(initial=0.0)),
-                     qp_saturation=int(arrays["qp_saturated"].sum()), drive_saturation=int(arrays["drive_saturated"].sum()),
+                     qp_saturation=int(arrays["qp_saturated"].sum()), qp_rate=int(arrays["qp_rate"].sum()),
+                     drive_saturation=int(arrays["drive_saturated"].sum()),
                      stop_ticks=int(arrays["at_stop"].sum()), fault=ctl.fault, link=link, worker=worker,
                      peak_contact_force=float(np.linalg.norm(arrays["contact"][:, :3], axis=1).max(initial=0.0)),
                      log=arrays, settings=s, scene=scene, replay=replay,
@@ -334,7 +339,9 @@ def _record(log: _Log, k: int, t: float, phase: int, sim, ctl, vgc, rcc, scene, 
         a["vision_target"][k] = vgc.target
     a["measured_error"][k] = vgc.measured_error
     a["torques"][k], a["currents"][k] = ctl.torques, ctl.currents
-    a["qp_saturated"][k] = bool(np.any(ctl.saturated))
+    sat = ctl.saturated
+    at_box = sat & (np.abs(ctl.torques) >= 0.99 * design.motor.continuous_torque)   # below it only the rate binds
+    a["qp_saturated"][k], a["qp_rate"][k] = bool(np.any(at_box)), bool(np.any(sat & ~at_box))
     a["drive_saturated"][k], a["at_stop"][k] = bool(np.any(sim.saturated)), bool(np.any(sim.at_stop))
     a["tick_s"][k] = ctl.tick_s
     if ctl is rcc:
@@ -378,9 +385,10 @@ def summary_lines(r: DemoResult, design: Design) -> list[str]:
         f"  peak torque {r.peak_torque:.2f} Nm (motor limits {m.continuous_torque:g} Nm continuous, {m.peak_torque:g} Nm "
         f"peak); peak current {r.peak_current:.2f} A (drive {dr.continuous_current:g} A continuous, "
         f"{dr.peak_current:g} A peak)",
-        f"  limit hits: QP saturation {r.qp_saturation} ticks, drive saturation {r.drive_saturation} ticks, "
-        f"end stops {r.stop_ticks} ticks" + (" (none)" if r.qp_saturation + r.drive_saturation + r.stop_ticks == 0
-                                           else ""),
+        f"  limit hits: torque/current limits (QP saturation) {r.qp_saturation} ticks, drive saturation "
+        f"{r.drive_saturation} ticks, end stops {r.stop_ticks} ticks"
+        + (" (none)" if r.qp_saturation + r.drive_saturation + r.stop_ticks == 0 else "")
+        + f"; torque-rate limit binding {r.qp_rate} ticks",
         f"  faults: {r.fault or 'none'}",
         f"  peak contact force {r.peak_contact_force:.1f} N",
         f"  vision link (UDP 127.0.0.1): {lk.get('accepted', 0)} packets accepted of {lk.get('received', 0)}; "
@@ -458,28 +466,34 @@ def write_plots(r: DemoResult, out) -> list:
     return paths
 
 
-def write_replay(r: DemoResult, design: Design, path, view=None):
-    """The HTML replay of the run (:class:`urs6_pin.viewer.ReplayRecorder`), base frame: the robot, the
-    target, the hole block and the camera where they are once the operator has stopped.  Returns the path,
-    or None when this installation has no ``urs6_pin.viewer``.
+def operator_end_pose(scene: VisionScene):
+    """The base pose (world frame) where the operator stops (:data:`OPERATOR_WAYPOINTS`)."""
+    op = OperatorMotion(OPERATOR_WAYPOINTS, reference=scene.reference_base)
+    return op.pose(op.end_time)
 
-    HOOK: ``urs6_pin.viewer`` (RobotViewer, ReplayRecorder) comes with the viewer branch; until it is merged
-    this returns None and ``urs6 demo`` says so."""
-    try:
-        from urs6_pin.viewer import ReplayRecorder, RobotViewer
-    except ImportError:
-        return None
+
+def draw_scene(view, scene: VisionScene) -> None:
+    """Draw the hole block and the camera's frustum in a :class:`urs6_pin.viewer.RobotViewer` (base frame:
+    where they are once the operator has stopped)."""
+    base = operator_end_pose(scene)
+    b = scene.block
+    view.show_block(HoleBlock(base.actInv(b.pose), b.size, b.hole_diameter, b.chamfer_size, b.chamfer_angle,
+                              b.hole_depth, b.segments))
+    cam = scene.camera
+    fov = tuple(math.degrees(2.0 * math.atan(0.5 * n / f)) for n, f in zip(cam.size, (cam.K[0, 0], cam.K[1, 1])))
+    view.show_camera("camera", base.actInv(scene.camera_pose), fov=fov, depth=0.1)
+
+
+def write_replay(r: DemoResult, design: Design, path, view=None):
+    """The HTML replay of the run (:class:`urs6_pin.viewer.ReplayRecorder`), base frame: the robot and its
+    commanded pose (frame "target"), the hole block and the camera where they are once the operator has
+    stopped (:func:`draw_scene`).  ``view``: a viewer to record with (the live one), else a server-less one.
+    Returns the path written."""
+    from urs6_pin.viewer import ReplayRecorder, RobotViewer
     own = view is None
     view = RobotViewer(design, server=False) if own else view
     try:
-        scene = r.scene
-        final_base = r.replay[-1][2] if r.replay else scene.reference_base
-        view.show_block(type(scene.block)(final_base.actInv(scene.block.pose), scene.block.size,
-                                          scene.block.hole_diameter, scene.block.chamfer_size,
-                                          scene.block.chamfer_angle, scene.block.hole_depth, scene.block.segments))
-        cam = scene.camera
-        fov = tuple(math.degrees(2.0 * math.atan(0.5 * n / f)) for n, f in zip(cam.size, (cam.K[0, 0], cam.K[1, 1])))
-        view.show_camera("camera", final_base.actInv(scene.camera_pose), fov=fov, depth=0.1)
+        draw_scene(view, r.scene)
         rec = ReplayRecorder(view, fps=REPLAY_FPS)
         for t, pose, _base, desired in r.replay:
             rec.frame(t, pose=pose, frames={"target": desired if desired is not None else pose})

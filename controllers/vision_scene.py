@@ -214,6 +214,7 @@ class TrackingRun:
     (N, 3) true P; ``command``, ``command_velocity``, ``command_acceleration``, ``command_jerk`` (N, 3) the
     generator's; ``target`` and ``raw_target`` (N, 3) the controller's (NaN before the first packet);
     ``true_target`` (N, 3) the truth for the base's current pose; ``tracking``, ``clamped`` (N,) bool;
+    ``pose`` (N, 4, 4) the true platform pose (base frame);
     ``torques``, ``currents`` (N, 6); ``qp_saturated``, ``drive_saturated``, ``at_stop`` (N,) bool (any
     motor); ``tick_s`` (N,) the controller's computing time; ``base_stop`` (s) when the operator stopped;
     ``counters`` of the link; ``worker_stats``; ``fault``."""
@@ -229,6 +230,7 @@ class TrackingRun:
     true_target: np.ndarray
     tracking: np.ndarray
     clamped: np.ndarray
+    pose: np.ndarray
     torques: np.ndarray
     currents: np.ndarray
     qp_saturated: np.ndarray
@@ -279,6 +281,7 @@ def run_tracking(design: Design, motion: OperatorMotion | None, duration: float,
     sim = Simulator(design, dt=1e-3, substeps=substeps, world_gravity=scene.world_gravity, base_motion=base,
                     initial_pose=start)
     n = int(round(duration / sim.dt))
+    poses = np.full((n, 4, 4), np.nan)
     rows = {k: np.full((n, 3), np.nan) for k in ("error", "position", "command", "command_velocity",
                                                   "command_acceleration", "command_jerk", "target", "raw_target",
                                                   "true_target")}
@@ -302,7 +305,7 @@ def run_tracking(design: Design, motion: OperatorMotion | None, duration: float,
             T_WB, T_BP = sim.base_pose, sim.platform_pose
             t_arr[k] = t
             rows["error"][k] = scene.marker_error(T_WB, T_BP)
-            rows["position"][k] = T_BP.translation
+            rows["position"][k], poses[k] = T_BP.translation, T_BP.homogeneous
             rows["command"][k], rows["command_velocity"][k] = g.position, g.velocity
             rows["command_acceleration"][k], rows["command_jerk"][k] = g.acceleration, g.jerk
             if ctl.target is not None:
@@ -319,7 +322,7 @@ def run_tracking(design: Design, motion: OperatorMotion | None, duration: float,
         counters = vision.receiver.counters.as_dict()
     cut = slice(0, k_end)
     return TrackingRun(t=t_arr[cut], **{k: v[cut] for k, v in rows.items()}, **{k: v[cut] for k, v in flags.items()},
-                       torques=torques[cut], currents=currents[cut], tick_s=tick_s[cut],
+                       pose=poses[cut], torques=torques[cut], currents=currents[cut], tick_s=tick_s[cut],
                        base_stop=motion.end_time if motion is not None else 0.0, counters=counters,
                        worker_stats=vision.worker_stats.summary() if vision.worker_stats else {}, fault=ctl.fault)
 

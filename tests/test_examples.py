@@ -13,7 +13,8 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = {"position_control": ["position_circle", "position_pick-and-place"],
             "rcc_compliance": ["rcc_return"],
             "sensorless_wrench": ["sensorless_wrench"],
-            "peg_in_hole": ["figure_14"]}
+            "peg_in_hole": ["figure_14"],
+            "vision_tracking": ["vision_tracking"]}
 
 
 def children_of(pid: int) -> set[int]:
@@ -31,8 +32,11 @@ def children_of(pid: int) -> set[int]:
 
 
 def run_example(name, *args, timeout=300):
+    # this checkout's packages first: a script's own folder heads sys.path, and an editable install made
+    # from another checkout would otherwise supply urs6_pin and controllers
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
     return subprocess.run([sys.executable, str(ROOT / "examples" / f"{name}.py"), *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)
+                          capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL, env=env)
 
 
 @pytest.mark.parametrize("name", sorted(EXAMPLES))

@@ -108,12 +108,8 @@ def _positive_float(text: str) -> float:
 
 def _live_viewer(design: Design):
     """A RobotViewer serving meshcat on 127.0.0.1 (nothing waits for a browser), or None with a note when
-    this installation has no viewer or the server cannot start."""
-    try:
-        from .viewer import RobotViewer
-    except ImportError:
-        print("viewer: urs6_pin.viewer is not installed here: no live view (the run and its plots go on)")
-        return None
+    the server cannot start (the demo goes on without it)."""
+    from .viewer import RobotViewer
     try:
         view = RobotViewer(design, open=False)
     except Exception as e:              # noqa: BLE001 - a viewer problem must not stop the demo
@@ -130,11 +126,14 @@ def cmd_demo(args) -> int:
     import shutil
 
     from controllers import demo
+    from controllers.vision_scene import default_scene
     d = _design(args.design)
     out = Path(args.out)
     print(f"urs6 demo: design {d.name!r}, seed {args.seed}; the robot on its side on a passive arm, a fixed "
           f"camera, a hole block fixed in the world (simulated)")
     view = None if args.no_viewer else _live_viewer(d)
+    if view is not None:
+        demo.draw_scene(view, default_scene(d, block=True))
     titles = demo.PHASE_TITLES
 
     def on_phase(name, t):
@@ -159,10 +158,7 @@ def cmd_demo(args) -> int:
         shutil.copyfile(paths[0], args.plot)
         paths.append(Path(args.plot))
     print("wrote " + ", ".join(str(p) for p in [*paths, summary]))
-    if replay is None:
-        print("replay: not written: this installation has no urs6_pin.viewer (HOOK: controllers.demo.write_replay)")
-    else:
-        print(f"replay: {replay} (open it in a browser; no server needed)")
+    print(f"replay: {replay} (open it in a browser; no server needed)")
     if not r.success:
         print(f"urs6 demo: failed: {r.message}", file=sys.stderr)
         return 1
