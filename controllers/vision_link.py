@@ -131,7 +131,6 @@ class _Worker:
 
     def process(self, k: int, t: float, T, hidden: bool) -> None:
         """Frame ``k`` captured at ``t`` (s) with the marker at ``T`` (4x4, camera frame; None: not in front)."""
-        from urs6_pin.exceptions import InvalidInput as _Invalid
         st = self.stats
         st.frames += 1
         pose, quality = None, math.nan
@@ -142,7 +141,7 @@ class _Worker:
                 t0 = time.perf_counter()
                 try:
                     img = self.vcam.render(np.asarray(T, dtype=float), blur=self.cfg.blur, noise=self.cfg.noise)
-                except _Invalid:                  # facing away or behind the camera: nothing to see
+                except InvalidInput:              # facing away or behind the camera: nothing to see
                     img = None
                 t1 = time.perf_counter()
                 if img is not None:
@@ -246,7 +245,7 @@ class SimulatedVision:
         if mode not in ("process", "inprocess"):
             raise InvalidInput(f"mode must be 'process' or 'inprocess', got {mode!r}")
         if link not in ("udp", "direct") or (mode == "process" and link != "udp"):
-            raise InvalidInput(f"link must be 'udp' (or 'direct' in process mode 'inprocess'), got {link!r}")
+            raise InvalidInput(f"link must be 'udp', or 'direct' with mode='inprocess'; got {link!r} with {mode!r}")
         for name, v in (("period_ticks", period_ticks), ("latency_ticks", latency_ticks)):
             if not (isinstance(v, int) and v >= 1):
                 raise InvalidInput(f"{name} must be an integer >= 1, got {v!r}")
