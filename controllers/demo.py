@@ -110,15 +110,15 @@ class DemoSettings:
 @dataclass
 class DemoResult:
     """What a demo run did.  ``success`` (truth, module docstring), ``message`` (one line when it failed);
-    ``phases`` ``{name: (t_start, t_end)}`` s; ``insertion_time`` (s, when the encoders saw the peg go in;
-    NaN if not); ``tip_depth`` and ``tip_radial`` (m, the peg tip in the hole's frame at the end);
-    ``marker_error`` (m, true, camera frame, at the end of the approach) and ``measured_marker_error`` (what
-    vision saw then); ``peak_torque`` (Nm), ``peak_current`` (A); ticks with a limit hit: ``qp_saturation``
-    (the limit layer held a motor at its torque or current limit), ``qp_rate`` (at the torque-rate limit
-    only), ``drive_saturation`` (the drive clipped a current), ``stop_ticks`` (a motor touched an end stop); ``fault``; ``link`` (the receiver's counters), ``worker``
-    (vision worker times); ``peak_contact_force`` (N); ``log``: arrays (``t``, ``phase``, ``error`` (N, 3),
-    ``position``, ``desired`` (N, 3), ``torques``, ``currents`` (N, 6), ...); ``replay``: the frames kept
-    for the replay; ``wall_s`` the run's wall time."""
+    ``phases`` ``{name: (t_start, t_end)}`` s; ``insertion_time`` (s, when the encoders saw the peg go in; NaN if
+    not); ``tip_depth`` and ``tip_radial`` (m, the peg tip in the hole's frame at the end); ``marker_error`` (m,
+    true, camera frame, at the end of the approach) and ``measured_marker_error`` (what vision saw then);
+    ``peak_torque`` (Nm), ``peak_current`` (A); ticks with a limit hit: ``qp_saturation`` (the limit layer held a
+    motor at its torque or current limit), ``qp_rate`` (at the torque-rate limit only), ``drive_saturation`` (the
+    drive clipped a current), ``stop_ticks`` (a motor touched an end stop); ``fault``; ``link`` (the receiver's
+    counters), ``worker`` (vision worker times); ``peak_contact_force`` (N); ``log``: arrays (``t``, ``phase``,
+    ``error`` (N, 3), ``position``, ``desired`` (N, 3), ``torques``, ``currents`` (N, 6), ...); ``replay``: the
+    frames kept for the replay; ``wall_s`` the run's wall time."""
     success: bool
     message: str
     phases: dict
@@ -271,7 +271,8 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
             if k % every == 0:
                 replay.append((t, sim.platform_pose, sim.base_pose, ctl.desired_pose_now))
                 if on_frame:
-                    on_frame(t, sim.platform_pose, {"target": ctl.desired_pose_now or sim.platform_pose})
+                    d_now = ctl.desired_pose_now
+                    on_frame(t, sim.platform_pose, {"target": sim.platform_pose if d_now is None else d_now})
             k += 1
             if ctl.fault is not None:
                 message = f"controller fault: {ctl.fault}"
@@ -359,7 +360,8 @@ def _insertion_runlog(arrays: dict, sel: np.ndarray) -> RunLog:
                   theta=np.zeros((n, 6)), theta_dot=np.zeros((n, 6)), torques=f["torques"], currents=f["currents"],
                   saturated=np.zeros((n, 6), bool), fallback=np.zeros(n, bool), wrench_estimate=f["wrench_estimate"],
                   true_wrench=f["contact"], at_stop=None, tick_s=f["tick_s"],
-                  extra={"target": f["desired"], "impedance_wrench": f["impedance"], "contact_force": f["contact"][:, :3]})
+                  extra={"target": f["desired"], "impedance_wrench": f["impedance"],
+                         "contact_force": f["contact"][:, :3]})
 
 
 # ------------------------------------------------------------------ reporting
@@ -382,9 +384,9 @@ def summary_lines(r: DemoResult, design: Design) -> list[str]:
         f"  inserted at t = {r.insertion_time:.2f} s" if math.isfinite(r.insertion_time) else "  not inserted",
         f"  final marker error (camera frame, end of the approach): {r.marker_error * 1e3:.2f} mm true, "
         f"{r.measured_marker_error * 1e3:.2f} mm as vision measured it",
-        f"  peak torque {r.peak_torque:.2f} Nm (motor limits {m.continuous_torque:g} Nm continuous, {m.peak_torque:g} Nm "
-        f"peak); peak current {r.peak_current:.2f} A (drive {dr.continuous_current:g} A continuous, "
-        f"{dr.peak_current:g} A peak)",
+        f"  peak torque {r.peak_torque:.2f} Nm (motor limits {m.continuous_torque:g} Nm continuous, "
+        f"{m.peak_torque:g} Nm peak); peak current {r.peak_current:.2f} A (drive {dr.continuous_current:g} A "
+        f"continuous, {dr.peak_current:g} A peak)",
         f"  limit hits: torque/current limits (QP saturation) {r.qp_saturation} ticks, drive saturation "
         f"{r.drive_saturation} ticks, end stops {r.stop_ticks} ticks"
         + (" (none)" if r.qp_saturation + r.drive_saturation + r.stop_ticks == 0 else "")

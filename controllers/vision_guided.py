@@ -168,11 +168,10 @@ class PoseHistory:
             i = (k - j) % self.capacity
             ti = self._t[i]
             if ti <= t:
-                i1 = (i + 1) % self.capacity
-                t1 = self._t[i1]
-                a = (t - ti) / (t1 - ti) if t1 > ti else 0.0
-                if a <= self.tolerance:
+                if t - ti <= self.tolerance:
                     return pin.SE3(self._R[i].copy(), self._p[i].copy())
+                i1 = (i + 1) % self.capacity
+                a = (t - ti) / (self._t[i1] - ti)
                 R0 = self._R[i]
                 R = R0 @ pin.exp3(a * pin.log3(R0.T @ self._R[i1]))
                 return pin.SE3(R, (1.0 - a) * self._p[i] + a * self._p[i1])
@@ -185,27 +184,25 @@ class OnlineTrajectory:
     :mod:`controllers.trajectory`'s kind (``sample(t) -> (pose, twist, twist_dot)``, here the generator's
     current state whatever ``t``) whose target changes while it runs.
 
-    ``max_speed`` (m/s), ``max_acceleration`` (m/s^2), ``max_jerk`` (m/s^3) are bounds on the *norms* of
-    the Cartesian velocity, acceleration and jerk of P.  ruckig bounds each axis, so each new target sets
-    the per-axis limits to ``limit * w_i`` with ``|w| = 1``: a box whose corner lies on the sphere of the
-    limit, so that every vector in it has a norm within the limit.  ``w`` leans towards the target
-    direction ``u`` and keeps room for the current state: ``w_i = sqrt(c_i^2 + beta u'_i^2)`` with ``c_i =
-    max(|v_i| / v_max, |a_i| / a_max, |v_i + a_i |a_i| / (2 j_i)| / v_max)`` (the box holds the present
-    velocity and acceleration and the velocity reached while the jerk limit ``j_i`` brings the acceleration
-    to zero, so ruckig never has to brake a state beyond its limits), ``u'_i = max(|u_i|, min_share)`` and ``beta`` making
-    ``|w| = 1``.  From rest ``w = u'``: each axis's limits and displacement are the same profile scaled by
-    ``u_i``, so with the axes unsynchronised (ruckig's ``Synchronization.No``) they finish together, the
-    move is a straight line and its speed reaches the limit; while moving, the box follows the new
-    direction as the state allows (time synchronisation would stretch every axis to the slowest one).
-    When the velocity and the acceleration point in different directions near both limits (``|c| > 1``)
-    no unit box holds both: the present box (which holds the state: ruckig keeps a state that starts
-    within its limits within them) is kept until a later target (``kept_limits`` counts these).  So the
-    norms never exceed their limits (to rounding).  ``min_share``
-    (0.1) keeps a tenth of the limits across the direction of motion for a target that moves sideways.
-    A move shorter than ``straight_min`` (5 mm: corrections, the vision target's jitter) uses the
-    isotropic direction ``(1, 1, 1) / sqrt 3`` instead: a box turned towards each small random step would
-    leave a tenth of the limits across it and the corrections would ring (measured: 2.1 mm against 0.7 mm
-    of marker error in the hold after a moving base, tests/test_vision_guided.py).
+    ``max_speed`` (m/s), ``max_acceleration`` (m/s^2), ``max_jerk`` (m/s^3) are bounds on the *norms* of the
+    Cartesian velocity, acceleration and jerk of P.  ruckig bounds each axis, so each new target sets the per-axis
+    limits to ``limit * w_i`` with ``|w| = 1``: a box whose corner lies on the sphere of the limit, so that every
+    vector in it has a norm within the limit.  ``w`` leans towards the target direction ``u`` and keeps room for the
+    current state: ``w_i = sqrt(c_i^2 + beta u'_i^2)`` with ``c_i = max(|v_i| / v_max, |a_i| / a_max, |v_i + a_i
+    |a_i| / (2 j_i)| / v_max)`` (the box holds the present velocity and acceleration and the velocity reached while
+    the jerk limit ``j_i`` brings the acceleration to zero, so ruckig never has to brake a state beyond its limits),
+    ``u'_i = max(|u_i|, min_share)`` and ``beta`` making ``|w| = 1``.  From rest ``w = u'``: each axis's limits and
+    displacement are the same profile scaled by ``u_i``, so with the axes unsynchronised (ruckig's
+    ``Synchronization.No``) they finish together, the move is a straight line and its speed reaches the limit; while
+    moving, the box follows the new direction as the state allows (time synchronisation would stretch every axis to
+    the slowest one). When the velocity and the acceleration point in different directions near both limits (``|c| >
+    1``) no unit box holds both: the present box (which holds the state: ruckig keeps a state that starts within its
+    limits within them) is kept until a later target (``kept_limits`` counts these).  So the norms never exceed
+    their limits (to rounding).  ``min_share`` (0.1) keeps a tenth of the limits across the direction of motion for
+    a target that moves sideways. A move shorter than ``straight_min`` (5 mm: corrections, the vision target's
+    jitter) uses the isotropic direction ``(1, 1, 1) / sqrt 3`` instead: a box turned towards each small random step
+    would leave a tenth of the limits across it and the corrections would ring (measured: 2.1 mm against 0.7 mm of
+    marker error in the hold after the moving base of tests/test_vision_guided.py, seed 3).
 
     :meth:`set_target` (position control to rest at a point), :meth:`hold` (velocity control to zero: stop
     under the limits, stay), :meth:`step` (advance one period ``dt``).  State: ``position``, ``velocity``,
@@ -397,9 +394,9 @@ class VisionGuidedController(PositionController):
         if T_B_P is None:
             self.unmatched += 1
             return
-        T_B_C = T_B_P * self.marker_pose * sample.pose.inverse()
+        T_B_C = camera_in_base(T_B_P, self.marker_pose, sample.pose)
         m_target = self.marker_target.translation
-        raw = T_B_C.act(m_target) - self.rotation @ self.marker_pose.translation
+        raw = target_platform_position(T_B_C, m_target, self.marker_pose, self.rotation)
         self.target, self.clamped = clamp_to_sphere(raw, self.centre, self.sphere_radius)
         self.clamped_packets += self.clamped
         d = sample.pose.translation - m_target

@@ -74,9 +74,9 @@ class CameraConfig:
     """What the vision worker needs (plain data: it crosses to the worker process).
 
     ``K`` (3, 3) and ``dist`` of the camera (:class:`urs6_pin.vision.Camera`), ``size`` (w, h) px;
-    ``marker_id``, ``marker_length`` and ``plate_size`` (m) and ``dictionary`` (OpenCV's name) of the marker; ``blur`` (px) and ``noise``
-    (grey levels) of the renderer; ``seed`` of the renderer's noise and background; ``render`` False: the
-    ideal camera (the true pose is the measurement)."""
+    ``marker_id``, ``marker_length`` and ``plate_size`` (m) and ``dictionary`` (OpenCV's name) of the
+    marker; ``blur`` (px) and ``noise`` (grey levels) of the renderer; ``seed`` of the renderer's noise
+    and background; ``render`` False: the ideal camera (the true pose is the measurement)."""
     K: tuple
     dist: tuple
     size: tuple
@@ -335,8 +335,9 @@ class SimulatedVision:
             t, pose, q = self._worker.take(frame)
             if self.link == "direct":
                 self._direct_seq += 1
-                self.receiver.deliver(encode_packet(self.key, self._direct_seq, t, pose, marker_id=self.camera.marker_id,
-                                                    visible=pose is not None, quality=q))
+                self.receiver.deliver(encode_packet(self.key, self._direct_seq, t, pose,
+                                                    marker_id=self.camera.marker_id, visible=pose is not None,
+                                                    quality=q))
                 return
             sent = self._sender.send(pose, t, self.camera.marker_id, visible=pose is not None,
                                      quality=q) is not None

@@ -63,8 +63,8 @@ for name, r in runs.items():
     c = r.counters
     print(f"  {name}: {c['accepted']} packets, {c['stale']} stale, {c['marker_lost']} lost; peak torque "
           f"{np.abs(r.torques).max():.2f} Nm; QP saturation {int(r.qp_saturated.sum())} ticks; vision "
-          f"render {1e3 * r.worker_stats['render_median_s']:.1f} ms, detect {1e3 * r.worker_stats['detect_median_s']:.1f}"
-          f" ms median")
+          f"render {1e3 * r.worker_stats['render_median_s']:.1f} ms, detect "
+          f"{1e3 * r.worker_stats['detect_median_s']:.1f} ms median")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
