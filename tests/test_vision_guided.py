@@ -253,3 +253,34 @@ def test_a_vision_process_is_stopped_even_when_the_run_fails(design):
             assert v.pid in children()
             raise RuntimeError("boom")
     assert children() == before
+
+
+def test_the_marker_plate_clears_the_hole_block_around_the_insertion(design):
+    """The plate (design.marker, behind the marker face) against the block (a box of its outer size) for the
+    peg anywhere within 6 mm of the hole's axis, from 10 mm short of the face to 15 mm inside, the base
+    turned by up to 5 deg about the arm's axis (coal distances)."""
+    import coal
+    sc = vs.default_scene(design)
+    mk, b = design.marker, sc.block
+    plate = coal.Box(mk.plate_size, mk.plate_size, mk.plate_thickness)
+    block = coal.Box(*b.size)
+    T_K_box = pin.SE3(np.eye(3), np.array([0.0, 0.0, -0.5 * b.size[2]]))
+    T_M_plate = pin.SE3(np.eye(3), np.array([0.0, 0.0, -0.5 * mk.plate_thickness]))
+    W_block = b.pose * T_K_box
+    req, res = coal.DistanceRequest(), coal.DistanceResult()
+    smallest = np.inf
+    for angle in np.radians([-5.0, 0.0, 5.0]):
+        base = vs.OperatorMotion([(0.0, (0.0, 0.0, 0.0), angle)]).pose(0.0)
+        for dx in (-0.006, 0.0, 0.006):
+            for dy in (-0.006, 0.0, 0.006):
+                for dz in (-0.010, 0.003, 0.018):           # along the tool axis from the taught pose
+                    # the platform whose peg tip is at the hole axis + (dx, dy), dz past the taught pose
+                    tip_W = b.pose.act(np.array([dx, dy, 0.003 - dz]))
+                    R_W = base.rotation @ design.home.rotation
+                    P_W = pin.SE3(R_W, tip_W - R_W @ np.array([0.0, 0.0, design.shapes.tool_length]))
+                    W_plate = P_W * vg.marker_on_platform(design) * T_M_plate
+                    res.clear()
+                    d = coal.distance(plate, coal.Transform3s(W_plate.rotation, W_plate.translation), block,
+                                      coal.Transform3s(W_block.rotation, W_block.translation), req, res)
+                    smallest = min(smallest, d)
+    assert smallest > 0.02                                              # 31 mm measured
