@@ -38,12 +38,15 @@ of simulated time): frames captured then show no marker (packets with
 
 Use as a context manager (or call :meth:`SimulatedVision.close`): it stops
 the worker process (a stop message, ``join`` with a timeout, ``terminate``
-if needed) and closes every socket.
+if needed) and closes every socket.  A worker whose parent was killed
+outright ends by itself within a second (the pipe closes, or its parent
+process changes).
 """
 from __future__ import annotations
 
 import math
 import multiprocessing as mp
+import os
 import select
 import sys
 import time
@@ -158,16 +161,23 @@ class _Worker:
         return self.results.pop(k)
 
 
-def _worker_main(conn, address, key: bytes, cfg: CameraConfig) -> None:
-    """The vision process: frame requests in from ``conn``, packets out over UDP to ``address``."""
+def _worker_main(conn, parent_end, address, key: bytes, cfg: CameraConfig) -> None:
+    """The vision process: frame requests in from ``conn``, packets out over UDP to ``address``.  It ends
+    on a stop message, when the pipe closes, or when its parent dies (checked every second)."""
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)      # Ctrl-C is the parent's to handle; it stops us
+    if parent_end is not None:                        # forked: our copy of the parent's end would keep the
+        parent_end.close()                            # pipe open after the parent died
+    parent = os.getppid()
     try:
         worker = _Worker(cfg)
         with PoseSender(tuple(address), key, start_sequence=1) as tx:
             conn.send(("ready",))
             while True:
                 try:
+                    while not conn.poll(1.0):
+                        if os.getppid() != parent:    # orphaned: the parent was killed
+                            return
                     msg = conn.recv()
                 except (EOFError, OSError):           # the parent went away
                     return
@@ -276,8 +286,9 @@ class SimulatedVision:
         ctx = mp.get_context(START_METHOD)
         parent, child = ctx.Pipe()
         self._conn = parent
-        self._proc = ctx.Process(target=_worker_main, args=(child, self.receiver.address, self.key, self.camera),
-                                 name="urs6-vision", daemon=True)
+        forked = START_METHOD == "fork"
+        self._proc = ctx.Process(target=_worker_main, args=(child, parent if forked else None, self.receiver.address,
+                                                            self.key, self.camera), name="urs6-vision", daemon=True)
         self._proc.start()
         child.close()
         msg = self._recv(START_TIMEOUT, "start")

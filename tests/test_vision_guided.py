@@ -284,3 +284,35 @@ def test_the_marker_plate_clears_the_hole_block_around_the_insertion(design):
                                       coal.Transform3s(W_block.rotation, W_block.translation), req, res)
                     smallest = min(smallest, d)
     assert smallest > 0.02                                              # 31 mm measured
+
+
+def test_the_vision_process_ends_when_its_parent_is_killed(tmp_path):
+    """A parent killed outright (no clean-up) does not leave its vision process running."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    script = tmp_path / "parent.py"
+    script.write_text(
+        "import os, signal, sys\n"
+        "import urs6_pin as u\n"
+        "from controllers import vision_scene as vs\n"
+        "from controllers.vision_link import SimulatedVision\n"
+        "v = SimulatedVision(vs.default_scene(u.Design.default()).camera_config(render=False), mode='process')\n"
+        "print(v.pid, flush=True)\n"
+        "os.kill(os.getpid(), signal.SIGKILL)\n")
+    root = Path(__file__).resolve().parents[1]
+    r = subprocess.run([sys.executable, str(script)], cwd=root, capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "PYTHONPATH": str(root)})
+    assert r.returncode == -signal.SIGKILL
+    pid = int(r.stdout.split()[0])
+
+    def running():
+        try:
+            return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] not in ("Z", "X")
+        except OSError:
+            return False
+    deadline = time.monotonic() + 10.0
+    while running() and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not running()
