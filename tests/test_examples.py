@@ -59,3 +59,16 @@ def test_an_example_with_its_live_view_serves_on_localhost_and_stops(tmp_path):
     assert r.returncode == 0, r.stderr[-3000:]
     assert re.search(r"meshcat view: http://127\.0\.0\.1:\d+/static/", r.stdout), r.stdout
     assert (tmp_path / "sensorless_wrench.png").exists() and not (tmp_path / "sensorless_wrench.html").exists()
+
+
+def test_the_offline_examples_run(tmp_path):
+    """The two examples without a view: the kinematics tour prints its
+    figures; the design trade-off, on a tiny budget, writes its plot and
+    numbers (its result then means nothing: the default budget is ~35 min
+    a force target)."""
+    r = run_example("kinematics_tour")
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "K_ii" in r.stdout and "singularity measures" in r.stdout
+    r = run_example("design_tradeoff", "--evaluations", "20", "--forces", "10", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert (tmp_path / "tradeoff.png").stat().st_size > 10_000 and (tmp_path / "tradeoff.json").exists()
