@@ -2,23 +2,141 @@
 compliance 15 cm above the effector (in front of the tool) and 15 cm below
 it.  A constant push gives the deflection the stiffness about the centre
 predicts; after it is released the platform returns with the damping ratio
-the gains and the model's inertia predict.
+the gains and the model's inertia predict.  Prints, for the README:
 
-    python examples/rcc_compliance.py [--no-viewer] [--out DIR] [--quick]
+* the steady deflection of the centre against its stiffness (centre at P,
+  15 cm above, 15 cm below), error in % of the predicted deflection;
+* the damping ratio and natural frequency of the free return (a plant
+  without Coulomb friction, no friction compensation: the impedance alone)
+  fitted to the motion, against the linearised model (the Cartesian inertia
+  J^T K^-1 M K^-1 J at P with the compliance's stiffness and damping);
+* with ``--stability``, the largest stable translational damping at a centre
+  15 cm above / below (the paper's formulation, damping at the centre), with
+  encoder-only rates and with the model-based rates (bisection, ~2 min).
+
+    python examples/rcc_compliance.py [--no-viewer] [--out DIR] [--quick] [--stability]
 """
+import math
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pinocchio as pin
+from scipy.optimize import least_squares
 
 import controllers as ctl
 import urs6_pin as u
-from controllers.rcc import compliance_errors
+from controllers.rcc import compliance_errors, damping_matrix, stiffness_matrix
+from urs6_pin.feedforward import Feedforward
 from urs6_pin.sim import Simulator
 
 from example_io import finish, open_view, parse_args, record
 
-args = parse_args(__doc__, "rcc_compliance")
+args = parse_args(__doc__, "rcc_compliance",
+                  **{"--stability": dict(action="store_true", help="measure the damping stability limits")})
 d = u.Design.default()
+
+
+def steady_deflection_error(offset):
+    """Relative error (max over axes / largest predicted) of the centre's deflection under a constant push
+    (the mean over the last second of 3 s: the encoders' quantisation makes the rest wander slowly)."""
+    c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (3, 3, 3)),
+                                  damping=((10, 10, 10), (0.03, 0.03, 0.03)), damping_at="platform")
+    sim = Simulator(d)
+    force = np.array([3.0, -2.0, 4.0, 0.0, 0.0, 0.0])
+    sim.external_wrench = force
+    log = ctl.run(sim, ctl.RCCController(d, target=d.home, compliance=c), 1.0 if args.quick else 3.0)
+    errs = [compliance_errors(pin.SE3(T), d.home, c.centre) for T in log.true_pose[-300 if args.quick else -1000:]]
+    e_t = np.mean([e[0] for e in errs], 0)
+    pose = pin.SE3(log.true_pose[-1])
+    Rc = pose.rotation @ c.centre.rotation
+    pred = (Rc.T @ -force[:3]) / c.stiffness[0]
+    return float(np.abs(e_t - pred).max() / np.abs(pred).max())
+
+
+def predicted_mode(c):
+    """(omega_n rad/s, zeta) of the linearised impedance's mode most along base X, at home."""
+    M = Feedforward(d).mass_matrix(d.home)
+    Kd, J = u.jacobians_diag(d, d.home)
+    A = J / Kd[:, None]
+    Lam = A.T @ M @ A
+    R, dd = d.home.rotation @ c.centre.rotation, d.home.rotation @ c.centre.translation
+    K, D = stiffness_matrix(c, R, dd), damping_matrix(c, R, dd)
+    S = np.block([[np.zeros((6, 6)), np.eye(6)], [-np.linalg.solve(Lam, K), -np.linalg.solve(Lam, D)]])
+    ev, vec = np.linalg.eig(S)
+    modes = [(abs(e), -e.real / abs(e), vec[:6, i]) for i, e in enumerate(ev) if e.imag > 0]
+    w, z, _ = max(modes, key=lambda m: abs(m[2][0]) / np.linalg.norm(m[2]))
+    return w, z
+
+
+def measured_mode(c):
+    """(omega_n, zeta) fitted to the free return along X after a 2 N push (friction-free plant)."""
+    sim = Simulator(d, friction=False)
+    rcc = ctl.RCCController(d, target=d.home, compliance=c, friction_compensation=False)
+    sim.external_wrench = np.array([2.0, 0, 0, 0, 0, 0])
+    x = []
+    for k in range(1300):
+        if k == 300:
+            sim.external_wrench = np.zeros(6)
+        rcc.step(sim)
+        sim.advance()
+        if k >= 300:
+            x.append(pin.log6(d.home.actInv(sim.platform_pose)).vector[0])
+    x = np.array(x)
+    t = np.arange(len(x)) * sim.dt
+
+    def residual(p):
+        a, s, wd, ph, c0 = p
+        return a * np.exp(-s * t) * np.cos(wd * t + ph) + c0 - x
+    fit = min((least_squares(residual, [x[0], 5.0, w0, 0.0, 0.0]) for w0 in np.linspace(20, 120, 11)),
+              key=lambda r: r.cost)
+    s, wd = fit.x[1], fit.x[2]
+    wn = math.hypot(s, wd)
+    return wn, s / wn
+
+
+def settles(offset, damping, model_based):
+    """True if the RCC about a centre ``offset`` m along the tool, with ``damping`` N s/m at the centre,
+    settles after a push (no fault, within 1e-2 of home after 1.1 s)."""
+    c = ctl.Compliance.along_tool(offset, damping=((damping,) * 3, (0.02,) * 3), damping_at="centre")
+    sim = Simulator(d)
+    rcc = ctl.RCCController(d, target=d.home, compliance=c,
+                            estimator=ctl.StateEstimator(d, model_based=model_based))
+    sim.external_wrench = np.array([0.5, 0.3, 0.5, 0, 0, 0])
+    for k in range(1200):
+        if k == 100:
+            sim.external_wrench = np.zeros(6)
+        rcc.step(sim)
+        if rcc.fault:
+            return False
+        sim.advance()
+    return bool(np.abs(pin.log6(d.home.actInv(sim.platform_pose)).vector).max() < 1e-2)
+
+
+def stability_limit(offset, model_based, hi=40.0, tol=0.1):
+    """The largest stable damping (N s/m) by bisection on [0, hi], to ``tol``."""
+    lo = 0.0
+    if settles(offset, hi, model_based):
+        return hi
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if settles(offset, mid, model_based) else (lo, mid)
+    return lo
+
+
+for offset, name in ((0.0, "at P"), (0.15, "15 cm above"), (-0.15, "15 cm below")):
+    print(f"steady deflection, centre {name}: {100 * steady_deflection_error(offset):.2f} % off its stiffness's "
+          f"prediction")
+for offset, name in ((0.0, "at P"), (0.15, "15 cm above")):
+    c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (10, 10, 10)),
+                                  damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
+    (wp, zp), (wm, zm) = predicted_mode(c), measured_mode(c)
+    print(f"free return, centre {name}: damping ratio {zm:.3f} (predicted {zp:.3f}, {100 * (zm / zp - 1):+.1f} %), "
+          f"natural frequency {wm:.1f} rad/s (predicted {wp:.1f}, {100 * (wm / wp - 1):+.1f} %)")
+if args.stability:
+    for model_based in (False, True):
+        rates = "model-based rates" if model_based else "encoder-only rates"
+        lims = [stability_limit(off, model_based) for off in (0.15, -0.15)]
+        print(f"largest stable damping at a centre 15 cm above / below, {rates}: {lims[0]:.2f} / {lims[1]:.2f} Ns/m")
 push = np.array([3.0, -2.0, 0.0, 0.0, 0.0, 0.0])            # N on the platform at P, base frame
 t_push, t_release = (0.8, 1.6) if args.quick else (1.5, 3.0)
 fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
