@@ -1,7 +1,11 @@
 """The sensorless estimate of the external wrench (a generalized-momentum
 observer on the motor currents and the model): a person pushes the platform
 held by the RCC impedance; the push is detected and measured, against the
-simulator's true wrench.
+simulator's true wrench.  Prints: the estimate at rest with nothing
+pushing and the detection threshold (3 times its largest value); the delay to
+detect a push that rises like a hand's; the error (mean and noise) while it is
+held; the observer's bandwidth from a step push (63 % rise time); the estimate
+in motion (the 5 cm circle at 0.1 m/s, nothing pushing), RMS and largest.
 
     python examples/sensorless_wrench.py [--no-viewer] [--out DIR] [--quick]
 """
@@ -39,12 +43,35 @@ t, est, true = np.array(log_t), np.array(est), np.array(true)
 quiet = t < 0.5
 threshold = 3 * np.linalg.norm(est[quiet][:, :3], axis=1).max()
 detected = t[np.linalg.norm(est[:, :3], axis=1) > max(threshold, 0.1)]
-held = (t > 0.5 + 0.2) & (t < 0.5 + duration / 3)
+held = (t > 0.5 + 0.2) & (t < 0.5 + duration / 3 - 0.05)         # before the release ramp
+err = est[held][:, :3] - push[:3]
 print(f"no push: estimate below {np.linalg.norm(est[quiet][:, :3], axis=1).max():.3f} N; detection threshold "
       f"{max(threshold, 0.1):.3f} N")
 print(f"push of {np.linalg.norm(push[:3]):.2f} N detected {1e3 * (detected[0] - 0.5):.0f} ms after it began; "
       f"held, estimated {est[held].mean(0)[:3].round(3)} N against {push[:3]} N "
-      f"(error {np.abs(est[held].mean(0)[:3] - push[:3]).max():.3f} N)")
+      f"(mean error {np.abs(err.mean(0)).max():.3f} N, noise {err.std(0).max():.3f} N)")
+
+# a step push: the time to 63 % of it is the observer's time constant
+sim = Simulator(d)
+observer_step = ctl.MomentumObserver(d, gain=40.0)
+rcc = ctl.RCCController(d, target=d.home, observer=observer_step)
+step_est = []
+for k in range(700):
+    sim.external_wrench = push if k >= 300 else np.zeros(6)
+    rcc.step(sim)
+    step_est.append(observer_step.wrench[:3] @ push[:3] / (push[:3] @ push[:3]))    # share of the push seen
+    sim.advance()
+rise = int(np.argmax(np.array(step_est[300:]) > 0.63)) * sim.dt
+print(f"step push: 63 % seen after {1e3 * rise:.0f} ms, bandwidth {1 / rise:.0f} rad/s (gain 40 rad/s)")
+
+# in motion, nothing pushing: what the model misses shows up as a false wrench
+circle = ctl.trajectory.lead_in(d.home, ctl.trajectory.Circle(centre=d.home, radius=0.025, speed=0.1,
+                                                              turns=0.5 if args.quick else 1))
+mlog = ctl.run(Simulator(d), ctl.PositionController(d, circle, observer=ctl.MomentumObserver(d, gain=40.0)),
+               circle.duration)
+f = np.linalg.norm(mlog.wrench_estimate[mlog.t > 0.3, :3], axis=1)
+print(f"in motion (5 cm circle at 0.1 m/s), nothing pushing: estimate {np.sqrt(np.mean(f ** 2)):.3f} N RMS, "
+      f"{f.max():.3f} N largest")
 
 fig, ax = plt.subplots(figsize=(8, 4))
 for k, name in enumerate("XYZ"):
