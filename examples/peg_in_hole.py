@@ -13,6 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pinocchio as pin
+from tqdm import tqdm
 
 import urs6_pin as u
 from controllers import peg_in_hole as ph
@@ -42,11 +43,14 @@ if args.trials:
     angle = rng.uniform(0, 2 * math.pi, args.trials)
     jobs = [((r * math.cos(a), r * math.sin(a)), k) for k, (r, a) in enumerate(zip(radius, angle))]
     with ProcessPoolExecutor(max_workers=2) as pool:
-        results = list(pool.map(trial, jobs))
+        results = list(tqdm(pool.map(trial, jobs), total=len(jobs), desc="peg-in-hole trials", unit="trial"))
     ok = [r for r in results if r[0]]
+    missed = [f"({1e3 * dx:.1f}, {1e3 * dy:.1f})" for ((dx, dy), _), r in zip(jobs, results, strict=True) if not r[0]]
     times = np.array([r[1] for r in ok])
     print(f"{len(ok)} of {len(results)} random holes within 8 mm entered; time to insert median {np.median(times):.1f} s, "
           f"max {times.max():.1f} s; peak contact force median {np.median([r[2] for r in results]):.1f} N")
+    if missed:
+        print(f"not entered within 25 s, hole offsets (mm): {', '.join(missed)}")
 
 if args.coc:
     for tilt in (2.0, 4.0):
