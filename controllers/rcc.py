@@ -25,10 +25,11 @@ at ``C = T c`` and should be at ``C* = T* c``:
 
 A translational damping ``D_t`` at a centre a distance ``d`` from P is a
 rotational damping ``D_t d^2`` about P, on a platform whose rotational
-inertia seen at the motors is small (2e-4 kg m^2 at home for the shipped
-design): with the paper's 10 Ns/m at 15 cm that is 0.225 Nm s/rad, i.e.
-``D h / I = 1.1`` at 1 kHz, near the stability limit of a sampled damper
-(see :func:`damping_stability_margin` and the README for the measured limit).
+inertia seen at the motors is small (1.7e-4 kg m^2 in tilt at home for the
+shipped design): with the paper's 10 Ns/m at 15 cm that is 0.225 Nm s/rad,
+i.e. ``D h / I = 1.5`` at 1 kHz (:func:`damping_stability_margin`), beyond
+the stability limit of a sampled damper with a one-tick delay.  The README
+gives the measured limits (``python examples/rcc_compliance.py --stability``).
 """
 from __future__ import annotations
 
