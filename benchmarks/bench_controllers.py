@@ -73,6 +73,9 @@ def estimator_times(design, sim, n):
 
 
 def dkp_times(design, n):
+    """The warm DKP on a smooth motion (2.5 cm, up to 0.8 rad/s) sampled at 1 kHz, exact angles: FastDKP
+    and the paper's DKPSolver from the previous pose, and FastDKP from the tick's guess (the previous pose
+    moved by J^-1 K dtheta, K and J of the previous solve, as controllers.state does)."""
     t = np.arange(n) * 1e-3
     p = design.home.translation + 0.025 * np.column_stack([np.sin(4.0 * t), np.sin(6.2 * t + 1), np.sin(3.4 * t)])
     w = np.column_stack([0.25 * np.sin(2.6 * t), 0.25 * np.sin(4.6 * t + 2), 0.8 * np.sin(2.2 * t)])
@@ -80,19 +83,43 @@ def dkp_times(design, n):
     theta = [u.inverse_kinematics(design, M) for M in poses]
     fast, paper = FastDKP(design), DKPSolver(design)
     out = {}
-    for name, solver, predict in (("FastDKP (6-unknown Newton on SE3), predicted guess", fast, True),
-                                  ("FastDKP, previous pose as guess", fast, False),
-                                  ("DKPSolver (paper's 12 unknowns), previous pose as guess", paper, False)):
+    for name, solver, from_dtheta in (("FastDKP (6-unknown Newton on SE3), the tick's guess (J^-1 K dtheta)", fast,
+                                       True),
+                                      ("FastDKP, previous pose as guess", fast, False),
+                                      ("DKPSolver (paper's 12 unknowns), previous pose as guess", paper, False)):
         ts, err = [], 0.0
+        K, J = u.jacobians_diag(design, poses[1], theta[1])
         for i in range(2, n):
-            guess = (pin.exp6(pin.log6(poses[i - 1] * poses[i - 2].inverse())) * poses[i - 1]) if predict \
-                else poses[i - 1]
+            guess = poses[i - 1]
+            if from_dtheta:
+                dx = np.linalg.solve(J, K * (theta[i] - theta[i - 1]))
+                guess = pin.SE3(pin.exp3(dx[3:]) @ guess.rotation, guess.translation + dx[:3])
             t0 = time.perf_counter_ns()
             M = solver.solve(theta[i], guess)
             ts.append((time.perf_counter_ns() - t0) / 1e3)
+            if from_dtheta:
+                K, J = solver.k_diagonal().copy(), solver.J.copy()
             err = max(err, float(np.abs(M.homogeneous - poses[i].homogeneous).max()))
         out[name] = (statistics.median(ts), pct(ts, 99), err)
     return out
+
+
+def dkp_in_tick_times(design, n):
+    """(median, p99) us of the warm DKP inside RCC ticks against the simulator (4096-count encoders)."""
+    rcc = ctl.RCCController(design, target=design.home)
+    solve, ts = rcc.estimator.dkp.solve, []
+
+    def timed(theta, guess):
+        t0 = time.perf_counter_ns()
+        M = solve(theta, guess)
+        ts.append((time.perf_counter_ns() - t0) / 1e3)
+        return M
+    rcc.estimator.dkp.solve = timed
+    sim = Simulator(design)
+    for _ in range(n):
+        rcc.step(sim)
+        sim.advance()
+    return statistics.median(ts), pct(ts, 99)
 
 
 def main():
@@ -107,6 +134,9 @@ def main():
 
     for name, (med, p99, err) in dkp_times(d, n).items():
         print(f"warm DKP, {name}: {med:.1f} us median, {p99:.1f} us p99, max error {err:.1e}")
+    med, p99 = dkp_in_tick_times(d, n)
+    print(f"warm DKP inside the RCC tick (FastDKP, the tick's guess, 4096-count encoders): {med:.1f} us median, "
+          f"{p99:.1f} us p99")
     print("  target: warm DKP <= 25 us median")
 
     base = estimator_times(d, Simulator(d), n)

@@ -31,7 +31,6 @@ from __future__ import annotations
 import numpy as np
 
 from urs6_pin.design import Design
-from urs6_pin.friction import motor_friction
 from urs6_pin.inputs import finite_number
 
 from .state import TickState
@@ -73,7 +72,7 @@ class MomentumObserver:
             self._integral[:] = 0.0
             self._started = True
         else:
-            tau_f = motor_friction(self.design.motor, thd) if self.friction else 0.0
+            tau_f = state.friction() if self.friction else 0.0
             self._integral += (self._tau_prev - tau_f - bias + self.residual) * self.dt + (M - self._M_prev) @ thd
             self.residual = self.gain * (p - self._p0 - self._integral)
         self._M_prev = M

@@ -62,6 +62,7 @@ class PositionController(Controller):
         super().__init__(design, **kw)
 
     def reset_law(self) -> None:
+        self._gravity_set = None
         self.integral = np.zeros(6)
         self.desired_pose = None
         self.theta_desired = np.zeros(6)
@@ -70,7 +71,8 @@ class PositionController(Controller):
     def control(self, s: TickState) -> Demand:
         pose_d, twist_d, twist_dot_d = self.trajectory.sample(s.t)
         ff = self.desired
-        ff.gravity = s.gravity
+        if s.gravity is not self._gravity_set:        # a new gravity vector (the estimator makes one when it changes)
+            ff.gravity = self._gravity_set = s.gravity
         q, v, _ = ff.tree_state(pose_d, twist_d, twist_dot_d)
         motor_q, motor_v = ff.clm.motor_q, ff.clm.motor_v
         th_d, thd_d = q[motor_q].copy(), v[motor_v].copy()

@@ -40,7 +40,6 @@ import pinocchio as pin
 
 from urs6_pin.design import Design
 from urs6_pin.exceptions import InvalidInput
-from urs6_pin.friction import motor_friction
 from urs6_pin.inputs import as_float_array, as_pose
 
 from .base import Controller, Demand
@@ -235,7 +234,7 @@ class RCCController(Controller):
             wrench = np.concatenate([F, Rc @ m + _cross(d, Fk)])
         offset = s.dynamics()[2].copy() if self.gravity_compensation else np.zeros(6)
         if self.friction_compensation:
-            offset += motor_friction(self.design.motor, s.theta_dot)
+            offset += s.friction()
         self.desired_pose, self.deflection, self.impedance_wrench = target, (e_t, e_r), wrench
         return Demand(wrench=wrench, torque_offset=offset)
 

@@ -35,9 +35,12 @@ impedance about a far centre of compliance ring (the rotational mode of the
 light platform sits near 40 Hz).  One count is 1.5 mrad; a plain difference
 at 1 kHz would read 1.5 rad/s per count.
 
-Pose: :class:`urs6_pin.kinematics.FastDKP` from the previous pose advanced
-by the previous twist over one period (one Newton iteration in steady
-motion); if it fails, the paper's 12-unknown DKP from the previous pose, then
+Pose: :class:`urs6_pin.kinematics.FastDKP` from the previous pose moved by
+``dx = J^-1 K dtheta``, the first-order change the measured angle change
+implies (K and J of the previous tick): it contains the count flips of the
+encoders, which a prediction from the rates cannot know (on the shipped
+design one count moves the DKP pose by up to 9 mrad about the tool), so at
+most one Newton step is left (none in most ticks at rest); if it fails, the paper's 12-unknown DKP from the previous pose, then
 a cold DKP from home; if all fail, :class:`~urs6_pin.exceptions.NoConvergence`
 propagates to the controller, which acts safely (controllers.base).
 """
@@ -85,10 +88,21 @@ class TickState:
     dkp_iterations: int = 0
     _estimator: object = field(default=None, repr=False)
     _dynamics: tuple | None = field(default=None, repr=False)
+    _friction: np.ndarray | None = field(default=None, repr=False)
 
     def begin_tick(self) -> None:
-        """Forget the previous tick's dynamics terms (the estimator calls this)."""
+        """Forget the previous tick's dynamics and friction terms (the estimator calls this)."""
         self._dynamics = None
+        self._friction = None
+
+    def friction(self) -> np.ndarray:
+        """The design's friction torques (6,), Nm, at the estimated rates
+        (:func:`urs6_pin.friction.motor_friction`; opposing the motion):
+        computed at most once a tick, shared by the compensation, the rate
+        observer and the momentum observer.  Read-only."""
+        if self._friction is None:
+            self._friction = motor_friction(self._estimator.design.motor, self.theta_dot)
+        return self._friction
 
     def dynamics(self):
         """``(M (6, 6), bias (6,) = C theta_dot + g, g (6,))`` at this state
@@ -119,10 +133,11 @@ class StateEstimator:
         self.design = design
         self.dt = None if dt is None else finite_number(dt, "dt", positive=True)
         if callable(gravity):
-            self._gravity_of = gravity
+            self._gravity_of, self._gravity_constant = gravity, None
         else:
             g = as_float_array(gravity, "gravity", (3,), "3 numbers (base frame, m/s^2)")
-            self._gravity_of = lambda t: g
+            g.setflags(write=False)
+            self._gravity_of, self._gravity_constant = (lambda t: g), g
         self.velocity_bandwidth = finite_number(velocity_bandwidth, "velocity_bandwidth", positive=True)
         self.disturbance_bandwidth = finite_number(disturbance_bandwidth, "disturbance_bandwidth", positive=True)
         self.model_based = bool(model_based)
@@ -145,6 +160,9 @@ class StateEstimator:
         self.state.twist[:] = 0.0
         self._disturbance = np.zeros(6)
         self._cached_dynamics = None
+        self._gravity_set = None               # the gravity array last given to the feedforward
+        self._jacobians_valid = False          # K, J of a previous tick, for the DKP's guess
+        self._M_inv = None
         self._dynamics_age = 0
         self._theta_hat = np.zeros(6)
         self._accel = np.zeros(6)          # the model's motor accelerations for the coming period, rad/s^2
@@ -163,7 +181,7 @@ class StateEstimator:
         counts = robot.read_encoders()
         s.counts[:] = counts
         th = self.angles(counts)
-        if not np.isfinite(th).all():
+        if not math.isfinite(th @ th):
             raise InvalidInput(f"encoder counts are not finite: {counts!r}")
         dt = self.dt or robot.dt
         if not self._started:
@@ -181,12 +199,22 @@ class StateEstimator:
             s.theta_dot += a * dt + ((w * w + 2.0 * w * wd) * dt) * e
             self._disturbance += (w * w * wd * dt) * e
         self._accel = np.zeros(6)
+        dth = th - s.theta
         s.theta[:] = th
         s.t = t
-        s.gravity = np.asarray(self._gravity_of(t), dtype=float)
-        # warm DKP from the previous pose advanced by the previous twist
+        # constant gravity: the same (read-only) array every tick; a callable's: a new array every tick (so the
+        # owners of dynamics can tell a change by identity)
+        g = self._gravity_constant
+        s.gravity = g if g is not None else np.array(self._gravity_of(t), dtype=float)
+        # warm DKP from the previous pose moved by the first-order change the measured angles imply, J dx = K
+        # dtheta with the previous tick's K and J (the count flips included, which a prediction from the rates
+        # cannot know): what is left for the Newton solve is second order, usually one step
         prev = s.pose
-        guess = pin.SE3(pin.exp3(s.twist[3:] * dt) @ prev.rotation, prev.translation + s.twist[:3] * dt)
+        guess = prev
+        if self._jacobians_valid:
+            _, _, dx, info = dgesv(s.J, s.K_diag * dth, overwrite_a=0, overwrite_b=1)
+            if info == 0:
+                guess = pin.SE3(pin.exp3(dx[3:]) @ prev.rotation, prev.translation + dx[:3])
         try:
             s.pose = self.dkp.solve(th, guess)
             s.dkp_iterations = self.dkp.iterations
@@ -200,6 +228,7 @@ class StateEstimator:
             s.dkp_iterations = -1
             K, J = jacobians_diag(self.design, s.pose, th)
             s.K_diag, s.J = K, J
+        self._jacobians_valid = True
         check_serial_singularity(s.K_diag, self.design.legs)
         # platform twist: J xdot = K theta_dot
         _, _, tw, info = dgesv(s.J, s.K_diag * s.theta_dot, overwrite_a=0, overwrite_b=1)
@@ -213,8 +242,10 @@ class StateEstimator:
         recomputed every ``dynamics_period`` ticks."""
         if self._cached_dynamics is None or self._dynamics_age >= self.dynamics_period:
             ff = self.feedforward
-            ff.gravity = state.gravity
+            if state.gravity is not self._gravity_set:   # the same array while gravity is constant
+                ff.gravity = self._gravity_set = state.gravity
             self._cached_dynamics = ff.motor_dynamics(state.pose, state.twist)
+            self._M_inv = None                 # inverted when the rate observer first needs it
             self._dynamics_age = 0
         return self._cached_dynamics
 
@@ -225,5 +256,7 @@ class StateEstimator:
             return
         s = self.state
         M, bias, _ = s.dynamics()
-        tau = np.asarray(torques, dtype=float) - bias - motor_friction(self.design.motor, s.theta_dot)
-        self._accel = np.linalg.solve(M, tau)
+        if self._M_inv is None:                # once per dynamics update (every dynamics_period ticks)
+            self._M_inv = np.linalg.inv(M)
+        tau = np.asarray(torques, dtype=float) - bias - s.friction()
+        self._accel = self._M_inv @ tau

@@ -165,6 +165,68 @@ def test_dkp_iteration_cap_raises(design, rng):
         u.forward_kinematics(design, theta, guess=nan_guess)
 
 
+def test_fast_dkp_agrees_with_the_ikp_and_gives_j_and_k_at_the_solution(design, rng):
+    """FastDKP (6-unknown Newton on SE3), warm from a guess 1 mm / 0.6 deg
+    off, over 200 target poses: the pose the IKP started from to 1e-9 (its
+    tolerance is 1e-11 m on the leg lengths; J^-1 amplifies it), a
+    proper rotation, the legs' lengths to its tolerance, and J and K's
+    diagonal equal to jacobians_diag's at that pose."""
+    fast = kin.FastDKP(design)
+    for _ in range(200):
+        pose = random_pose(design, rng)
+        theta = u.inverse_kinematics(design, pose)
+        guess = pin.SE3(pin.exp3(rng.normal(size=3) * 0.006) @ pose.rotation, pose.translation + rng.normal(size=3) * 6e-4)
+        M = fast.solve(theta, guess)
+        assert np.abs(M.homogeneous - pose.homogeneous).max() < 1e-9
+        R = M.rotation
+        assert np.abs(R.T @ R - np.eye(3)).max() < 1e-14 and np.linalg.det(R) > 0
+        assert np.abs(leg_lengths(design, M, theta) - design.h).max() <= fast.tol
+        assert 1 <= fast.iterations <= 5 and fast.residual <= fast.tol
+        Kd, J = u.jacobians_diag(design, M, theta)
+        assert np.abs(fast.J - J).max() < 1e-8 and np.abs(fast.k_diagonal() - Kd).max() < 1e-8
+
+
+def test_fast_dkp_accepts_a_small_last_step_only_when_its_error_is_within_tol(design, rng):
+    """The warm solve of a control tick: a guess 1e-7 to 3e-6 off (the size
+    of a tick's prediction error).  A step accepted without a second residual
+    leaves leg-length errors within tol (the true ones, from the IKP's
+    pose; ``residual`` is then tol itself); beyond the bound the residual is
+    evaluated again after the step."""
+    fast = kin.FastDKP(design)
+    seen = set()
+    for size in np.geomspace(1e-7, 3e-6, 40):
+        pose = random_pose(design, rng)
+        theta = u.inverse_kinematics(design, pose)
+        d = rng.normal(size=6)
+        d *= size / np.linalg.norm(d)
+        guess = pin.SE3(pin.exp3(d[3:]) @ pose.rotation, pose.translation + d[:3])
+        M = fast.solve(theta, guess)
+        seen.add(fast.residual == fast.tol)                # accepted on the step's size
+        assert fast.iterations == 1
+        assert np.abs(leg_lengths(design, M, theta) - design.h).max() <= fast.tol
+    assert seen == {True, False}
+
+
+def test_fast_dkp_errors(design, rng):
+    """A guess too far (iteration cap) raises NoConvergence with its
+    iterations and residual; NaN or inf in theta or the guess, or a wrong
+    shape, raise InvalidInput naming the argument; the solver still works
+    afterwards."""
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    far = pin.SE3(pin.exp3(np.array([0.5, 0.0, 0.0])) @ pose.rotation, pose.translation + 0.03)
+    with pytest.raises(u.NoConvergence) as e:
+        kin.FastDKP(design, max_iter=1).solve(theta, far)
+    assert e.value.iterations == 1 and e.value.residual > 1e-6 and "forward_kinematics" in str(e.value)
+    fast = kin.FastDKP(design)
+    for bad in (np.full(6, np.nan), np.array([0, 0, np.inf, 0, 0, 0.0]), np.zeros(5)):
+        with pytest.raises(u.InvalidInput, match="theta"):
+            fast.solve(bad, pose)
+    with pytest.raises(u.InvalidInput, match="guess"):
+        fast.solve(theta, pin.SE3(pose.rotation, np.full(3, np.nan)))
+    assert np.abs(fast.solve(theta, pose).homogeneous - pose.homogeneous).max() < 1e-10
+
+
 def test_assembly_modes(design, rng):
     pose = random_pose(design, rng)
     theta = u.inverse_kinematics(design, pose)

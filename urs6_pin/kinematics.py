@@ -568,7 +568,6 @@ class FastDKP:
         self.max_iter = int(max_iter)
         self._inv_2h_tol = 1.0 / (2.0 * self.tol * k.h)        # |f_i| / (2 h_i) ~ leg-length error
         self._cpT = np.ascontiguousarray(k.cp.T)                # (3, 6)
-        self._bT = np.zeros((3, 6))
         self._JT = np.zeros((6, 6))                             # J transposed: rows are J's columns
         self.J = self._JT.T                                     # a view
         self._r5 = np.zeros((5, 6))                             # rows x y z x y of c - p: rolled views
@@ -577,49 +576,74 @@ class FastDKP:
         self._uxvT = np.ascontiguousarray(k.uxv.T)
         self._uxmT = np.ascontiguousarray(k.uxm.T)
         self._aT = np.ascontiguousarray(k.a.T)
-        self._cs = np.zeros(12)
-        # a step below sqrt(tol * 1e-3 m) leaves an error of ~ step^2 / (h / 10) < tol: accepted without a check
-        self._accept_step2 = self.tol * 1e-3
+        self._z = np.zeros(6, dtype=complex)                   # exp(i theta)
+        self._cs = self._z.view(np.float64)                     # [cos th_0, sin th_0, ...], a view of it
+        self._b18 = np.zeros(18)                                # b, leg-major [b_0x, b_0y, b_0z, b_1x, ...]
+        self._bT = self._b18.reshape(6, 3).T                    # (3, 6), a view
+        self._base_b18 = np.ascontiguousarray(k.base_b).ravel().copy()
+        self._g = np.zeros(6)
+        # the error a Newton step leaves: with c - p = r (|r_i| = r), c - b (|.| ~ h) and the step dx = [dp, dw]
+        # (rotation by exp3), f_i after it is |dp + dw x r|^2 + (c - b).(dw x (dw x r)) + O(|dx|^3), at most
+        # (1 + r^2 + h r) |dx|^2, i.e. a leg-length error of kappa |dx|^2 with kappa = max (1 + r^2 + h r) / (2 h)
+        # (1/m; about 1 for the shipped design).  A step with kappa |dx|^2 <= tol / 2 is accepted without
+        # evaluating the residual again (tests/test_kinematics.py checks the true error after it).
+        r = np.linalg.norm(k.cp, axis=1)
+        kappa = float(((1.0 + r * r + k.h * r) / (2.0 * k.h)).max())
+        self._accept_step2 = 0.5 * self.tol / kappa
         self.iterations = 0
         self.residual = math.inf
 
     def solve(self, theta, guess: pin.SE3) -> pin.SE3:
         """Platform pose for motor angles ``theta`` (6,), rad, by Newton from
         the pose ``guess`` (the previous tick's); raises :class:`NoConvergence`
-        (then retry with :class:`DKPSolver` or a cold :func:`forward_kinematics`)."""
+        (then retry with :class:`DKPSolver` or a cold :func:`forward_kinematics`)
+        and :class:`InvalidInput` for a theta or guess that is not finite.
+
+        After it, ``iterations`` is the number of Newton steps taken and
+        ``residual`` (m) a bound of the largest leg-length error (the root
+        of the sum of their squares) at the last evaluated iterate, or
+        ``tol`` when the last step was accepted by the quadratic-convergence
+        test (its error is then far below tol).
+
+        Written for the 1 kHz loop (one warm solve is typically one step):
+        every array is preallocated, and NaN or inf in the guess is looked
+        for only when the iteration fails (a non-finite guess makes the
+        residual non-finite, so it always does)."""
         th = angles6(theta)
         if not isinstance(guess, pin.SE3):
             guess = as_pose(guess, "guess")
         k = self.k
-        cs = self._cs
-        cs[:] = np.exp(1j * th).view(np.float64)              # [cos th_0, sin th_0, cos th_1, ...]
+        z = self._z
+        np.multiply(th, 1j, out=z)
+        np.exp(z, out=z)                                      # cs = [cos th_0, sin th_0, cos th_1, ...]
+        np.matmul(k.elbow_map, self._cs, out=self._b18)
+        self._b18 += self._base_b18                           # b, leg-major; bT is its (3, 6) view
         bT = self._bT
-        bT[:] = (k.elbow_map @ cs).reshape(6, 3).T
-        bT += k.base_b.T
         R = guess.rotation
         p = guess.translation.copy()
-        if not math.isfinite(R.sum() + p.sum()):
-            raise InvalidInput(f"guess contains NaN or inf: {guess}")
         JT, cpT, h2, inv2ht = self._JT, self._cpT, k.h2, self._inv_2h_tol
         r5, c5 = self._r5, self._c5
         r, cbT = r5[:3], c5[:3]                                # c - p and c - b, (3, 6)
+        g = self._g
         for it in range(self.max_iter + 1):
             np.matmul(R, cpT, out=r)
             np.subtract(p[:, None], bT, out=cbT)
             cbT += r
             f = np.vecdot(cbT, cbT, axis=0)
             f -= h2
-            worst = float(np.abs(f * inv2ht).max())
-            self.iterations, self.residual = it, worst * self.tol
+            np.multiply(f, inv2ht, out=g)                     # leg-length errors in units of tol
+            worst2 = float(g @ g)                             # >= the largest squared: a bound of it
+            self.iterations, self.residual = it, math.sqrt(worst2) * self.tol
             # J^T: rows [c - b; (c - p) x (c - b)], the cross product from the rolled rows
             JT[:3] = cbT
             r5[3:] = r5[:2]
             c5[3:] = c5[:2]
             np.multiply(r5[1:4], c5[2:5], out=JT[3:])
             JT[3:] -= r5[2:5] * c5[1:4]
-            if worst < 1.0:
+            if worst2 < 1.0:
                 break
-            if it == self.max_iter or not worst < 1e12:
+            if it == self.max_iter or not worst2 < 1e24:
+                self._check_finite(guess)
                 raise NoConvergence(f"warm DKP (Newton on SE3) did not converge from the guess in {it} iterations "
                                     f"(leg-length error {self.residual:.3g} m): the motors moved too far since the "
                                     "guess, or the robot is near a singularity; retry with a cold "
@@ -631,11 +655,17 @@ class FastDKP:
                                     self.residual)
             p += step[:3]
             R = pin.exp3(step[3:]) @ R
-            if step @ step < self._accept_step2 and worst < 1e5:
+            if worst2 < 1e10 and step @ step < self._accept_step2:
                 # quadratic convergence: the error after this step is ~ |f''| |step|^2, far below tol
-                self.iterations = it + 1
+                self.iterations, self.residual = it + 1, self.tol
                 break
         return pin.SE3(R, p)
+
+    @staticmethod
+    def _check_finite(guess) -> None:
+        """InvalidInput if the guess holds NaN or inf (then the cause of a failed iteration)."""
+        if not (np.isfinite(guess.rotation).all() and np.isfinite(guess.translation).all()):
+            raise InvalidInput(f"guess contains NaN or inf: {guess}")
 
     def k_diagonal(self) -> np.ndarray:
         """K's diagonal (6,) at the last solve: ``K_ii = ca . (cos th u x v + sin th u x m)``."""

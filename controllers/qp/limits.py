@@ -124,6 +124,7 @@ class ThermalLimit(Limit):
             a.flags.writeable = False
         self._e = np.zeros(6)                            # kt^2 E, Nm^2 s
         self._cool = True                                # every E <= knee
+        self._empty = True                               # every E == 0
 
     @property
     def energy(self) -> np.ndarray:
@@ -132,7 +133,7 @@ class ThermalLimit(Limit):
 
     def reset(self) -> None:
         self._e[:] = 0.0
-        self._cool = True
+        self._cool = self._empty = True
 
     def torque_limit(self) -> np.ndarray:
         """Allowed |torque| (6,), Nm, for the coming tick (kt times the current limit)."""
@@ -152,10 +153,14 @@ class ThermalLimit(Limit):
         return Bounds(-ub, ub)
 
     def advance(self, torques: np.ndarray, dt: float) -> None:
+        if self._empty and np.abs(torques).max() <= self.continuous_torque:
+            return                                       # nothing used, nothing used now: E stays 0
         e = self._e
         e += (torques * torques - self._tc2) * dt
         np.maximum(e, 0.0, out=e)
-        self._cool = e.max() <= self._knee
+        most = e.max()
+        self._cool = most <= self._knee
+        self._empty = most == 0.0
 
 
 class TorqueRateLimit(Limit):

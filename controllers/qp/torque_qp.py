@@ -114,7 +114,7 @@ def _vec6(x, what: str) -> np.ndarray:
     v = np.array(x, dtype=float)           # a copy: the caller may reuse its array
     if v.shape != (6,):
         raise InvalidInput(f"{what} must have shape (6,), got {v.shape}")
-    if not np.isfinite(v).all():
+    if not math.isfinite(v @ v) and not np.isfinite(v).all():      # the cheap test first (it may overflow)
         raise InvalidInput(f"{what} must be finite, got {v}")
     return v
 
@@ -176,7 +176,7 @@ class TorqueQP:
             self.limits.append(self.force)
         rate = 2.0 * mot.peak_torque / DEFAULT_REVERSAL_TIME if torque_rate is None else float(torque_rate)
         self.rate = None if rate == math.inf else TorqueRateLimit(rate, dt)
-        self.relative_limits: list = [] if self.rate is None else [self.rate]
+        self.relative_limits: list = [] if self.rate is None else [self.rate]     # the only one: _solve relies on it
         self.time_budget = dt / 2 if time_budget is None else float(time_budget)
         if not self.time_budget > 0:
             raise InvalidInput(f"time_budget must be positive (math.inf for none), got {time_budget}")
@@ -264,7 +264,7 @@ class TorqueQP:
         if not Kd.all():
             raise urs6_pin.SingularConfiguration("a diagonal entry of K is zero: the torque map is singular")
         M = J.T / Kd
-        if not np.isfinite(M).all():
+        if not math.isfinite(M.sum()) and not np.isfinite(M).all():    # the cheap test first (it may overflow)
             raise InvalidInput("jacobians must be finite")
         tick = self._tick
         tick.K_diag, tick.J, tick.wrench_map = Kd, J, M
@@ -274,6 +274,11 @@ class TorqueQP:
         parts = []
         lb, ub, G, h = stack_limits(self.limits, tick, parts)
         prev = tick.previous = self._prev
+        x_u = objective.unconstrained(tick)
+        # the common tick: the demand within every limit and within one rate step of the previous torques (the
+        # rate interval is then not widened: the anchor, clip(prev), is within a step of prev since x_u is)
+        if (self.rate is None or np.abs(x_u - prev).max() <= self.rate.step) and is_feasible(x_u, lb, ub, G, h):
+            return self._finish(x_u, _NONE_SATURATED, False, "unconstrained", False, t0, 0, None)
         h_in = None if h is None else h * _INNER
         anchor = np.minimum(np.maximum(prev, lb), ub)
         if G is not None:
@@ -288,7 +293,6 @@ class TorqueQP:
             rlb, rub, _, _ = stack_limits(self.relative_limits, tick, parts)
             np.maximum(lb, rlb, out=lb)
             np.minimum(ub, rub, out=ub)
-        x_u = objective.unconstrained(tick)
         if is_feasible(x_u, lb, ub, G, h):
             return self._finish(x_u, _NONE_SATURATED, False, "unconstrained", relaxed, t0, 0, None)
 
