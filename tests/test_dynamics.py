@@ -108,6 +108,21 @@ def test_friction_is_added_at_the_motors(dyn, design, rng):
                        atol=1e-14)
 
 
+def test_the_friction_law_has_one_meaning_in_both_its_forms(design, rng):
+    """motor_friction (arrays) and motor_friction_scalar (one float, the
+    feedforward's leg loop) agree, and the fast feedforward adds exactly it."""
+    from urs6_pin.feedforward import Feedforward
+    from urs6_pin.friction import motor_friction, motor_friction_scalar
+    m = design.motor
+    thd = np.concatenate([rng.normal(size=50) * 2.0, [0.0, 1e-4, -1e-4, 0.05, -0.05]])
+    scalar = [motor_friction_scalar(m.viscous_friction, m.coulomb_friction, x) for x in thd]
+    assert np.abs(np.array(scalar) - motor_friction(m, thd)).max() < 1e-16
+    ff = Feedforward(design)
+    tw, twd = random_motion(rng)
+    diff = ff.torques(design.home, tw, twd) - ff.torques(design.home, tw, twd, friction=False)
+    assert np.abs(diff - motor_friction(m, u.joint_velocities(design, design.home, tw))).max() < 1e-13
+
+
 def test_bad_inputs_raise(dyn, design):
     with pytest.raises(u.InvalidInput):
         dyn.inverse_dynamics(np.full((4, 4), np.nan))

@@ -243,10 +243,10 @@ class ClosedLoopModel:
 
     def constraint_residual(self, q) -> np.ndarray:
         """(18,) tip_i - ball_i in the base frame, m (zero on the closed loop)."""
-        m, d = self.model, self.data
-        pin.framesForwardKinematics(m, d, q)
-        return np.concatenate([d.oMf[t].translation - d.oMf[b].translation
-                               for t, b in zip(self.tip_frames, self.ball_frames)])
+        pin.framesForwardKinematics(self.model, self.data, q)
+        oMf = self.data.oMf
+        return (np.concatenate([oMf[t].translation for t in self.tip_frames])
+                - np.concatenate([oMf[b].translation for b in self.ball_frames]))
 
     def project(self, q, v, *, locked=(), tol: float = 1e-12, max_iter: int = 20):
         """(q, v) moved onto the closed loop: the nearest configuration in the

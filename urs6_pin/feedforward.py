@@ -93,7 +93,7 @@ from .closed_loop import ClosedLoopModel, OwnGravity
 from .conventions import GRAVITY_DOWN, N_LEGS, leg_label
 from .design import Design
 from .exceptions import InvalidInput, SingularConfiguration
-from .friction import motor_friction
+from .friction import motor_friction_scalar
 from .inputs import as_pose, check_rotation_translation
 from .legs import SINGULAR_TOL, ikp_root_terms, unreachable_error
 from .rotations import ORTHONORMAL_TOL
@@ -257,10 +257,12 @@ class Feedforward(OwnGravity):
         self._q_take = np.argsort(jq)               # q = q_canonical[_q_take]
         self._v_take = np.argsort(jv)
         self._v_from_tree = jv                      # tau_canonical = tau_tree[jv]
-        # the tree state buffer [q, v, a] written once per call from a list
-        self._qva = np.zeros(nq + 2 * nv)
-        self._q, self._v, self._a = self._qva[:nq], self._qva[nq:nq + nv], self._qva[nq + nv:]
-        self._motor_rates = [0.0] * n6              # theta_dot of the last tree_state
+        # the tree state buffer [q, v, a, motor rates] written once per call from a list
+        self._qva = np.zeros(nq + 2 * nv + n6)
+        self._q, self._v = self._qva[:nq], self._qva[nq:nq + nv]
+        self._a = self._qva[nq + nv:nq + 2 * nv]
+        self._fric = self._qva[nq + 2 * nv:]          # motor friction at the last tree_state's rates (a view)
+        self._visc, self._coul = float(design.motor.viscous_friction), float(design.motor.coulomb_friction)
         self._zero_nv = np.zeros(nv)
         self._R = [0.0] * 9                         # rotation of the last tree_state, row major
         # d(joint rates)/d(C_dot) per leg on the basis [d, n, w, e0]: rows motor [1/K, 0, 0, 0],
@@ -351,6 +353,8 @@ class Feedforward(OwnGravity):
         va = []
         aa = []
         coef = []
+        fric = []
+        visc, coul = self._visc, self._coul
         for i, ((_, cdd_d, cdd_n, cdd_w, cdd_e, _, _,
                  cd_cd, cd_d, cd_n, cd_w, cd_e, cd_ub, _,
                  _, _, tr, tw, te, K, u_d), theta, (h2, ih2, un, uw, ue, ub_w, ub_e, bl, cw, bpn, ub2, h2un,
@@ -385,10 +389,10 @@ class Feedforward(OwnGravity):
             x_e = (thdd * u_g + pt * (tr * un - u_d)) * ir
             qva += (theta, _atan2(te, -tw), _atan2(rho, tr) - phi0)
             va += (thd, psd, bed)
+            fric.append(motor_friction_scalar(visc, coul, thd))
             aa += (thdd, (z_e + x_a) * ir, z_a * ih2 - x_e)
             # d(thetadot, psidot, betadot)/d(C_dot) on the basis [d, n, w, e0]
             coef += (iK, -ab1 * iK, te * ir2, -tw * ir2, -u_g * ir * iK, -ir)
-        self._motor_rates[:] = va[0::3]
 
         # ---- the map v -> twist, transposed (tau_tree -> wrench), in platform axes: Q (6, 24)
         self._C4_flat[self._C4_idx] = coef
@@ -406,6 +410,7 @@ class Feedforward(OwnGravity):
                 r01 * ax + r11 * ay + r21 * az - (lz * vx - lx * vz),
                 r02 * ax + r12 * ay + r22 * az - (lx * vy - ly * vx),
                 r00 * bx + r10 * by + r20 * bz, r01 * bx + r11 * by + r21 * bz, r02 * bx + r12 * by + r22 * bz)
+        qva += fric
         self._qva[:] = qva
         if self._identity:
             return self._q, self._v, self._a
@@ -435,7 +440,7 @@ class Feedforward(OwnGravity):
         if info != 0:
             raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
         if friction:
-            tau += motor_friction(self.design.motor, self._motor_rates)
+            tau += self._fric
         return tau
 
     # ------------------------------------------------------------ motor-space terms

@@ -14,17 +14,29 @@ the sign of the motion anyway (one count per 1.5 mrad: at 1 kHz a rate below
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .design import MotorData
 
-__all__ = ["COULOMB_SMOOTHING", "motor_friction"]
+__all__ = ["COULOMB_SMOOTHING", "motor_friction", "motor_friction_scalar"]
 
 COULOMB_SMOOTHING = 0.05   # rad/s
+_INV_SMOOTHING = 1.0 / COULOMB_SMOOTHING
 
 
 def motor_friction(motor: MotorData, theta_dot) -> np.ndarray:
     """Friction torques (6,), Nm, at motor rates ``theta_dot`` (6,), rad/s
     (see the module docstring); also works on (N, 6)."""
     thd = np.asarray(theta_dot, dtype=float)
-    return motor.viscous_friction * thd + motor.coulomb_friction * np.tanh(thd * (1.0 / COULOMB_SMOOTHING))
+    return motor.viscous_friction * thd + motor.coulomb_friction * np.tanh(thd * _INV_SMOOTHING)
+
+
+def motor_friction_scalar(viscous: float, coulomb: float, rate: float) -> float:
+    """The same law for one motor, on floats: ``viscous`` Nm s/rad,
+    ``coulomb`` Nm, ``rate`` rad/s -> Nm.  For per-motor scalar code (the
+    feedforward's leg loop), where six numpy calls would cost more than the
+    arithmetic; tests/test_conventions.py checks it equals
+    :func:`motor_friction`."""
+    return viscous * rate + coulomb * math.tanh(rate * _INV_SMOOTHING)

@@ -126,6 +126,7 @@ class Simulator(Robot):
         """Put the robot at rest (or moving with ``twist``) at ``pose``; t = 0."""
         self.q = self.clm.q_from_pose(as_pose(pose))
         self.v = np.zeros(self.model.nv) if twist is None else self.clm.v_from_twist(self.q, twist)
+        self._checked_q = None                     # the q the closure guard last checked (see advance)
         self._t = 0.0
         self._steps = 0
         self.currents = np.zeros(6)
@@ -204,6 +205,8 @@ class Simulator(Robot):
         self.max_closure_gap = max(self.max_closure_gap, gap)
         if gap > self.closure_tolerance:
             self._project(gap)
+        self.q.setflags(write=False)               # replaced by the next step, never written in place
+        self._checked_q = self.q
 
     # ------------------------------------------------------------ physics
     def _update_gravity(self) -> None:
@@ -290,8 +293,10 @@ class Simulator(Robot):
             tau[clm.platform_v] = np.concatenate([R.T @ w[:3], R.T @ w[3:]])
         a = pin.constraintDynamics(self.model, self.data, self.q, self.v, tau, clm.constraint_models,
                                    clm.constraint_datas)
-        # the closure gap of the state at the start of the step, computed by constraintDynamics
-        gap = max(abs(x) for cd in clm.constraint_data_list for x in cd.c1Mc2.translation.tolist())
+        # the closure gap of the state at the start of the step, computed by constraintDynamics (unless it is
+        # the state the last advance checked and handed back: q is replaced, never written in place)
+        gap = 0.0 if self.q is self._checked_q else \
+            max(abs(x) for cd in clm.constraint_data_list for x in cd.c1Mc2.translation.tolist())
         if gap > self.max_closure_gap:
             self.max_closure_gap = gap
         if gap > self.closure_tolerance:
