@@ -45,8 +45,8 @@ from urs6_pin.inputs import as_float_array, as_pose
 from .base import Controller, Demand
 from .state import TickState
 
-__all__ = ["Compliance", "RCCController", "compliance_errors", "damping_stability_margin", "stiffness_matrix",
-           "damping_matrix", "centre_map"]
+__all__ = ["Compliance", "RCCController", "compliance_errors", "cartesian_inertia", "damping_stability_margin",
+           "linearised_mode", "stiffness_matrix", "damping_matrix", "centre_map"]
 
 
 @dataclass(frozen=True)
@@ -104,25 +104,57 @@ def compliance_errors(pose: pin.SE3, target: pin.SE3, centre: pin.SE3):
     return e_t, np.array([s * x, s * y, s * z])
 
 
-def damping_stability_margin(design: Design, compliance: Compliance, dt: float = 1e-3, pose=None) -> float:
-    """Largest ``D h / m`` over the modes of the platform at ``pose`` (default
-    home): the damping of the compliance seen about P against the Cartesian
-    inertia there (``J^T K^-1 M K^-1 J``).  A sampled damper with a
-    one-tick delay is unstable beyond about 1 (and an undelayed explicit
-    one beyond 2)."""
+def cartesian_inertia(design: Design, pose=None) -> np.ndarray:
+    """The platform's Cartesian inertia (6, 6) at P, base axes (twist
+    ``[v_P, w]``, wrench ``[F, M_P]``), seen through the motors at ``pose``
+    (default home): ``Lambda = A^T M A`` with ``theta_dot = A xdot``, ``A =
+    K^-1 J`` and M the motor-space mass matrix (kg, kg m, kg m^2)."""
     from urs6_pin.feedforward import Feedforward
     from urs6_pin.kinematics import jacobians_diag
     pose = design.home if pose is None else as_pose(pose)
     M = Feedforward(design).mass_matrix(pose)
     Kd, J = jacobians_diag(design, pose)
-    A = J / Kd[:, None]                                   # theta_dot = A xdot
-    Lam = A.T @ M @ A                                     # Cartesian inertia at P
+    A = J / Kd[:, None]
+    return A.T @ M @ A
+
+
+def _seen_at_p(compliance: Compliance, pose: pin.SE3):
+    """(R, d): the centre's axes and the P -> centre vector, base axes, at ``pose``."""
     c = compliance.centre
-    R = pose.rotation @ c.rotation
-    d = pose.rotation @ c.translation                     # P -> centre, base axes
-    D = damping_matrix(compliance, R, d)
-    ev = np.linalg.eigvals(np.linalg.solve(Lam, D))
+    return pose.rotation @ c.rotation, pose.rotation @ c.translation
+
+
+def damping_stability_margin(design: Design, compliance: Compliance, dt: float = 1e-3, pose=None) -> float:
+    """Largest ``D h / m`` over the modes of the platform at ``pose`` (default
+    home): the damping of the compliance seen about P against the Cartesian
+    inertia there (:func:`cartesian_inertia`).  A sampled damper with a
+    one-tick delay is unstable beyond about 1 (and an undelayed explicit
+    one beyond 2)."""
+    pose = design.home if pose is None else as_pose(pose)
+    D = damping_matrix(compliance, *_seen_at_p(compliance, pose))
+    ev = np.linalg.eigvals(np.linalg.solve(cartesian_inertia(design, pose), D))
     return float(np.max(ev.real)) * dt
+
+
+def linearised_mode(design: Design, compliance: Compliance, axis: int = 0, pose=None) -> tuple[float, float]:
+    """``(omega_n rad/s, zeta)`` of the continuous-time impedance linearised at
+    ``pose`` (default home; the target there, no friction, no sampling): the
+    oscillatory mode of ``Lambda x'' + D x' + K x = 0`` whose shape lies most
+    along twist coordinate ``axis`` (0-2 translation along base X, Y, Z of P;
+    3-5 rotation), with :func:`cartesian_inertia` and the compliance's
+    stiffness and damping seen at P.  Raises ``InvalidInput`` if no mode is
+    oscillatory (an overdamped impedance has no damping ratio to predict)."""
+    pose = design.home if pose is None else as_pose(pose)
+    Lam = cartesian_inertia(design, pose)
+    R, d = _seen_at_p(compliance, pose)
+    K, D = stiffness_matrix(compliance, R, d), damping_matrix(compliance, R, d)
+    S = np.block([[np.zeros((6, 6)), np.eye(6)], [-np.linalg.solve(Lam, K), -np.linalg.solve(Lam, D)]])
+    ev, vec = np.linalg.eig(S)
+    modes = [(abs(e), -e.real / abs(e), vec[:6, i]) for i, e in enumerate(ev) if e.imag > 0]
+    if not modes:
+        raise InvalidInput("linearised_mode: every mode of this impedance is overdamped; no damping ratio")
+    w, z, _ = max(modes, key=lambda m: abs(m[2][axis]) / np.linalg.norm(m[2]))
+    return float(w), float(z)
 
 
 def _cross(a, b) -> np.ndarray:

@@ -16,17 +16,15 @@ the gains and the model's inertia predict.  Prints, for the README:
 
     python examples/rcc_compliance.py [--no-viewer] [--out DIR] [--quick] [--stability]
 """
-import math
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pinocchio as pin
-from scipy.optimize import least_squares
 
 import controllers as ctl
 import urs6_pin as u
-from controllers.rcc import compliance_errors, damping_matrix, stiffness_matrix
-from urs6_pin.feedforward import Feedforward
+from controllers.rcc import compliance_errors, linearised_mode
+from controllers.response import fit_damped_oscillation
 from urs6_pin.sim import Simulator
 
 from example_io import finish, open_view, parse_args, record
@@ -53,21 +51,6 @@ def steady_deflection_error(offset):
     return float(np.abs(e_t - pred).max() / np.abs(pred).max())
 
 
-def predicted_mode(c):
-    """(omega_n rad/s, zeta) of the linearised impedance's mode most along base X, at home."""
-    M = Feedforward(d).mass_matrix(d.home)
-    Kd, J = u.jacobians_diag(d, d.home)
-    A = J / Kd[:, None]
-    Lam = A.T @ M @ A
-    R, dd = d.home.rotation @ c.centre.rotation, d.home.rotation @ c.centre.translation
-    K, D = stiffness_matrix(c, R, dd), damping_matrix(c, R, dd)
-    S = np.block([[np.zeros((6, 6)), np.eye(6)], [-np.linalg.solve(Lam, K), -np.linalg.solve(Lam, D)]])
-    ev, vec = np.linalg.eig(S)
-    modes = [(abs(e), -e.real / abs(e), vec[:6, i]) for i, e in enumerate(ev) if e.imag > 0]
-    w, z, _ = max(modes, key=lambda m: abs(m[2][0]) / np.linalg.norm(m[2]))
-    return w, z
-
-
 def measured_mode(c):
     """(omega_n, zeta) fitted to the free return along X after a 2 N push (friction-free plant)."""
     sim = Simulator(d, friction=False)
@@ -81,17 +64,7 @@ def measured_mode(c):
         sim.advance()
         if k >= 300:
             x.append(pin.log6(d.home.actInv(sim.platform_pose)).vector[0])
-    x = np.array(x)
-    t = np.arange(len(x)) * sim.dt
-
-    def residual(p):
-        a, s, wd, ph, c0 = p
-        return a * np.exp(-s * t) * np.cos(wd * t + ph) + c0 - x
-    fit = min((least_squares(residual, [x[0], 5.0, w0, 0.0, 0.0]) for w0 in np.linspace(20, 120, 11)),
-              key=lambda r: r.cost)
-    s, wd = fit.x[1], fit.x[2]
-    wn = math.hypot(s, wd)
-    return wn, s / wn
+    return fit_damped_oscillation(np.arange(len(x)) * sim.dt, x)
 
 
 def settles(offset, damping, model_based):
@@ -113,7 +86,7 @@ def settles(offset, damping, model_based):
 
 
 def stability_limit(offset, model_based, hi=40.0, tol=0.1):
-    """The largest stable damping (N s/m) by bisection on [0, hi], to ``tol``."""
+    """The largest stable damping (N s/m) by bisection on [0, hi], to ``tol``; 0 if even ``tol`` is unstable."""
     lo = 0.0
     if settles(offset, hi, model_based):
         return hi
@@ -129,14 +102,15 @@ for offset, name in ((0.0, "at P"), (0.15, "15 cm above"), (-0.15, "15 cm below"
 for offset, name in ((0.0, "at P"), (0.15, "15 cm above")):
     c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (10, 10, 10)),
                                   damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
-    (wp, zp), (wm, zm) = predicted_mode(c), measured_mode(c)
+    (wp, zp), (wm, zm) = linearised_mode(d, c), measured_mode(c)
     print(f"free return, centre {name}: damping ratio {zm:.3f} (predicted {zp:.3f}, {100 * (zm / zp - 1):+.1f} %), "
           f"natural frequency {wm:.1f} rad/s (predicted {wp:.1f}, {100 * (wm / wp - 1):+.1f} %)")
 if args.stability:
     for model_based in (False, True):
         rates = "model-based rates" if model_based else "encoder-only rates"
         lims = [stability_limit(off, model_based) for off in (0.15, -0.15)]
-        print(f"largest stable damping at a centre 15 cm above / below, {rates}: {lims[0]:.2f} / {lims[1]:.2f} Ns/m")
+        shown = [f"{lim:.2f}" if lim > 0 else "< 0.1" for lim in lims]
+        print(f"largest stable damping at a centre 15 cm above / below, {rates}: {shown[0]} / {shown[1]} Ns/m")
 push = np.array([3.0, -2.0, 0.0, 0.0, 0.0, 0.0])            # N on the platform at P, base frame
 t_push, t_release = (0.8, 1.6) if args.quick else (1.5, 3.0)
 fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)

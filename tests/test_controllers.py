@@ -8,12 +8,12 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from scipy.optimize import least_squares
 
 import controllers as ctl
 import urs6_pin as u
 from controllers import peg_in_hole
-from controllers.rcc import compliance_errors, damping_matrix, stiffness_matrix
+from controllers.rcc import compliance_errors, linearised_mode
+from controllers.response import fit_damped_oscillation
 from urs6_pin.feedforward import Feedforward
 from urs6_pin.sim import Simulator
 
@@ -68,23 +68,6 @@ def test_rcc_steady_deflection_is_the_stiffness_about_the_centre(design, offset)
         assert (np.abs(e_r) <= quantum).all(), (e_r, quantum)
 
 
-def _predicted_mode(design, c, axis):
-    """(omega_n, zeta) of the mode of the linearised impedance at home most
-    along the base axis ``axis``: the model's Cartesian inertia at P
-    (J^T K^-1 M K^-1 J) with the compliance's stiffness and damping seen at P."""
-    M = Feedforward(design).mass_matrix(design.home)
-    Kd, J = u.jacobians_diag(design, design.home)
-    A = J / Kd[:, None]
-    Lam = A.T @ M @ A
-    R, d = design.home.rotation @ c.centre.rotation, design.home.rotation @ c.centre.translation
-    K, D = stiffness_matrix(c, R, d), damping_matrix(c, R, d)
-    S = np.block([[np.zeros((6, 6)), np.eye(6)], [-np.linalg.solve(Lam, K), -np.linalg.solve(Lam, D)]])
-    ev, vec = np.linalg.eig(S)
-    modes = [(abs(e), -e.real / abs(e), vec[:6, i]) for i, e in enumerate(ev) if e.imag > 0]
-    w, z, _ = max(modes, key=lambda m: abs(m[2][axis]) / np.linalg.norm(m[2]))
-    return w, z
-
-
 @pytest.mark.parametrize("offset", [0.0, 0.15])
 def test_rcc_returns_with_the_predicted_damping_ratio(design, offset):
     """Push along X for 0.3 s, release: the free return is a damped
@@ -94,7 +77,7 @@ def test_rcc_returns_with_the_predicted_damping_ratio(design, offset):
     measured ratio is higher, see the README)."""
     c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (10, 10, 10)),
                                   damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
-    w_pred, z_pred = _predicted_mode(design, c, 0)
+    w_pred, z_pred = linearised_mode(design, c)
     sim = Simulator(design, friction=False)
     rcc = ctl.RCCController(design, target=design.home, compliance=c, friction_compensation=False)
     sim.external_wrench = np.array([2.0, 0, 0, 0, 0, 0])
@@ -106,18 +89,43 @@ def test_rcc_returns_with_the_predicted_damping_ratio(design, offset):
         sim.advance()
         if k >= 300:
             x.append(pin.log6(design.home.actInv(sim.platform_pose)).vector[0])
-    x = np.array(x)
-    t = np.arange(len(x)) * sim.dt
-
-    def residual(p):
-        a, s, wd, ph, c0 = p
-        return a * np.exp(-s * t) * np.cos(wd * t + ph) + c0 - x
-    fit = min((least_squares(residual, [x[0], 5.0, w0, 0.0, 0.0]) for w0 in np.linspace(20, 120, 11)),
-              key=lambda r: r.cost)
-    s, wd = fit.x[1], fit.x[2]
-    wn = math.hypot(s, wd)
-    assert abs(s / wn - z_pred) <= 0.10 * z_pred
+    wn, zeta = fit_damped_oscillation(np.arange(len(x)) * sim.dt, x)
+    assert abs(zeta - z_pred) <= 0.10 * z_pred
     assert abs(wn - w_pred) <= 0.10 * w_pred
+
+
+def test_the_damped_oscillation_fit_recovers_a_known_response():
+    """A synthetic free return (omega_n 63 rad/s, zeta 0.21, offset, phase,
+    0.1 % noise) fitted back; too few samples is an error, not a guess."""
+    t = np.arange(1000) * 1e-3
+    wn, zeta = 63.0, 0.21
+    x = 2e-3 * np.exp(-zeta * wn * t) * np.cos(wn * math.sqrt(1 - zeta ** 2) * t + 0.4) + 1e-4
+    x += np.random.default_rng(1).normal(0, 2e-6, t.shape)
+    w_fit, z_fit = fit_damped_oscillation(t, x)
+    assert abs(w_fit - wn) <= 0.005 * wn and abs(z_fit - zeta) <= 0.005 * zeta
+    with pytest.raises(u.InvalidInput, match="length"):
+        fit_damped_oscillation(t[:5], x[:5])
+
+
+def test_the_linearised_mode_of_a_diagonal_impedance_at_p_is_the_one_dof_formula(design):
+    """Centre at P, damper at P: the mode most along X has omega_n^2 = k / m_x
+    and zeta = c / (2 sqrt(k m_x)) where m_x is the Cartesian inertia's X entry
+    when X is decoupled from the rest; checked against the eigen-solution of
+    the 12-state model built here from the pieces (Lambda, K, D)."""
+    c = ctl.Compliance.along_tool(0.0, stiffness=((500, 500, 1000), (10, 10, 10)),
+                                  damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
+    Lam = ctl.rcc.cartesian_inertia(design)
+    assert np.allclose(Lam, Lam.T, atol=1e-12 * np.abs(Lam).max()) and np.linalg.eigvalsh(Lam).min() > 0
+    # independent: generalised eigenproblem K v = w^2 Lam v (undamped), mode most along X
+    import scipy.linalg
+    K = np.diag([500.0, 500.0, 1000.0, 10.0, 10.0, 10.0])
+    w2, V = scipy.linalg.eigh(K, Lam)
+    i = int(np.argmax(np.abs(V[0]) / np.linalg.norm(V, axis=0)))
+    v = V[:, i]
+    m_modal, c_modal = v @ Lam @ v, v @ np.diag([3.0, 3, 3, 0.03, 0.03, 0.03]) @ v
+    w_exp, z_exp = math.sqrt(w2[i]), c_modal / (2 * math.sqrt(w2[i]) * m_modal)
+    w, z = ctl.rcc.linearised_mode(design, c)
+    assert abs(w - w_exp) <= 0.02 * w_exp and abs(z - z_exp) <= 0.05 * z_exp, ((w, z), (w_exp, z_exp))
 
 
 def test_the_papers_damping_at_a_far_centre_needs_the_model_based_rates(design):
