@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import argparse
 import platform
-import statistics
-import time
 
 import mujoco
 import numpy as np
@@ -27,15 +25,7 @@ from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.mjcf import StateMap, mjcf_string
 from urs6_pin.workspace import VERIFIED_WORKSPACE
 
-
-def median_us(fn, reset, n):
-    ts = []
-    for _ in range(n):
-        reset()
-        t0 = time.perf_counter_ns()
-        fn()
-        ts.append(time.perf_counter_ns() - t0)
-    return statistics.median(ts) / 1e3
+from timing import calls_us
 
 
 def main():
@@ -58,7 +48,7 @@ def main():
     pin.initConstraintDynamics(pm, pd, cms, cds)
     tf = np.zeros(pm.nv)
     tf[clm.motor_v] = tau
-    t_pin = median_us(lambda: pin.constraintDynamics(pm, pd, q, v, tf, cms, cds), lambda: None, n)
+    t_pin = calls_us(lambda: pin.constraintDynamics(pm, pd, q, v, tf, cms, cds), n)
 
     print(f"python {platform.python_version()}, numpy {np.__version__}, pin {pin.__version__}, "
           f"mujoco {mujoco.__version__}; {n} calls each")
@@ -74,8 +64,8 @@ def main():
 
         reset()
         mujoco.mj_forward(m, d)            # warm start of the solver from this state
-        t_step = median_us(lambda m=m, d=d: mujoco.mj_step(m, d), reset, n)
-        t_fwd = median_us(lambda m=m, d=d: mujoco.mj_forward(m, d), reset, n)
+        t_step = calls_us(lambda m=m, d=d: mujoco.mj_step(m, d), n, prepare=reset)
+        t_fwd = calls_us(lambda m=m, d=d: mujoco.mj_forward(m, d), n, prepare=reset)
         print(f"mujoco {integrator:12s} mj_step {t_step:8.2f} us  ({t_step / t_pin:5.2f} x constraintDynamics);"
               f"  mj_forward {t_fwd:8.2f} us  ({t_fwd / t_pin:5.2f} x)")
 

@@ -18,7 +18,6 @@ import select
 import socket
 import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -27,17 +26,7 @@ import pinocchio as pin
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from urs6_pin import pose_link as pl  # noqa: E402
 
-
-def timed(fn, n, prepare=None):
-    ts = []
-    clock = time.perf_counter_ns
-    for _ in range(n):
-        if prepare is not None:
-            prepare()
-        t0 = clock()
-        fn()
-        ts.append(clock() - t0)
-    return statistics.median(ts) / 1e3
+from timing import calls_us as timed  # noqa: E402
 
 
 def main():

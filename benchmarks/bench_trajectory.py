@@ -16,7 +16,6 @@ import os
 import platform
 import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -25,15 +24,7 @@ import pinocchio as pin
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import controllers.trajectory as tr  # noqa: E402
 
-
-def per_call_us(fn, times):
-    ts = []
-    clock = time.perf_counter_ns
-    for t in times:
-        t0 = clock()
-        fn(t)
-        ts.append(clock() - t0)
-    return statistics.median(ts) / 1e3
+from timing import per_value_us as per_call_us  # noqa: E402
 
 
 def main():

@@ -57,7 +57,15 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.exceptions import InvalidInput, Urs6Error
-from urs6_pin.pose_link import LinkCounters, PoseReceiver, PoseSender, decode_packet, encode_packet, generate_key
+from urs6_pin.pose_link import (
+    LinkCounters,
+    PoseReceiver,
+    PoseSender,
+    decode_packet,
+    encode_packet,
+    generate_key,
+    screen_sample,
+)
 
 __all__ = ["CameraConfig", "SimulatedVision", "DirectLink", "VisionLinkError"]
 
@@ -218,15 +226,7 @@ class DirectLink:
         while self._queue:
             s = decode_packet(self.key, self._queue.popleft())
             c.received += 1
-            if s.sequence <= self._last_seq:
-                c.out_of_order += 1
-            elif now - s.capture_time > self.max_age:
-                c.stale += 1
-            elif s.capture_time - now > self.max_future:
-                c.from_future += 1
-            else:
-                c.accepted += 1
-                c.marker_lost += not s.visible
+            if screen_sample(c, s, now, self._last_seq, max_age=self.max_age, max_future=self.max_future):
                 self._last_seq = s.sequence
                 self.latest = newest = s
         return newest

@@ -96,6 +96,7 @@ __all__ = [
     "BadSignature",
     "PoseSample",
     "LinkCounters",
+    "screen_sample",
     "generate_key",
     "encode_packet",
     "decode_packet",
@@ -171,6 +172,27 @@ class LinkCounters:
 
     def as_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def screen_sample(counters: LinkCounters, sample: PoseSample, now: float, last_sequence: int, *,
+                  max_age: float, max_future: float) -> bool:
+    """True if a decoded ``sample`` may become the receiver's ``latest``: its
+    sequence is above ``last_sequence``, it was captured at most ``max_age`` s
+    before ``now`` and at most ``max_future`` s after it (times in s on the
+    shared clock).  Counts the outcome in ``counters`` (one of accepted,
+    out_of_order, stale, from_future; ``marker_lost`` as well for an accepted
+    sample whose marker was not visible); ``received`` is the caller's."""
+    if sample.sequence <= last_sequence:
+        counters.out_of_order += 1
+    elif now - sample.capture_time > max_age:
+        counters.stale += 1
+    elif sample.capture_time - now > max_future:
+        counters.from_future += 1
+    else:
+        counters.accepted += 1
+        counters.marker_lost += not sample.visible
+        return True
+    return False
 
 
 def generate_key() -> bytes:
@@ -411,15 +433,7 @@ class PoseReceiver:
                 c.unauthenticated += 1
                 self.last_error = str(e)
                 continue
-            if s.sequence <= self._last_seq:
-                c.out_of_order += 1
-            elif now - s.capture_time > self.max_age:
-                c.stale += 1
-            elif s.capture_time - now > self.max_future:
-                c.from_future += 1
-            else:
-                c.accepted += 1
-                c.marker_lost += not s.visible
+            if screen_sample(c, s, now, self._last_seq, max_age=self.max_age, max_future=self.max_future):
                 self._last_seq = s.sequence
                 self.latest = newest = s
         return newest
