@@ -11,10 +11,14 @@ Prints the figures of the README's "Vision-guided control and the demo":
   for both limits: the largest error while it moves, the time to 2 mm once it
   stops, the largest error over the last 2 s of the hold, the final error;
 * the base pushed 7 cm too far: where the sphere stops the robot, and how far
-  short of its target the marker stays.
+  short of its target the marker stays;
+* with ``--hold-error``, where the hold error comes from: the largest error
+  over the last 1.5 s of the step at 0.05 m/s with an ideal camera and with
+  rendered images, with the shipped 4096-count encoders and with 16-bit ones.
 
-    python examples/vision_tracking.py [--no-viewer] [--out DIR] [--quick] [--seed N]
+    python examples/vision_tracking.py [--no-viewer] [--out DIR] [--quick] [--seed N] [--hold-error]
 """
+import dataclasses
 import math
 
 import numpy as np
@@ -26,7 +30,9 @@ from controllers.vision_guided import SPHERE_RADIUS
 
 from example_io import finish, open_view, parse_args
 
-args = parse_args(__doc__, "vision_tracking", **{"--seed": dict(type=int, default=0, help="camera noise seed")})
+args = parse_args(__doc__, "vision_tracking", **{"--seed": dict(type=int, default=0, help="camera noise seed"),
+                                                  "--hold-error": dict(action="store_true",
+                                                                       help="the hold error's sources (4 runs)")})
 d = u.Design.default()
 home = d.home.translation
 #: the base held still 4 cm off the reference (the operator has put it down): a step of the target
@@ -41,6 +47,12 @@ for v in speeds:
     runs[f"step, {v:g} m/s"] = r
     print(f"step, velocity limit {v:g} m/s: within 2 mm after {r.settling_time(0.002):.2f} s, final marker error "
           f"{1e3 * r.error_norm[-1]:.2f} mm, largest over the last second {1e3 * r.max_error(r.t[-1] - 1.0):.2f} mm")
+if args.hold_error:
+    for counts in (d.motor.encoder_counts, 65536):
+        dd = d.replace(motor=dataclasses.replace(d.motor, encoder_counts=counts))
+        errs = [vs.run_tracking(dd, STEP, 3.5, max_speed=0.05, seed=args.seed, render=render) for render in (False, True)]
+        print(f"hold error, {counts}-count encoders: ideal camera {1e3 * errs[0].max_error(errs[0].t[-1] - 1.5):.2f} mm, "
+              f"rendered images {1e3 * errs[1].max_error(errs[1].t[-1] - 1.5):.2f} mm (largest over the last 1.5 s)")
 if not args.quick:
     motion = vs.moving_base_motion(start=0.2)
     for v in speeds:
