@@ -11,9 +11,18 @@ base's +Z, its top face ``gap`` beyond the peg tip at home, the hole offset
 The law is :class:`controllers.rcc.RCCController` with the paper's gains
 (500/500/1000 N/m along X/Y/Z, damping 10 Ns/m, PD, no integral term) about
 a centre of compliance ``centre_offset`` m along the tool axis (> 0: beyond
-the effector, towards the hole), the translational damping acting at P
-(``damping_at="platform"``: with the paper's 10 Ns/m at the centre the loop is
-unstable at 1 kHz for a centre 15 cm away; see controllers.rcc).  The target
+the effector, towards the hole), the translational damping acting at the
+centre as in the paper (``damping_at="centre"``: stable at 1 kHz with the
+model-based rates of :mod:`controllers.state`, whose measured limit for a
+centre 15 cm away is 10.8-14.3 Ns/m; with encoder-only rates it would not be;
+``damping_at="platform"`` puts the damper at P).  The rotational stiffness
+about the centre is not given by the paper: the search uses 5 Nm/rad.  With
+1 Nm/rad the friction on the block's face (0.3 x ~6 N at the tip, 20 cm from
+a centre 15 cm in front of the effector) tilted the peg by up to ~15 deg and
+its tip cut inside the commanded spiral, so 5 of 24 holes 6-8 mm off were
+never reached; with 5 Nm/rad those three tried were entered in 11-13 s.  The
+centre-of-compliance experiment of the example keeps the soft 1 Nm/rad, so
+that the peg can turn about the centre on contact.  The target
 follows an Archimedean spiral in the X-Y plane (pitch ``pitch``, path speed
 ``speed``) at a depth ``push_depth`` past the block's top face, so that the
 Z stiffness presses the peg on the face with about ``k_z push_depth``; when the
@@ -107,7 +116,7 @@ class _PegRCC(RCCController):
 def run_trial(design: Design, hole_offset=(0.0, 0.0), peg_tilt: float = 0.0, centre_offset: float = 0.15,
               seed: int = 0, *, duration: float = 20.0, search: bool = True, pitch: float = 0.002,
               speed: float = 0.01, max_radius: float = 0.009, push_depth: float = 0.006, gap: float = 0.002,
-              stiffness=((500.0, 500.0, 1000.0), (1.0, 1.0, 1.0)), damping=((10.0, 10.0, 10.0), (0.03, 0.03, 0.03)),
+              stiffness=((500.0, 500.0, 1000.0), (5.0, 5.0, 5.0)), damping=((10.0, 10.0, 10.0), (0.03, 0.03, 0.03)),
               success_depth: float = 0.004, alignment_window: float = 0.3, encoder_noise: float = 0.0,
               friction: float = 0.3, observer_gain: float = 40.0, substeps: int = 4,
               damping_at: str = "centre") -> PegInHoleTrial:

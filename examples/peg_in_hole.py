@@ -52,12 +52,15 @@ if args.trials:
     if missed:
         print(f"not entered within 25 s, hole offsets (mm): {', '.join(missed)}")
 
+#: the centre-of-compliance experiment: rotation about the centre soft (1 Nm/rad), so the peg can turn on contact
+SOFT_ROTATION = ((500.0, 500.0, 1000.0), (1.0, 1.0, 1.0))
 if args.coc:
     for tilt in (2.0, 4.0):
-        for offset, name in ((0.15, "above"), (-0.15, "below")):
+        for offset, name in ((0.15, "15 cm above"), (-0.15, "15 cm below"), (d.shapes.tool_length, "at the peg tip")):
             r = ph.run_trial(d, peg_tilt=math.radians(tilt), centre_offset=offset, search=False, duration=2.0,
-                             push_depth=0.018, success_depth=0.012, alignment_window=0.5)
-            print(f"peg tilted {tilt:.0f} deg, centre 15 cm {name}: success {r.success}, tilt at contact "
+                             push_depth=0.018, success_depth=0.012, alignment_window=0.5,
+                             stiffness=SOFT_ROTATION)
+            print(f"peg tilted {tilt:.0f} deg, centre {name}: success {r.success}, tilt at contact "
                   f"{math.degrees(r.tilt_at_contact):.2f} deg, 0.5 s later {math.degrees(r.tilt_after):.2f} deg "
                   f"(change {math.degrees(r.alignment_change):+.2f} deg), peak force {r.peak_force:.1f} N")
 
