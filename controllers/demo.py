@@ -59,7 +59,7 @@ from urs6_pin.sim import BaseMotion, Simulator
 
 from . import trajectory as tr
 from .observer import MomentumObserver
-from .peg_in_hole import PegInHoleTrial, figure_14, peg_tip
+from .peg_in_hole import SEARCH_DAMPING, SEARCH_STIFFNESS, PegInHoleTrial, figure_14, peg_tip
 from .rcc import Compliance, RCCController
 from .runner import RunLog
 from .state import StateEstimator
@@ -92,8 +92,8 @@ class DemoSettings:
     settle_speed: float = 0.005
     approach_timeout: float = 5.0
     centre_offset: float = 0.15
-    stiffness: tuple = ((500.0, 500.0, 1000.0), (1.0, 1.0, 1.0))
-    damping: tuple = ((10.0, 10.0, 10.0), (0.03, 0.03, 0.03))
+    stiffness: tuple = SEARCH_STIFFNESS
+    damping: tuple = SEARCH_DAMPING
     push_depth: float = 0.006
     push_speed: float = 0.02
     pitch: float = 0.002

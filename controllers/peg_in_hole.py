@@ -17,7 +17,7 @@ model-based rates of :mod:`controllers.state`, whose measured limit for a
 centre 15 cm away is 10.8-14.3 Ns/m; with encoder-only rates it would not be;
 ``damping_at="platform"`` puts the damper at P).  The rotational stiffness
 about the centre is not given by the paper: the search uses 5 Nm/rad.  With
-1 Nm/rad the friction on the block's face (0.3 x ~6 N at the tip, 20 cm from
+1 Nm/rad the friction on the block's face (0.3 x ~6 N at the tip, 10 cm from
 a centre 15 cm in front of the effector) tilted the peg by up to ~15 deg and
 its tip cut inside the commanded spiral, so 5 of 24 holes 6-8 mm off were
 never reached; with 5 Nm/rad those three tried were entered in 11-13 s.  The
@@ -53,9 +53,14 @@ from .runner import RunLog, run
 from .state import StateEstimator
 
 __all__ = ["PegInHoleTrial", "run_trial", "hole_block", "peg_tip", "peg_axis", "SIDEWAYS_GRAVITY",
-           "figure_14"]
+           "SEARCH_STIFFNESS", "SEARCH_DAMPING", "figure_14"]
 
 SIDEWAYS_GRAVITY = (0.0, -STANDARD_GRAVITY, 0.0)   # the paper's set-up: the robot on its side
+#: the search's stiffness about the centre ((N/m along X, Y, Z), (Nm/rad about X, Y, Z), centre axes) and damping
+#: ((N s/m), (Nm s/rad)): the paper's 500/500/1000 N/m and 10 N s/m; the rotation's (not in the paper) as the
+#: module docstring says
+SEARCH_STIFFNESS = ((500.0, 500.0, 1000.0), (5.0, 5.0, 5.0))
+SEARCH_DAMPING = ((10.0, 10.0, 10.0), (0.03, 0.03, 0.03))
 
 
 @dataclass
@@ -116,7 +121,7 @@ class _PegRCC(RCCController):
 def run_trial(design: Design, hole_offset=(0.0, 0.0), peg_tilt: float = 0.0, centre_offset: float = 0.15,
               seed: int = 0, *, duration: float = 20.0, search: bool = True, pitch: float = 0.002,
               speed: float = 0.01, max_radius: float = 0.009, push_depth: float = 0.006, gap: float = 0.002,
-              stiffness=((500.0, 500.0, 1000.0), (5.0, 5.0, 5.0)), damping=((10.0, 10.0, 10.0), (0.03, 0.03, 0.03)),
+              stiffness=SEARCH_STIFFNESS, damping=SEARCH_DAMPING,
               success_depth: float = 0.004, alignment_window: float = 0.3, encoder_noise: float = 0.0,
               friction: float = 0.3, observer_gain: float = 40.0, substeps: int = 4,
               damping_at: str = "centre") -> PegInHoleTrial:
