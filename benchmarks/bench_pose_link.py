@@ -10,7 +10,6 @@ with select() outside the timed part) against the floor of its checks, one
 """
 from __future__ import annotations
 
-import argparse
 import hmac
 import os
 import platform
@@ -26,16 +25,12 @@ import pinocchio as pin
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from urs6_pin import pose_link as pl  # noqa: E402
 
-from timing import calls_us as timed  # noqa: E402
+from timing import calls_and_passes  # noqa: E402
+from timing import calls_us as timed
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="2000 calls, 1 pass (a few seconds)")
-    ap.add_argument("--n", type=int, default=20000, help="calls per pass (default 20000)")
-    ap.add_argument("--passes", type=int, default=3, help="timed passes (default 3)")
-    args = ap.parse_args()
-    n, passes = (2000, 1) if args.quick else (args.n, args.passes)
+    n, passes = calls_and_passes(__doc__)
     key = pl.generate_key()
     pose = pin.SE3(pin.exp3(np.array([0.1, -0.2, 0.3])), np.array([0.01, 0.02, 0.55]))
     data = pl.encode_packet(key, 1, 0.0, pose)

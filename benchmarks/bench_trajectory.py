@@ -10,7 +10,6 @@ Ratios are taken pass by pass against the baseline of the same pass.
 """
 from __future__ import annotations
 
-import argparse
 import math
 import os
 import platform
@@ -24,16 +23,12 @@ import pinocchio as pin
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import controllers.trajectory as tr  # noqa: E402
 
-from timing import per_value_us as per_call_us  # noqa: E402
+from timing import calls_and_passes  # noqa: E402
+from timing import per_value_us as per_call_us
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="2000 calls, 1 pass (a few seconds)")
-    ap.add_argument("--n", type=int, default=20000, help="calls per pass (default 20000)")
-    ap.add_argument("--passes", type=int, default=3, help="timed passes (default 3)")
-    args = ap.parse_args()
-    n, passes = (2000, 1) if args.quick else (args.n, args.passes)
+    n, passes = calls_and_passes(__doc__)
     home = pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.5]))
     goal = pin.SE3(pin.exp3(np.array([0.2, -0.3, 0.4])), np.array([0.03, -0.02, 0.52]))
     trajs = {

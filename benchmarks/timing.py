@@ -1,5 +1,6 @@
 """Timing helper shared by the benchmark scripts (run them as scripts: this
 folder is then on sys.path)."""
+import argparse
 import statistics
 import time
 
@@ -37,3 +38,14 @@ def per_value_us(fn, values):
         fn(v)
         ts.append(clock() - t0)
     return statistics.median(ts) / 1e3
+
+
+def calls_and_passes(description: str | None = None) -> tuple[int, int]:
+    """``(calls per pass, passes)`` from the command line: ``--n`` (default
+    20000) and ``--passes`` (default 3), or ``--quick`` for 2000 calls in one pass."""
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--quick", action="store_true", help="2000 calls, 1 pass (a few seconds)")
+    ap.add_argument("--n", type=int, default=20000, help="calls per pass (default 20000)")
+    ap.add_argument("--passes", type=int, default=3, help="timed passes (default 3)")
+    args = ap.parse_args()
+    return (2000, 1) if args.quick else (args.n, args.passes)
