@@ -45,6 +45,14 @@ def main():
               "target <= 60 us")
     qs = [(dyn.clm.q_from_pose(M),) for M in poses]
     print(f"gravity torques g(theta): {median_us(dyn.gravity_torques, qs):.1f} us median")
+    t_mq = median_us(dyn.mass_matrix, qs)
+    t_mref = median_us(lambda M: dyn.mass_matrix(dyn.clm.q_from_pose(M)), [(M,) for M in poses])
+    print(f"mass matrix M(theta), reference MotorDynamics.mass_matrix: {t_mq:.1f} us median from q, "
+          f"{t_mref:.1f} us from the pose (with clm.q_from_pose)")
+    if importlib.util.find_spec("urs6_pin.feedforward"):
+        t_m = median_us(ff.mass_matrix, [(M,) for M in poses])
+        print(f"mass matrix M(theta), Feedforward.mass_matrix from the pose: {t_m:.1f} us median "
+              f"({t_mref / t_m:.1f}x faster than the reference from the pose)")
 
     sim = Simulator(d, dt=1e-3)
     steps = 1000 if args.quick else 5000
