@@ -204,6 +204,26 @@ def test_a_spiral_search_finds_and_enters_a_hole_off_the_peg(design):
     assert np.array_equal(again.log.true_pose, trial.log.true_pose[:len(again.log)])
 
 
+@pytest.mark.parametrize("offset, turns", [(0.15, "away"), (-0.15, "towards")])
+def test_the_chamfers_push_turns_the_peg_as_the_lever_about_the_centre_says(design, offset, turns):
+    """A peg tilted 2 deg about P lands on the chamfer with its tip offset
+    towards -Y; the chamfer pushes the tip back (+Y).  About a centre beyond
+    the tip (15 cm in front of the effector, the tip 5 cm) that force's moment
+    turns the peg further from the hole's axis; about a centre behind the
+    effector it turns it towards the axis (quasi-static lever arm, the sign of
+    (tip - C) x F).  This is the README's "centre above against below" result,
+    which disagrees with the paper: the test pins the physics, not the paper."""
+    soft = ((500.0, 500.0, 1000.0), (1.0, 1.0, 1.0))
+    r = peg_in_hole.run_trial(design, peg_tilt=math.radians(2.0), centre_offset=offset, search=False, duration=1.0,
+                              push_depth=0.018, success_depth=0.012, alignment_window=0.5, stiffness=soft)
+    assert r.log.fault is None and r.peak_force > 0.5
+    assert math.isfinite(r.alignment_change)
+    if turns == "away":
+        assert r.alignment_change > math.radians(0.2)
+    else:
+        assert r.alignment_change < -math.radians(0.2)
+
+
 # ------------------------------------------------------------------ failures inside a tick
 def _gravity_hold(design, pose, theta_dot, gravity=u.GRAVITY_DOWN):
     ff = Feedforward(design, gravity=gravity)
