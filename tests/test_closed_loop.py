@@ -128,3 +128,25 @@ def test_a_rotated_home_is_the_zero_configuration_too(design, target, rng):
         assert np.abs(clm.platform_pose(q).homogeneous - M.homogeneous).max() < 1e-14
         assert np.abs(clm.constraint_residual(q)).max() < 1e-10
         assert np.abs(q[clm.motor_q] - original.q_from_pose(pose)[original.motor_q]).max() < 1e-10
+
+
+def test_the_closure_gap_is_the_largest_tip_to_ball_distance(clm, design):
+    """closure_gap (from the closures' calc) against the frames' vector residual
+    (framesForwardKinematics), off the loop in random directions; None reads
+    what constraintDynamics left; a NaN state is an infinite gap, never 0."""
+    rng = np.random.default_rng(3)
+    q0 = clm.q_from_pose(design.home)
+    assert clm.closure_gap(q0) < 1e-14
+    for _ in range(20):
+        q = pin.integrate(clm.model, q0, rng.normal(0, 0.02, clm.model.nv))
+        expected = np.linalg.norm(clm.constraint_residual(q).reshape(6, 3), axis=1).max()
+        assert expected > 1e-4
+        assert abs(clm.closure_gap(q) - expected) <= 1e-15 + 1e-12 * expected
+    m = clm.dynamics_model()
+    data = m.createData()
+    pin.initConstraintDynamics(m, data, clm.constraint_models, clm.constraint_datas)
+    pin.constraintDynamics(m, data, q, np.zeros(m.nv), np.zeros(m.nv), clm.constraint_models, clm.constraint_datas)
+    assert abs(clm.closure_gap() - expected) <= 1e-12 * expected
+    bad = q.copy()
+    bad[0] = np.nan
+    assert clm.closure_gap(bad) == np.inf

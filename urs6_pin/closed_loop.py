@@ -26,6 +26,7 @@ gravity, and whoever computes dynamics (urs6_pin.dynamics, .feedforward,
 """
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -137,6 +138,7 @@ class ClosedLoopModel:
             self.constraint_datas.append(self.constraint_models[k].createData())
         self.constraint_list = [self.constraint_models[k] for k in range(N_LEGS)]
         self.constraint_data_list = [self.constraint_datas[k] for k in range(N_LEGS)]
+        self._closure_pairs = list(zip(self.constraint_list, self.constraint_data_list))
 
         # selection of the motor velocities: S v = theta_dot
         self.S = np.zeros((N_LEGS, m.nv))
@@ -235,11 +237,31 @@ class ClosedLoopModel:
         q = np.asarray(q, dtype=float)
         if q.shape != (self.model.nq,) or not np.isfinite(q).all():
             raise InvalidInput(f"q must be {self.model.nq} finite numbers, got shape {q.shape}")
-        gap = np.abs(self.constraint_residual(q)).max()
+        gap = self.closure_gap(q)
         if not gap <= tol:
             raise InvalidInput(f"q is off the closed loop: a ball joint is open by {gap:.3g} m "
                                f"(> {tol:g} m); build q with q_from_pose or q_from_theta")
         return q
+
+    def closure_gap(self, q=None) -> float:
+        """The largest ball-joint gap, m: ``max_i |tip_i - ball_i|`` at ``q``
+        (a distance, the same in every frame), from the closures' own
+        ``RigidConstraintModel.calc``, three times cheaper than
+        :meth:`constraint_residual` (which gives the vector).  ``q=None``
+        reads the closures as the last ``constraintDynamics`` (or ``calc``)
+        left them in ``constraint_datas``.  A non-finite state gives inf."""
+        if q is not None:
+            m, d = self.model, self.data
+            pin.forwardKinematics(m, d, q)
+            for cm, cd in self._closure_pairs:
+                cm.calc(m, d, cd)
+        squares = []
+        for cd in self.constraint_data_list:
+            x, y, z = cd.c1Mc2.translation.tolist()
+            squares.append(x * x + y * y + z * z)
+        if not math.isfinite(sum(squares)):         # a NaN anywhere is an open loop, never a small gap
+            return math.inf
+        return math.sqrt(max(squares))
 
     def constraint_residual(self, q) -> np.ndarray:
         """(18,) tip_i - ball_i in the base frame, m (zero on the closed loop)."""

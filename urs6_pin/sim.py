@@ -177,8 +177,9 @@ class Simulator(Robot):
         return self.base_motion.pose(self._t)
 
     def constraint_residual(self) -> float:
-        """Largest ball-joint gap, m (the drift of the closures)."""
-        return float(np.abs(self.clm.constraint_residual(self.q)).max())
+        """Largest ball-joint gap, m: the distance between a link's tip and its
+        ball centre (the drift of the closures; :meth:`ClosedLoopModel.closure_gap`)."""
+        return self.clm.closure_gap(self.q)
 
     # --------------------------------------------------------- Robot API
     def read_encoders(self) -> np.ndarray:
@@ -295,8 +296,7 @@ class Simulator(Robot):
                                    clm.constraint_datas)
         # the closure gap of the state at the start of the step, computed by constraintDynamics (unless it is
         # the state the last advance checked and handed back: q is replaced, never written in place)
-        gap = 0.0 if self.q is self._checked_q else \
-            max(abs(x) for cd in clm.constraint_data_list for x in cd.c1Mc2.translation.tolist())
+        gap = 0.0 if self.q is self._checked_q else clm.closure_gap()
         if gap > self.max_closure_gap:
             self.max_closure_gap = gap
         if gap > self.closure_tolerance:
