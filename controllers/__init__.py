@@ -11,8 +11,12 @@ failing tick safe, :mod:`controllers.observer` estimates the external wrench,
 :mod:`controllers.runner` runs and logs.  The vision-guided scene
 (:mod:`~controllers.vision_scene`, :mod:`~controllers.vision_link`: the
 camera in its own process) and the whole scenario of ``urs6 demo``
-(:mod:`~controllers.demo`) are imported on demand.
+(:mod:`~controllers.demo`) are imported on demand, as is the peg-in-hole scene
+(:mod:`~controllers.peg_in_hole`): ``controllers.peg_in_hole.run_trial`` works after
+``import controllers``.
 """
+import importlib as _importlib
+
 from . import trajectory
 from .base import Controller, Demand
 from .observer import MomentumObserver
@@ -26,3 +30,12 @@ from .vision_guided import OnlineTrajectory, VisionGuidedController
 __all__ = ["trajectory", "TorqueQP", "TorqueQPResult", "Controller", "Demand", "StateEstimator", "TickState",
            "JointGains", "PositionController", "Compliance", "RCCController", "MomentumObserver", "RunLog", "run",
            "run_paced", "VisionGuidedController", "OnlineTrajectory"]
+
+_ON_DEMAND = ("peg_in_hole", "vision_scene", "vision_link", "demo")
+
+
+def __getattr__(name):
+    """The on-demand submodules (``_ON_DEMAND``), imported at first use."""
+    if name in _ON_DEMAND:
+        return _importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
