@@ -153,3 +153,12 @@ def test_figure_6_loads_equal_the_pinocchio_route(dyn, design):
             assert np.abs(t - ref).max() < 1e-10
     finally:
         dyn.gravity = (0, 0, -9.80665)
+
+
+def test_the_compiled_friction_law_is_the_same_law(design, rng):
+    """motor_friction_compiled (numba, the compiled loops' form) equals motor_friction."""
+    from urs6_pin.friction import motor_friction, motor_friction_compiled
+    m = design.motor
+    thd = np.concatenate([rng.normal(size=50) * 2.0, [0.0, 1e-4, -1e-4, 0.05, -0.05]])
+    compiled = [motor_friction_compiled(m.viscous_friction, m.coulomb_friction, x) for x in thd]
+    assert np.abs(np.array(compiled) - motor_friction(m, thd)).max() < 1e-15

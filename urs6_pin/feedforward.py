@@ -30,8 +30,9 @@ Tree state (analytic)
     and ``k`` (spin and elbow).  Every cross product reduces to dot products of
     ``d, Cdot, Cddot`` with ``d, n, w, e0, ub, u, Cdot`` (one batched Gram
     product per call) and constants (``u . n``, ``u . w``, ``u . e0`` do not
-    change as the leg turns about ``u``); the per-leg scalar algebra is plain
-    Python, cheaper than numpy on 6-vectors.  The free-flyer velocity is
+    change as the leg turns about ``u``); the per-leg scalar algebra (and the
+    IKP's) is compiled with numba (``_ikp_kernel``, ``_leg_kernel``: 0.1 us a
+    leg where CPython took 3 us and numpy on 6-vectors more).  The free-flyer velocity is
     Pinocchio's LOCAL one: ``v = R^T pdot``, ``w = R^T omega``,
     ``a = R^T pddot - w x v``, ``alpha = R^T omegadot``.
 
@@ -85,6 +86,7 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 import pinocchio as pin
 from scipy.linalg.lapack import dgesv
@@ -93,7 +95,7 @@ from .closed_loop import ClosedLoopModel, OwnGravity
 from .conventions import GRAVITY_DOWN, N_LEGS, leg_label
 from .design import Design
 from .exceptions import InvalidInput, SingularConfiguration
-from .friction import motor_friction_scalar
+from .friction import motor_friction_compiled
 from .inputs import as_pose, check_rotation_translation
 from .legs import SINGULAR_TOL, ikp_root_terms, unreachable_error
 from .rotations import ORTHONORMAL_TOL
@@ -104,11 +106,111 @@ __all__ = ["Feedforward"]
 _CDD, _CD, _D, _N, _W, _E0, _UB, _U = range(8)
 _NSLOT = 8
 _TURNING = (_D, _N, _W, _E0, _UB, _U)      # one matmul: X = P + cos(theta) Q + sin(theta) S (+ C for d)
-_sqrt, _atan2 = math.sqrt, math.atan2
 
 
-def _skew(x) -> np.ndarray:
-    return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]])
+# ---- the per-leg scalar algebra, compiled (numba): the arithmetic CPython ran at ~3 us a leg runs in
+# ~0.1 us.  The IKP root and the friction law are the one definitions of urs6_pin.legs and
+# urs6_pin.friction, compiled from the same function objects.  Compiled on the first call of each
+# process (about 1 s), not cached on disk: numba's cache does not notice a change in a function
+# called from another module, and a kernel still running an edited friction law would be a silent bug.
+_root_jit = numba.njit(ikp_root_terms)
+
+
+@numba.njit
+def _ikp_kernel(klm, pp, sign, th, cos_sin):  # pragma: no cover  (compiled; tested through Feedforward)
+    """Working-mode IKP of the six legs from ``klm`` = [K + |p|^2 (6), L (6),
+    M (6)] and ``pp = |p|^2``: angles into ``th`` (6,), rad, cos then sin
+    into ``cos_sin`` (12,).  Returns -1, or the first leg whose discriminant
+    is negative (out of reach; nothing is trusted then)."""
+    for i in range(6):
+        K = klm[i] - pp
+        L = klm[6 + i]
+        M = klm[12 + i]
+        l2m2 = L * L + M * M
+        disc = l2m2 - K * K
+        if not disc >= 0.0:
+            return i
+        X, Y = _root_jit(K, L, M, sign[i] * math.sqrt(disc))       # (L^2 + M^2) (cos, sin) theta
+        th[i] = math.atan2(Y, X)
+        cos_sin[i] = X / l2m2
+        cos_sin[6 + i] = Y / l2m2
+    return -1
+
+
+@numba.njit
+def _leg_kernel(gram, th, legs, visc, coul, basis, cp, H, qva, nq, nv, Q):  # pragma: no cover  (compiled)
+    """Per leg, from its Gram row ``gram[i]`` (3, 7) (rows Cddot, Cdot, d; columns
+    Cdot, d, n, w, e0, ub, u) and its constants ``legs[i]``: the tree's joint
+    angles, rates and accelerations into ``qva`` ([q (nq), v (nv), a (nv),
+    friction (6)], legs first, [motor, spin, elbow] each), and the Pluecker
+    columns (platform axes) of the three joint rates into ``Q[:, 3 i + j]``.
+    Returns -1, or the first leg at a serial singularity (``|K| < tol``)."""
+    for i in range(6):
+        g = gram[i]
+        cdd_d, cdd_n, cdd_w, cdd_e = g[0, 1], g[0, 2], g[0, 3], g[0, 4]
+        cd_cd, cd_d, cd_n, cd_w, cd_e, cd_ub = g[1, 0], g[1, 1], g[1, 2], g[1, 3], g[1, 4], g[1, 5]
+        tr, tw, te, K, u_d = g[2, 2], g[2, 3], g[2, 4], g[2, 5], g[2, 6]
+        c = legs[i]
+        h2, ih2, un, uw, ue, ub_w, ub_e, bl = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
+        cw, bpn, ub2, h2un, phi0, ktol = c[8], c[9], c[10], c[11], c[12], c[13]
+        if not abs(K) >= ktol:
+            return i
+        rho2 = tw * tw + te * te
+        ir2 = 1.0 / rho2
+        rho = math.sqrt(rho2)
+        ir = rho * ir2
+        iK = 1.0 / K
+        u_g = te * uw - tw * ue                  # u . g
+        u_k = tr * u_d - h2un                    # u . k
+        ub_g = te * ub_w - tw * ub_e             # ub . g
+        ab1 = (ub_g - u_k) * ir2                 # (u x (C - A)) . g / rho^2
+        # rates
+        thd = cd_d * iK
+        psd = (te * cd_w - tw * cd_e) * ir2 - thd * ab1
+        bed = -(cd_n + thd * u_g) * ir
+        # accelerations: theta_ddot from d . dddot = -|ddot|^2, then alpha_distal x d = dddot - omega_d x ddot
+        # on e = g / rho (z_e, x_e) and on e x d = k / rho (z_a, x_a)
+        thd2 = thd * thd
+        bp_d = bl * tr - cw * u_d                # (B - A)_perp . d
+        thdd = (cdd_d + cd_cd - 2.0 * thd * cd_ub + thd2 * (ub2 + bp_d)) * iK
+        wd_d = thd * u_d + psd * tr              # omega_distal . d
+        pt = psd * thd
+        z_e = (te * cdd_w - tw * cdd_e - thdd * ub_g - thd2 * cw * u_g - (thd * u_g + bed * rho) * wd_d) * ir
+        z_a = (tr * (cdd_d - thdd * K + thd2 * bp_d) - h2 * (cdd_n + thd2 * bpn)
+               - (thd * u_k - psd * rho2) * wd_d) * ir
+        x_a = (thdd * u_k + pt * tr * u_g) * ir - bed * wd_d
+        x_e = (thdd * u_g + pt * (tr * un - u_d)) * ir
+        j = 3 * i
+        qva[j], qva[j + 1], qva[j + 2] = th[i], math.atan2(te, -tw), math.atan2(rho, tr) - phi0
+        j += nq
+        qva[j], qva[j + 1], qva[j + 2] = thd, psd, bed
+        j += nv
+        qva[j], qva[j + 1], qva[j + 2] = thdd, (z_e + x_a) * ir, z_a * ih2 - x_e
+        qva[nq + 2 * nv + i] = motor_friction_compiled(visc, coul, thd)
+        # d(thetadot, psidot, betadot)/d(C_dot) on the basis [d, n, w, e0] (base frame), each
+        # rotated to platform axes (x_l = R^T x) and put in Pluecker coordinates [x_l; c_i x x_l]
+        s0, s2, s3 = -ab1 * iK, te * ir2, -tw * ir2
+        e0c, e1c = -u_g * ir * iK, -ir
+        b = basis[i]
+        cx, cy, cz = cp[i, 0], cp[i, 1], cp[i, 2]
+        for jj in range(3):
+            if jj == 0:
+                x, y, z = iK * b[0, 0], iK * b[0, 1], iK * b[0, 2]
+            elif jj == 1:
+                x = s0 * b[0, 0] + s2 * b[2, 0] + s3 * b[3, 0]
+                y = s0 * b[0, 1] + s2 * b[2, 1] + s3 * b[3, 1]
+                z = s0 * b[0, 2] + s2 * b[2, 2] + s3 * b[3, 2]
+            else:
+                x = e0c * b[0, 0] + e1c * b[1, 0]
+                y = e0c * b[0, 1] + e1c * b[1, 1]
+                z = e0c * b[0, 2] + e1c * b[1, 2]
+            lx = H[0, 0] * x + H[1, 0] * y + H[2, 0] * z
+            ly = H[0, 1] * x + H[1, 1] * y + H[2, 1] * z
+            lz = H[0, 2] * x + H[1, 2] * y + H[2, 2] * z
+            col = 3 * i + jj
+            Q[0, col], Q[1, col], Q[2, col] = lx, ly, lz
+            Q[3, col], Q[4, col], Q[5, col] = cy * lz - cz * ly, cz * lx - cx * lz, cx * ly - cy * lx
+    return -1
 
 
 def _vec6(x, name) -> list:
@@ -184,10 +286,14 @@ class Feedforward(OwnGravity):
         self._c_aug = Z[:6]                         # [C_i, 1]
         self._c = Z[:6, :3]
         self._rtp = Z[6, :3]
-        self._U_in = self._U[28:]                   # written once per call from a list
+        self._cos_sin = self._U[28:40]              # written by the IKP kernel
+        self._M2_in = self._U[40:]                  # written once per call from a list
         self._M2 = self._U[40:].reshape(2, 4, 3)
         self._cp_aug = np.hstack([cp, np.ones((n6, 1))])
-        self._sign = k.mode_sign.tolist()
+        self._sign = np.ascontiguousarray(k.mode_sign, dtype=float)
+        self._klm_out = np.zeros(3 * n6)
+        self._th = np.zeros(n6)
+        self._cp = np.ascontiguousarray(cp)
 
         # ---- vectors that turn with the motor: X(theta) = P + cos(theta) Q + sin(theta) S
         jf = clm.joint_frames
@@ -233,17 +339,15 @@ class Feedforward(OwnGravity):
         uw = (w0 * u).sum(1)
         ue = (e0 * u).sum(1)
         bl = k.blen
-        self._legs = list(zip(*[x.tolist() for x in (
+        self._legs = np.ascontiguousarray(np.column_stack([
             k.h2, 1.0 / k.h2, un, uw, ue, -bl * ue, bl * uw, bl, bl * un, bl * (1.0 - un * un),
-            bl ** 2 * (1.0 - un * un), k.h2 * un, jf.phi0, SINGULAR_TOL * k.norm_k)]))
+            bl ** 2 * (1.0 - un * un), k.h2 * un, jf.phi0, SINGULAR_TOL * k.norm_k]))
 
-        # ---- Pluecker coordinates in platform axes: [x; c_i x x] = Gp3[i] @ x, summed over legs by Gp
-        self._Gp3 = np.array([np.vstack([np.eye(3), _skew(c)]) for c in cp])   # (6, 6, 3)
-        # wrench = Q @ tau_tree: Q[:, 3 i + j] the Pluecker coordinates of the rate of joint j of leg i
-        # as a function of C_i dot (platform axes); then the identity on the free-flyer's LOCAL torques
+        # wrench = Q @ tau_tree: Q[:, 3 i + j] the Pluecker coordinates [x_l; c_i x x_l] (platform axes)
+        # of the rate of joint j of leg i as a function of C_i dot (written by the leg kernel); then the
+        # identity on the free-flyer's LOCAL torques
         self._Q = np.zeros((6, 3 * n6 + 6))
         self._Q[:, 3 * n6:] = np.eye(6)
-        self._Q_legs = self._Q[:, :3 * n6].reshape(6, n6, 3).transpose(1, 0, 2)   # (legs, 6, joints) view
         self._A = self._Q[:, 0:3 * n6:3]            # motor columns: J_l^T K^-1 (view)
 
         # ---- layout: canonical [leg i: motor, spin, elbow] * 6 + platform, for q and for v
@@ -265,11 +369,20 @@ class Feedforward(OwnGravity):
         self._visc, self._coul = float(design.motor.viscous_friction), float(design.motor.coulomb_friction)
         self._zero_nv = np.zeros(nv)
         self._R = [0.0] * 9                         # rotation of the last tree_state, row major
-        # d(joint rates)/d(C_dot) per leg on the basis [d, n, w, e0]: rows motor [1/K, 0, 0, 0],
-        # twist [., 0, ., .], elbow [., ., 0, 0]; the six non-zero entries per leg are scattered from a list
-        self._C4 = np.zeros((n6, 3, 4))
-        self._C4_idx = np.array([12 * i + j for i in range(n6) for j in (0, 4, 6, 7, 8, 9)])
-        self._C4_flat = self._C4.reshape(-1)
+        self._nq, self._nv = nq, nv
+        self._ff_q = self._q[3 * n6:]               # the free flyer's q, v, a (views)
+        self._ff_v = self._v[3 * n6:]
+        self._ff_a = self._a[3 * n6:]
+        self._compile_kernels()
+
+    def _compile_kernels(self) -> None:
+        """Call the compiled kernels once on harmless inputs (their first call
+        compiles them, about 1 s once per process): here, not in a control
+        loop's first tick."""
+        klm = np.concatenate([np.zeros(N_LEGS), np.ones(N_LEGS), np.zeros(N_LEGS)])      # K = 0, L = 1, M = 0
+        _ikp_kernel(klm, 0.0, self._sign, np.zeros(N_LEGS), np.zeros(2 * N_LEGS))
+        _leg_kernel(np.zeros_like(self._gram), self._th, self._legs, self._visc, self._coul, self._basis,
+                    self._cp, pin.SE3.Identity().homogeneous, self._qva.copy(), self._nq, self._nv, self._Q.copy())   # K = 0: returns at once
 
     # ------------------------------------------------------------------ gravity
 
@@ -287,35 +400,26 @@ class Feedforward(OwnGravity):
         return self.virtual_power(self.rnea(), external_wrench, friction)
 
     # ------------------------------------------------------------ stage 1: IKP
-    def _ikp(self, H: np.ndarray, rows) -> tuple[list, list]:
-        """Angles (list of 6) and [cos..., sin...] (list of 12) of the working
-        mode at the validated pose of homogeneous matrix ``H``."""
+    def _ikp(self, H: np.ndarray, rows) -> np.ndarray:
+        """Angles (6,) of the working mode at the validated pose of homogeneous
+        matrix ``H`` (this object's buffer, valid until the next call); cos and
+        sin of each written into the turning-vector input."""
         (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = rows
         np.matmul(self._cp_aug, H[:3].T, out=self._c)                     # C_i
         self._rtp[:] = (r00 * ox + r10 * oy + r20 * oz, r01 * ox + r11 * oy + r21 * oz,
                         r02 * ox + r12 * oy + r22 * oz)
-        klm = (self._klm @ self._Z).tolist()
+        klm = np.matmul(self._klm, self._Z, out=self._klm_out)
         pp = ox * ox + oy * oy + oz * oz
-        th = []
-        cs = []
-        sn = []
-        for K, L, M, sg in zip(klm[:6], klm[6:12], klm[12:], self._sign):
-            K -= pp
-            l2m2 = L * L + M * M
-            disc = l2m2 - K * K
-            if not disc >= 0.0:
-                kk = np.array(klm[:6]) - pp
-                raise unreachable_error(np.array(klm[6:12]) ** 2 + np.array(klm[12:]) ** 2 - kk * kk, self._k)
-            X, Y = ikp_root_terms(K, L, M, sg * _sqrt(disc))             # (L^2 + M^2) (cos, sin) theta
-            th.append(_atan2(Y, X))
-            cs.append(X / l2m2)
-            sn.append(Y / l2m2)
-        return th, cs + sn
+        bad = _ikp_kernel(klm, pp, self._sign, self._th, self._cos_sin)
+        if bad >= 0:
+            kk = klm[:6] - pp
+            raise unreachable_error(klm[6:12] ** 2 + klm[12:] ** 2 - kk * kk, self._k)
+        return self._th
 
     def leg_angles(self, pose) -> np.ndarray:
         """Stage 1: the working-mode motor angles (6,), rad, at ``pose``."""
         _, H, rows = _checked_homogeneous(pose)
-        return np.array(self._ikp(H, rows)[0])
+        return self._ikp(H, rows).copy()
 
     # ------------------------------------------------- stage 2: the tree state
     def tree_state(self, pose, twist, twist_dot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -326,7 +430,7 @@ class Feedforward(OwnGravity):
         pose, H, rows = _checked_homogeneous(pose)
         px, py, pz, wx, wy, wz = _vec6(twist, "twist")
         ax, ay, az, bx, by, bz = _vec6(twist_dot, "twist_dot")
-        th, cs = self._ikp(H, rows)
+        self._ikp(H, rows)
         (r00, r01, r02, ox), (r10, r11, r12, oy), (r20, r21, r22, oz), _ = rows
         self._R[:] = (r00, r01, r02, r10, r11, r12, r20, r21, r22)
 
@@ -337,81 +441,34 @@ class Feedforward(OwnGravity):
         l00, l01, l02 = -yy - zz, xy - bz, xz + by
         l10, l11, l12 = xy + bz, -xx - zz, yz - bx
         l20, l21, l22 = xz - by, yz + bx, -xx - yy
-        cs += (l00, l10, l20, l01, l11, l21, l02, l12, l22,
-               ax - (l00 * ox + l01 * oy + l02 * oz), ay - (l10 * ox + l11 * oy + l12 * oz),
-               az - (l20 * ox + l21 * oy + l22 * oz),
-               0.0, wz, -wy, -wz, 0.0, wx, wy, -wx, 0.0,
-               px - (wy * oz - wz * oy), py - (wz * ox - wx * oz), pz - (wx * oy - wy * ox))
-        self._U_in[:] = cs
+        self._M2_in[:] = (l00, l10, l20, l01, l11, l21, l02, l12, l22,
+                          ax - (l00 * ox + l01 * oy + l02 * oz), ay - (l10 * ox + l11 * oy + l12 * oz),
+                          az - (l20 * ox + l21 * oy + l22 * oz),
+                          0.0, wz, -wy, -wz, 0.0, wx, wy, -wx, 0.0,
+                          px - (wy * oz - wz * oy), py - (wz * ox - wx * oz), pz - (wx * oy - wy * ox))
         np.matmul(self._Wt, self._U40, out=self._turn_out)
         np.matmul(self._c_aug, self._M2, out=self._cc_out)
         np.matmul(self._gram_rows, self._gram_cols, out=self._gram)
-        rows_g = self._gram_flat.tolist()
 
-        # ---- per leg, scalar algebra: joint rates and accelerations
-        qva = []
-        va = []
-        aa = []
-        coef = []
-        fric = []
-        visc, coul = self._visc, self._coul
-        for i, ((_, cdd_d, cdd_n, cdd_w, cdd_e, _, _,
-                 cd_cd, cd_d, cd_n, cd_w, cd_e, cd_ub, _,
-                 _, _, tr, tw, te, K, u_d), theta, (h2, ih2, un, uw, ue, ub_w, ub_e, bl, cw, bpn, ub2, h2un,
-                                                    phi0, ktol)) in enumerate(zip(rows_g, th, self._legs)):
-            if not abs(K) >= ktol:
-                raise SingularConfiguration(f"{leg_label(i)} is at a serial singularity (K_ii = {K:.3g}): "
-                                            "its motor cannot move the distal link")
-            rho2 = tw * tw + te * te
-            ir2 = 1.0 / rho2
-            rho = _sqrt(rho2)
-            ir = rho * ir2
-            iK = 1.0 / K
-            u_g = te * uw - tw * ue                  # u . g
-            u_k = tr * u_d - h2un                    # u . k
-            ub_g = te * ub_w - tw * ub_e             # ub . g
-            ab1 = (ub_g - u_k) * ir2                 # (u x (C - A)) . g / rho^2
-            # rates
-            thd = cd_d * iK
-            psd = (te * cd_w - tw * cd_e) * ir2 - thd * ab1
-            bed = -(cd_n + thd * u_g) * ir
-            # accelerations: theta_ddot from d . dddot = -|ddot|^2, then alpha_distal x d = dddot - omega_d x ddot
-            # on e = g / rho (z_e, x_e) and on e x d = k / rho (z_a, x_a)
-            thd2 = thd * thd
-            bp_d = bl * tr - cw * u_d                # (B - A)_perp . d
-            thdd = (cdd_d + cd_cd - 2.0 * thd * cd_ub + thd2 * (ub2 + bp_d)) * iK
-            wd_d = thd * u_d + psd * tr              # omega_distal . d
-            pt = psd * thd
-            z_e = (te * cdd_w - tw * cdd_e - thdd * ub_g - thd2 * cw * u_g - (thd * u_g + bed * rho) * wd_d) * ir
-            z_a = (tr * (cdd_d - thdd * K + thd2 * bp_d) - h2 * (cdd_n + thd2 * bpn)
-                   - (thd * u_k - psd * rho2) * wd_d) * ir
-            x_a = (thdd * u_k + pt * tr * u_g) * ir - bed * wd_d
-            x_e = (thdd * u_g + pt * (tr * un - u_d)) * ir
-            qva += (theta, _atan2(te, -tw), _atan2(rho, tr) - phi0)
-            va += (thd, psd, bed)
-            fric.append(motor_friction_scalar(visc, coul, thd))
-            aa += (thdd, (z_e + x_a) * ir, z_a * ih2 - x_e)
-            # d(thetadot, psidot, betadot)/d(C_dot) on the basis [d, n, w, e0]
-            coef += (iK, -ab1 * iK, te * ir2, -tw * ir2, -u_g * ir * iK, -ir)
-
-        # ---- the map v -> twist, transposed (tau_tree -> wrench), in platform axes: Q (6, 24)
-        self._C4_flat[self._C4_idx] = coef
-        X = self._C4 @ self._basis                                          # d(joint rates)/d(C_dot) per leg
-        np.matmul(self._Gp3, (X @ H[:3, :3]).transpose(0, 2, 1), out=self._Q_legs)  # their Pluecker coordinates
+        # ---- per leg (compiled): joint angles, rates, accelerations, friction, and the map Q (6, 24)
+        # of tree torques to the platform wrench (platform axes)
+        bad = _leg_kernel(self._gram, self._th, self._legs, self._visc, self._coul, self._basis, self._cp, H,
+                          self._qva, self._nq, self._nv, self._Q)
+        if bad >= 0:
+            K = float(self._gram[bad, 2, 5])
+            raise SingularConfiguration(f"{leg_label(bad)} is at a serial singularity (K_ii = {K:.3g}): "
+                                        "its motor cannot move the distal link")
 
         # ---- free flyer (LOCAL velocity)
         vx, vy, vz = r00 * px + r10 * py + r20 * pz, r01 * px + r11 * py + r21 * pz, r02 * px + r12 * py + r22 * pz
         lx, ly, lz = r00 * wx + r10 * wy + r20 * wz, r01 * wx + r11 * wy + r21 * wz, r02 * wx + r12 * wy + r22 * wz
-        qva += self.clm.platform_q_from_pose(pose).tolist()
-        qva += va
-        qva += (vx, vy, vz, lx, ly, lz)
-        qva += aa
-        qva += (r00 * ax + r10 * ay + r20 * az - (ly * vz - lz * vy),
-                r01 * ax + r11 * ay + r21 * az - (lz * vx - lx * vz),
-                r02 * ax + r12 * ay + r22 * az - (lx * vy - ly * vx),
-                r00 * bx + r10 * by + r20 * bz, r01 * bx + r11 * by + r21 * bz, r02 * bx + r12 * by + r22 * bz)
-        qva += fric
-        self._qva[:] = qva
+        self._ff_q[:] = self.clm.platform_q_from_pose(pose)
+        self._ff_v[:] = (vx, vy, vz, lx, ly, lz)
+        self._ff_a[:] = (r00 * ax + r10 * ay + r20 * az - (ly * vz - lz * vy),
+                         r01 * ax + r11 * ay + r21 * az - (lz * vx - lx * vz),
+                         r02 * ax + r12 * ay + r22 * az - (lx * vy - ly * vx),
+                         r00 * bx + r10 * by + r20 * bz, r01 * bx + r11 * by + r21 * bz,
+                         r02 * bx + r12 * by + r22 * bz)
         if self._identity:
             return self._q, self._v, self._a
         return self._q[self._q_take], self._v[self._v_take], self._a[self._v_take]   # pragma: no cover

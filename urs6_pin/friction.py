@@ -11,16 +11,21 @@ simulator's explicit integrator stays stable with it, and a compensation
 through it does not chatter around zero speed, where the encoders cannot tell
 the sign of the motion anyway (one count per 1.5 mrad: at 1 kHz a rate below
 1.5 rad/s reads as zero or one count per tick).
+
+Three forms of the one law, tested equal: :func:`motor_friction` (arrays),
+:func:`motor_friction_scalar` (floats) and :data:`motor_friction_compiled`
+(that same function compiled by numba, for compiled per-motor loops).
 """
 from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 from .design import MotorData
 
-__all__ = ["COULOMB_SMOOTHING", "motor_friction", "motor_friction_scalar"]
+__all__ = ["COULOMB_SMOOTHING", "motor_friction", "motor_friction_scalar", "motor_friction_compiled"]
 
 COULOMB_SMOOTHING = 0.05   # rad/s
 _INV_SMOOTHING = 1.0 / COULOMB_SMOOTHING
@@ -40,3 +45,8 @@ def motor_friction_scalar(viscous: float, coulomb: float, rate: float) -> float:
     arithmetic; tests/test_conventions.py checks it equals
     :func:`motor_friction`."""
     return viscous * rate + coulomb * math.tanh(rate * _INV_SMOOTHING)
+
+
+#: :func:`motor_friction_scalar` compiled by numba (the same function object), for compiled
+#: per-motor loops (the feedforward's leg kernel, the simulator's drive kernel)
+motor_friction_compiled = numba.njit(motor_friction_scalar)
