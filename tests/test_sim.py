@@ -212,3 +212,27 @@ def test_a_broken_state_raises_simulation_diverged_naming_the_cause(design):
     with pytest.raises(u.SimulationDiverged) as e:
         sim.advance()
     assert e.value.cause == "closure" and "ball joint" in str(e.value)
+
+
+def test_the_plant_applies_the_one_friction_law(design):
+    """One step with friction and no current equals one step without friction
+    commanded the currents that make exactly ``-motor_friction(theta_dot)``;
+    and friction is not negligible there (it changes the step)."""
+    from urs6_pin.friction import motor_friction
+    kt = design.motor.torque_constant
+
+    def moving(**kw):
+        sim = Simulator(design, dt=1e-3, world_gravity=(0, 0, 0), **kw)
+        sim.reset(design.home, twist=3 * TWIST)
+        return sim
+
+    with_friction, commanded, free = moving(), moving(friction=False), moving(friction=False)
+    thd = with_friction.theta_dot
+    assert np.abs(motor_friction(design.motor, thd)).min() > 1e-3      # every motor turning, every law term at work
+    with_friction.command_currents(np.zeros(6))
+    commanded.command_currents(-motor_friction(design.motor, thd) / kt)
+    free.command_currents(np.zeros(6))
+    for sim in (with_friction, commanded, free):
+        sim.advance()
+    assert np.abs(with_friction.v - commanded.v).max() < 1e-12
+    assert np.abs(with_friction.v - free.v).max() > 1e-4

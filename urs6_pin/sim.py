@@ -14,7 +14,8 @@ naming the cause.  ``project_every`` > 0 also projects every that many steps.
 Actuation: each drive is a current loop (ideal: the current follows the
 set-point) saturated at the drive's peak current; the motor makes
 ``torque_constant * current``, limited to the motor's peak torque; friction
-(:func:`urs6_pin.friction.motor_friction`) opposes the motion.  Encoders count
+(:func:`urs6_pin.friction.motor_friction`, compiled with the drive's
+bookkeeping in ``_joint_torques``) opposes the motion.  Encoders count
 ``counts_per_turn`` per turn, zeroed at home, with optional Gaussian noise (in
 counts) from a seeded generator: runs are deterministic per seed.
 
@@ -46,6 +47,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
+import numba
 import numpy as np
 import pinocchio as pin
 
@@ -53,13 +55,34 @@ from .closed_loop import ClosedLoopModel, gravity_motion
 from .conventions import GRAVITY_DOWN, leg_label
 from .design import Design
 from .exceptions import InvalidInput, NoConvergence, SimulationDiverged
-from .friction import motor_friction
+from .friction import motor_friction_compiled
 from .inputs import angles6, as_float_array, as_pose, finite_number
 from .robot import Robot
 
 __all__ = ["Simulator", "BaseMotion", "SimulationDiverged", "MAX_SUBDIVISIONS"]
 
 MAX_SUBDIVISIONS = 50        # parts a physics step may be split in (see Simulator._step)
+
+
+@numba.njit
+def _joint_torques(tau_m, v, motor_v, visc, coul, tau):  # pragma: no cover  (compiled; tested through Simulator)
+    """``tau`` (nv,) = the motor torques ``tau_m`` (6,), Nm, less the friction
+    (:func:`urs6_pin.friction.motor_friction_scalar`, coefficients ``visc``, ``coul``;
+    zero for none) at the motor rates ``v[motor_v]``, at the motor joints; zero elsewhere."""
+    tau[:] = 0.0
+    for i in range(6):
+        j = motor_v[i]
+        tau[j] = tau_m[i] - motor_friction_compiled(visc, coul, v[j])
+
+
+@numba.njit
+def _passes_a_stop(q, v, motor_q, motor_v, h, lo, hi):  # pragma: no cover  (compiled; tested through Simulator)
+    """True if a step of ``h`` s at rates ``v`` carries a motor angle past its stop."""
+    for i in range(6):
+        nxt = q[motor_q[i]] + h * v[motor_v[i]]
+        if nxt < lo[i] or nxt > hi[i]:
+            return True
+    return False
 
 
 @dataclass
@@ -115,9 +138,15 @@ class Simulator(Robot):
         self._i_max = design.drive.peak_current
         self._tau_max = design.motor.peak_torque
         self._tau = np.zeros(self.model.nv)
+        self._friction_coefficients = (float(design.motor.viscous_friction), float(design.motor.coulomb_friction))
+        # the compiled kernels' first calls compile them (once per process): here, not in the first tick
+        _joint_torques(np.zeros(6), np.zeros(self.model.nv), self.clm.motor_v, 0.0, 0.0, np.zeros(self.model.nv))
+        _passes_a_stop(np.zeros(self.model.nq), np.zeros(self.model.nv), self.clm.motor_q, self.clm.motor_v, 0.0,
+                       self._stop_lo, self._stop_hi)
         #: number of projections the closure guard made since the last reset
         self.projections = 0
-        #: largest ball-joint gap seen since the last reset (before the guard's projections), m
+        #: largest ball-joint gap seen since the last reset (before the guard's projections), m;
+        #: measured only while the guard is on (a finite ``closure_tolerance``)
         self.max_closure_gap = 0.0
         self.reset(design.home if initial_pose is None else initial_pose)
 
@@ -127,6 +156,7 @@ class Simulator(Robot):
         self.q = self.clm.q_from_pose(as_pose(pose))
         self.v = np.zeros(self.model.nv) if twist is None else self.clm.v_from_twist(self.q, twist)
         self._checked_q = None                     # the q the closure guard last checked (see advance)
+        self._vmax_of, self._vmax = None, 0.0      # max |v| of the v it was computed for (see _step)
         self._t = 0.0
         self._steps = 0
         self.currents = np.zeros(6)
@@ -202,10 +232,12 @@ class Simulator(Robot):
         self.at_stop[:] = False
         for _ in range(n):
             self._step()
-        gap = self.constraint_residual()           # the state handed back satisfies the closure bound
-        self.max_closure_gap = max(self.max_closure_gap, gap)
-        if gap > self.closure_tolerance:
-            self._project(gap)
+        if self.closure_tolerance != math.inf:     # the state handed back satisfies the closure bound
+            gap = self.constraint_residual()
+            if gap > self.max_closure_gap:
+                self.max_closure_gap = gap
+            if gap > self.closure_tolerance:
+                self._project(gap)
         self.q.setflags(write=False)               # replaced by the next step, never written in place
         self._checked_q = self.q
 
@@ -216,7 +248,10 @@ class Simulator(Robot):
         self.model.gravity = gravity_motion(g)
 
     def _platform_wrench(self) -> np.ndarray:
-        w = np.array(self.external_wrench, dtype=float)
+        w = self.external_wrench
+        if not self.environment and type(w) is np.ndarray and w.dtype == np.float64 and w.shape == (6,):
+            return w                               # not written: read only
+        w = np.array(w, dtype=float)
         for env in self.environment:
             w += env.wrench(self)
         return w
@@ -227,13 +262,16 @@ class Simulator(Robot):
         ``tau_s`` (lower stop >= 0, upper <= 0), ``theta_dot += h M^-1 tau_s``
         on the loop (``M`` the motor-space inertia, ``v += h G M^-1 tau_s``)."""
         clm = self.clm
+        if not _passes_a_stop(self.q, v, clm.motor_q, clm.motor_v, h,
+                              self._stop_lo, self._stop_hi):
+            if self.stop_torques.any():
+                self.stop_torques = np.zeros(6)
+            return v
+        self.stop_torques = np.zeros(6)
         th = self.q[clm.motor_q]
         thd = v[clm.motor_v]
         nxt = th + h * thd
         engaged = (nxt < self._stop_lo) | (nxt > self._stop_hi)
-        self.stop_torques = np.zeros(6)
-        if not engaged.any():
-            return v
         G = clm.velocity_map(self.q)
         Mt = pin.crba(self.model, self.data, self.q)
         Mt = np.triu(Mt) + np.triu(Mt, 1).T
@@ -267,11 +305,12 @@ class Simulator(Robot):
         consistent."""
         tau_m = self._kt * self.currents
         self.torque_limited = np.abs(tau_m) > self._tau_max
-        tau_m = np.clip(tau_m, -self._tau_max, self._tau_max)
+        tau_m = np.minimum(np.maximum(tau_m, -self._tau_max), self._tau_max)
         self.motor_torques = tau_m
         if self.base_motion.pose is not BaseMotion.pose:
             self._update_gravity()
-        n = min(MAX_SUBDIVISIONS, 1 + int(np.abs(self.v).max() * self.physics_dt / self.max_step_angle))
+        vmax = self._vmax if self.v is self._vmax_of else np.abs(self.v).max()
+        n = min(MAX_SUBDIVISIONS, 1 + int(vmax * self.physics_dt / self.max_step_angle))
         h = self.physics_dt / n
         for _ in range(n):
             self._integrate(h, tau_m)
@@ -283,11 +322,9 @@ class Simulator(Robot):
         """Semi-implicit Euler over ``h`` with motor torques ``tau_m`` (6,), Nm,
         friction, the environment's wrench, the end stops and the closure guard."""
         clm = self.clm
-        if self.friction:
-            tau_m = tau_m - motor_friction(self.design.motor, self.v[clm.motor_v])
         tau = self._tau
-        tau[:] = 0.0
-        tau[clm.motor_v] = tau_m
+        visc, coul = self._friction_coefficients if self.friction else (0.0, 0.0)
+        _joint_torques(tau_m, self.v, clm.motor_v, visc, coul, tau)
         w = self._platform_wrench()
         if w.any():
             R = clm.platform_pose(self.q).rotation                   # free-flyer: LOCAL wrench about P
@@ -304,13 +341,18 @@ class Simulator(Robot):
             a = pin.constraintDynamics(self.model, self.data, self.q, self.v, tau, clm.constraint_models,
                                        clm.constraint_datas)
         v = self.v + h * a
-        if self.stops and np.isfinite(v).all():
-            v = self._apply_stops(v, h)
-        if not np.isfinite(v).all() or np.abs(v).max() > 1e4:
+        vmax = np.abs(v).max()                     # NaN if any is NaN
+        if self.stops and math.isfinite(vmax):
+            v_stopped = self._apply_stops(v, h)
+            if v_stopped is not v:
+                v = v_stopped
+                vmax = np.abs(v).max()
+        if not vmax <= 1e4:                        # non-finite or huge
             raise SimulationDiverged(f"simulation diverged at t = {self._t:.4f} s: non-finite or huge velocity "
-                                     f"(max |v| = {np.abs(v).max():.3g}); a singular configuration or an "
+                                     f"(max |v| = {vmax:.3g}); a singular configuration or an "
                                      "unstable contact", cause="velocity", time=self._t)
         self.v = v
+        self._vmax, self._vmax_of = vmax, v        # the next step's subdivision reads it
         self.q = pin.integrate(self.model, self.q, h * v)
         self._t += h
 
