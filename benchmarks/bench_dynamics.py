@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import math
 import os
 import statistics
 import time
@@ -54,26 +55,45 @@ def main():
         print(f"mass matrix M(theta), Feedforward.mass_matrix from the pose: {t_m:.1f} us median "
               f"({t_mref / t_m:.1f}x faster than the reference from the pose)")
 
-    sim = Simulator(d, dt=1e-3)
     steps = 1000 if args.quick else 5000
-    ts = []
+
+    def step_us(sim):
+        ts = []
+        for _ in range(steps):
+            # a joint PD around a slow motion keeps the robot in its workspace (not timed)
+            ref = 0.05 * np.sin(2 * np.pi * 0.5 * sim.time + np.arange(6))
+            tau = 20.0 * (ref - sim.theta) - 0.5 * sim.theta_dot + dyn.gravity_torques(sim.q)
+            sim.command_currents(tau / kt)
+            a = time.perf_counter_ns()
+            sim.advance()
+            ts.append(time.perf_counter_ns() - a)
+        return statistics.median(ts) / 1e3
+
     kt = d.motor.torque_constant
-    for _ in range(steps):
-        # a joint PD around a slow motion keeps the robot in its workspace (not timed)
-        ref = 0.05 * np.sin(2 * np.pi * 0.5 * sim.time + np.arange(6))
-        tau = 20.0 * (ref - sim.theta) - 0.5 * sim.theta_dot + dyn.gravity_torques(sim.q)
-        sim.command_currents(tau / kt)
-        a = time.perf_counter_ns()
-        sim.advance()
-        ts.append(time.perf_counter_ns() - a)
-    t_step = statistics.median(ts) / 1e3
-    print(f"simulator step (1 ms, constraintDynamics + drives + friction): {t_step:.1f} us median, i.e. "
-          f"{1e3 / t_step:.1f}x faster than real time at 1 kHz   target >= 5x")
+    t_step = step_us(Simulator(d, dt=1e-3))
+    print(f"simulator step (1 ms, constraintDynamics + drives + friction + end stops + closure guard): "
+          f"{t_step:.1f} us median, i.e. {1e3 / t_step:.1f}x faster than real time at 1 kHz   target >= 5x")
+    t_bare = step_us(Simulator(d, dt=1e-3, stops=False, closure_tolerance=math.inf))
+    print(f"  the same without the end stops and the closure guard (the simulator before they existed): "
+          f"{t_bare:.1f} us median")
 
     if importlib.util.find_spec("urs6_pin.collision"):
         from urs6_pin.collision import SelfCollisionChecker
         chk = SelfCollisionChecker(d)
-        print(f"self-collision check (all pairs, distances): {median_us(chk.check, qs):.1f} us median")
+        n_pairs = len(chk.pairs)
+        t_chk = median_us(chk.check, qs)
+        print(f"self-collision check (all {n_pairs} pairs, distances): {t_chk:.1f} us median, "
+              f"{t_chk / n_pairs:.3f} us a pair")
+        gm = chk.geometry_model.copy()               # without the marker's pairs (the checks before it existed)
+        marker = [(p.first, p.second) for p in gm.collisionPairs      # indices first: removing shifts the vector
+                  if {gm.geometryObjects[p.first].name, gm.geometryObjects[p.second].name}
+                  & {"marker_bracket", "marker_plate"}]
+        for a, b in marker:
+            gm.removeCollisionPair(pin.CollisionPair(a, b))
+        gd, md = gm.createData(), chk.model.createData()
+        t_less = median_us(lambda q: pin.computeDistances(chk.model, md, gm, gd, q), qs)
+        print(f"  the same without the marker's {n_pairs - len(gm.collisionPairs)} pairs "
+              f"({len(gm.collisionPairs)} pairs, pin.computeDistances alone): {t_less:.1f} us median")
 
     if importlib.util.find_spec("mujoco") and importlib.util.find_spec("urs6_pin.mjcf"):
         import mujoco

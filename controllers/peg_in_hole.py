@@ -14,7 +14,7 @@ a centre of compliance ``centre_offset`` m along the tool axis (> 0: beyond
 the effector, towards the hole), the translational damping acting at the
 centre as in the paper (``damping_at="centre"``: stable at 1 kHz with the
 model-based rates of :mod:`controllers.state`, whose measured limit for a
-centre 15 cm away is 11.3-13.6 Ns/m; with encoder-only rates it would not be;
+centre 15 cm away is 11.6-15.2 Ns/m; with encoder-only rates it would not be;
 ``damping_at="platform"`` puts the damper at P).  The rotational stiffness
 about the centre is not given by the paper: the search uses 5 Nm/rad.  With
 1 Nm/rad the friction on the block's face (0.3 x ~6 N at the tip, 10 cm from
