@@ -84,16 +84,9 @@ def main():
         t_chk = median_us(chk.check, qs)
         print(f"self-collision check (all {n_pairs} pairs, distances): {t_chk:.1f} us median, "
               f"{t_chk / n_pairs:.3f} us a pair")
-        gm = chk.geometry_model.copy()               # without the marker's pairs (the checks before it existed)
-        marker = [(p.first, p.second) for p in gm.collisionPairs      # indices first: removing shifts the vector
-                  if {gm.geometryObjects[p.first].name, gm.geometryObjects[p.second].name}
-                  & {"marker_bracket", "marker_plate"}]
-        for a, b in marker:
-            gm.removeCollisionPair(pin.CollisionPair(a, b))
-        gd, md = gm.createData(), chk.model.createData()
-        t_less = median_us(lambda q: pin.computeDistances(chk.model, md, gm, gd, q), qs)
-        print(f"  the same without the marker's {n_pairs - len(gm.collisionPairs)} pairs "
-              f"({len(gm.collisionPairs)} pairs, pin.computeDistances alone): {t_less:.1f} us median")
+        old = SelfCollisionChecker(d, exclude=("marker_bracket", "marker_plate"))   # the checks before the marker
+        print(f"  the same without the marker's {n_pairs - len(old.pairs)} pairs ({len(old.pairs)} pairs): "
+              f"{median_us(old.check, qs):.1f} us median")
 
     if importlib.util.find_spec("mujoco") and importlib.util.find_spec("urs6_pin.mjcf"):
         import mujoco

@@ -81,6 +81,12 @@ def main():
     ws.interference_free(d, R[idx], P[idx], checker=chk)
     t_coal = (time.perf_counter() - t0) / m
     rows.append((f"classify + coal interference ({m} poses sampled)", 1.0 / t_coal))
+    chk = SelfCollisionChecker(d, exclude=("marker_bracket", "marker_plate"))     # the pairs before the marker
+    t0 = time.perf_counter()
+    ws.classify(d, R[idx], P[idx], force_threshold=10.0)
+    ws.interference_free(d, R[idx], P[idx], checker=chk)
+    t_coal = (time.perf_counter() - t0) / m
+    rows.append((f"  the same without the marker's pairs ({len(chk.pairs)} pairs)", 1.0 / t_coal))
     print(f"{'what':66s} {'poses/s':>12s} {'vs baseline':>12s}")
     for what, rate in rows:
         print(f"{what:66s} {rate:12,.0f} {rate * t_base / n:11.1f}x")
@@ -89,6 +95,11 @@ def main():
         paths = all_figures(d, tmp, math.radians(80), progress=False)
         t_fig = time.perf_counter() - t0
     print(f"all {len(paths)} figures (figs 3, 4, 6, 7, orientation, failure and force maps): {t_fig:.1f} s (target <= 60 s)")
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        all_figures(d, tmp, math.radians(80), progress=False, coal=False)
+        t_fig = time.perf_counter() - t0
+    print(f"  the same without interference in the failure map (coal=False): {t_fig:.1f} s")
 
 
 if __name__ == "__main__":

@@ -152,6 +152,22 @@ def test_geometry_model_on_the_closed_loop_model(design, closed_loop):
         robot_geometry_model(design, pin.Model())
 
 
+def test_excluded_shapes_leave_every_check(design, checker, closed_loop, rng):
+    """``exclude`` drops exactly the pairs of the named shapes; the other
+    pairs keep their distances; an unknown name is refused, naming the shapes."""
+    marker = ("marker_bracket", "marker_plate")
+    without = SelfCollisionChecker(design, exclude=marker)
+    kept = [p for p in checker.pairs if not set(p) & set(marker)]
+    assert without.pairs == kept and len(checker.pairs) - len(kept) == 38
+    for _ in range(5):
+        pose = design.home * pin.SE3(pin.exp3(rng.normal(0, 0.1, 3)), rng.normal(0, 0.01, 3))
+        q = closed_loop.q_from_pose(pose)
+        full = dict(zip(checker.pairs, checker.distances(q)))
+        assert np.allclose(without.distances(q), [full[p] for p in kept], atol=1e-12)
+    with pytest.raises(InvalidInput, match="marker_plate"):
+        SelfCollisionChecker(design, exclude=("marker",))
+
+
 def test_the_pair_rule(checker):
     gm = checker.geometry_model
     objs = list(gm.geometryObjects)

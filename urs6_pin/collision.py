@@ -165,15 +165,19 @@ class SelfCollisionChecker:
     ``ClosedLoopModel(design).model``, whose q it then shares), or None to
     build it.  Owns the geometry model and the data objects, reused by every
     call.  ``margin`` (m): a pair counts as colliding when its distance is
-    below it.  ``check(q)`` is one forward kinematics and one distance per
-    pair, all in C++ (``pin.computeDistances``); ``pairs`` names the checked
-    pairs in the order of :meth:`distances`."""
+    below it.  ``exclude``: names of shapes left out of every check (e.g.
+    ``("marker_bracket", "marker_plate")`` for a robot without its marker);
+    an unknown name raises :class:`InvalidInput`.  ``check(q)`` is one
+    forward kinematics and one distance per pair, all in C++
+    (``pin.computeDistances``); ``pairs`` names the checked pairs in the
+    order of :meth:`distances`."""
 
-    def __init__(self, design: Design, model: pin.Model | None = None, margin: float = 0.0):
+    def __init__(self, design: Design, model: pin.Model | None = None, margin: float = 0.0, exclude=()):
         self.design = design
         self.model = _tree_model(design) if model is None else model
         self.data = self.model.createData()
         self.geometry_model = robot_geometry_model(design, self.model)
+        self._remove_shapes(exclude)
         self.geometry_data = self.geometry_model.createData()
         self.margin = float(margin)
         if not math.isfinite(self.margin):
@@ -186,6 +190,20 @@ class SelfCollisionChecker:
         jid = self.model.getJointId(PLATFORM_JOINT)
         self.platform_q = slice(self.model.joints[jid].idx_q, self.model.joints[jid].idx_q + 7)
         self._closed_loop = None
+
+    def _remove_shapes(self, names) -> None:
+        """Drop every collision pair that involves one of the shapes ``names``."""
+        names = (names,) if isinstance(names, str) else tuple(names)
+        gm = self.geometry_model
+        known = {o.name for o in gm.geometryObjects}
+        unknown = sorted(set(names) - known)
+        if unknown:
+            raise InvalidInput(f"exclude names no shape of the robot: {unknown}; its shapes are {sorted(known)}")
+        objs = list(gm.geometryObjects)
+        drop = [(p.first, p.second) for p in gm.collisionPairs      # indices first: removing shifts the vector
+                if objs[p.first].name in names or objs[p.second].name in names]
+        for a, b in drop:
+            gm.removeCollisionPair(pin.CollisionPair(a, b))
 
     def _q(self, q) -> np.ndarray:
         q = np.asarray(q, dtype=float)
