@@ -371,6 +371,12 @@ def _orthonormality_map() -> np.ndarray:
 _T_ORTH = _orthonormality_map()
 
 
+def _check_finite_guess(guess: pin.SE3) -> None:
+    """InvalidInput if a DKP guess holds NaN or inf (then the cause of a failed iteration)."""
+    if not (np.isfinite(guess.rotation).all() and np.isfinite(guess.translation).all()):
+        raise InvalidInput(f"guess contains NaN or inf: {guess}")
+
+
 class DKPSolver:
     """The paper's 12-unknown Newton-Raphson (eqs. 12-15) with preallocated
     buffers, for one design.  Reuse one instance in a control loop; an
@@ -483,15 +489,13 @@ class DKPSolver:
         th = angles6(theta)
         if guess is None:
             return self._continuation(th)
-        if isinstance(guess, pin.SE3):         # only a seed: Newton copes with a poor one
-            X = guess.homogeneous[:3].T.copy()
-            if not math.isfinite(X.sum()):
-                raise InvalidInput(f"guess contains NaN or inf: {guess}")
-        else:
-            X = self.unknowns_from_pose(as_pose(guess, "guess"))
+        if not isinstance(guess, pin.SE3):     # only a seed: Newton copes with a poor one
+            guess = as_pose(guess, "guess")
+        X = self.unknowns_from_pose(guess)
         b = (self.k.elbow_map @ np.exp(1j * th).view(np.float64)).reshape(6, 3)
         b += self.k.base_b
         if not self.newton(X, b):
+            _check_finite_guess(guess)         # NaN or inf in the guess always fails Newton: looked for only then
             raise NoConvergence(f"DKP Newton did not converge from the given guess in {self.iterations} "
                                 f"iterations (residual {self.residual:.3g}); theta may be unreachable "
                                 "or the guess in another assembly mode: retry without a guess",
@@ -643,7 +647,7 @@ class FastDKP:
             if worst2 < 1.0:
                 break
             if it == self.max_iter or not worst2 < 1e24:
-                self._check_finite(guess)
+                _check_finite_guess(guess)
                 raise NoConvergence(f"warm DKP (Newton on SE3) did not converge from the guess in {it} iterations "
                                     f"(leg-length error {self.residual:.3g} m): the motors moved too far since the "
                                     "guess, or the robot is near a singularity; retry with a cold "
@@ -660,12 +664,6 @@ class FastDKP:
                 self.iterations, self.residual = it + 1, self.tol
                 break
         return pin.SE3(R, p)
-
-    @staticmethod
-    def _check_finite(guess) -> None:
-        """InvalidInput if the guess holds NaN or inf (then the cause of a failed iteration)."""
-        if not (np.isfinite(guess.rotation).all() and np.isfinite(guess.translation).all()):
-            raise InvalidInput(f"guess contains NaN or inf: {guess}")
 
     def k_diagonal(self) -> np.ndarray:
         """K's diagonal (6,) at the last solve: ``K_ii = ca . (cos th u x v + sin th u x m)``."""
