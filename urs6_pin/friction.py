@@ -40,10 +40,10 @@ def motor_friction(motor: MotorData, theta_dot) -> np.ndarray:
 
 def motor_friction_scalar(viscous: float, coulomb: float, rate: float) -> float:
     """The same law for one motor, on floats: ``viscous`` Nm s/rad,
-    ``coulomb`` Nm, ``rate`` rad/s -> Nm.  For per-motor scalar code (the
-    feedforward's leg loop), where six numpy calls would cost more than the
-    arithmetic; tests/test_conventions.py checks it equals
-    :func:`motor_friction`."""
+    ``coulomb`` Nm, ``rate`` rad/s -> Nm.  For per-motor scalar code, where
+    six numpy calls would cost more than the arithmetic; compiled loops call
+    it as :data:`motor_friction_compiled`.  tests/test_dynamics.py checks
+    both equal :func:`motor_friction`."""
     return viscous * rate + coulomb * math.tanh(rate * _INV_SMOOTHING)
 
 
