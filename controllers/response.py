@@ -2,18 +2,22 @@
 figures a linear model predicts (offline analysis, not in the 1 kHz loop).
 
 Used by the examples and the tests to compare a simulated run with
-:func:`controllers.rcc.linearised_mode`.
+:func:`controllers.rcc.linearised_mode`; :func:`free_return_mode` is that run.
 """
 from __future__ import annotations
 
 import math
 
 import numpy as np
+import pinocchio as pin
 from scipy.optimize import least_squares
 
 from urs6_pin.exceptions import InvalidInput
+from urs6_pin.sim import Simulator
 
-__all__ = ["fit_damped_oscillation"]
+from .rcc import RCCController
+
+__all__ = ["fit_damped_oscillation", "free_return_mode"]
 
 DAMPED_FREQUENCY_GUESSES = tuple(np.linspace(20.0, 120.0, 11))
 """rad/s: the starting damped frequencies of :func:`fit_damped_oscillation` (the RCC's modes lie there)."""
@@ -39,3 +43,24 @@ def fit_damped_oscillation(t, x, omega_guesses=DAMPED_FREQUENCY_GUESSES) -> tupl
     s, wd = fit.x[1], abs(fit.x[2])
     wn = math.hypot(s, wd)
     return wn, s / wn
+
+
+def free_return_mode(design, compliance, push: float = 2.0, hold_ticks: int = 300,
+                     return_ticks: int = 1000) -> tuple[float, float]:
+    """``(omega_n rad/s, zeta)`` fitted (:func:`fit_damped_oscillation`) to the
+    free return along the base X axis of an RCC about ``compliance`` after a
+    push of ``push`` N along X at P, held ``hold_ticks`` ticks of 1 ms, then
+    released for ``return_ticks``: friction-free simulated plant, no friction
+    compensation (the impedance alone), from and towards ``design.home``."""
+    sim = Simulator(design, friction=False)
+    rcc = RCCController(design, target=design.home, compliance=compliance, friction_compensation=False)
+    sim.external_wrench = np.array([push, 0.0, 0.0, 0.0, 0.0, 0.0])
+    x = []
+    for k in range(hold_ticks + return_ticks):
+        if k == hold_ticks:
+            sim.external_wrench = np.zeros(6)
+        rcc.step(sim)
+        sim.advance()
+        if k >= hold_ticks:
+            x.append(pin.log6(design.home.actInv(sim.platform_pose)).vector[0])
+    return fit_damped_oscillation(np.arange(len(x)) * sim.dt, x)

@@ -24,7 +24,7 @@ import pinocchio as pin
 import controllers as ctl
 import urs6_pin as u
 from controllers.rcc import compliance_errors, linearised_mode
-from controllers.response import fit_damped_oscillation
+from controllers.response import free_return_mode
 from urs6_pin.sim import Simulator
 
 from example_io import finish, open_view, parse_args, record
@@ -49,22 +49,6 @@ def steady_deflection_error(offset):
     Rc = pose.rotation @ c.centre.rotation
     pred = (Rc.T @ -force[:3]) / c.stiffness[0]
     return float(np.abs(e_t - pred).max() / np.abs(pred).max())
-
-
-def measured_mode(c):
-    """(omega_n, zeta) fitted to the free return along X after a 2 N push (friction-free plant)."""
-    sim = Simulator(d, friction=False)
-    rcc = ctl.RCCController(d, target=d.home, compliance=c, friction_compensation=False)
-    sim.external_wrench = np.array([2.0, 0, 0, 0, 0, 0])
-    x = []
-    for k in range(1300):
-        if k == 300:
-            sim.external_wrench = np.zeros(6)
-        rcc.step(sim)
-        sim.advance()
-        if k >= 300:
-            x.append(pin.log6(d.home.actInv(sim.platform_pose)).vector[0])
-    return fit_damped_oscillation(np.arange(len(x)) * sim.dt, x)
 
 
 def settles(offset, damping, model_based):
@@ -102,7 +86,7 @@ for offset, name in ((0.0, "at P"), (0.15, "15 cm above"), (-0.15, "15 cm below"
 for offset, name in ((0.0, "at P"), (0.15, "15 cm above")):
     c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (10, 10, 10)),
                                   damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
-    (wp, zp), (wm, zm) = linearised_mode(d, c), measured_mode(c)
+    (wp, zp), (wm, zm) = linearised_mode(d, c), free_return_mode(d, c)
     print(f"free return, centre {name}: damping ratio {zm:.3f} (predicted {zp:.3f}, {100 * (zm / zp - 1):+.1f} %), "
           f"natural frequency {wm:.1f} rad/s (predicted {wp:.1f}, {100 * (wm / wp - 1):+.1f} %)")
 if args.stability:

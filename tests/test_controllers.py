@@ -15,7 +15,7 @@ import controllers as ctl
 import urs6_pin as u
 from controllers import peg_in_hole
 from controllers.rcc import compliance_errors, linearised_mode
-from controllers.response import fit_damped_oscillation
+from controllers.response import fit_damped_oscillation, free_return_mode
 from urs6_pin.feedforward import Feedforward
 from urs6_pin.sim import Simulator
 
@@ -80,18 +80,7 @@ def test_rcc_returns_with_the_predicted_damping_ratio(design, offset):
     c = ctl.Compliance.along_tool(offset, stiffness=((500, 500, 1000), (10, 10, 10)),
                                   damping=((3, 3, 3), (0.03, 0.03, 0.03)), damping_at="platform")
     w_pred, z_pred = linearised_mode(design, c)
-    sim = Simulator(design, friction=False)
-    rcc = ctl.RCCController(design, target=design.home, compliance=c, friction_compensation=False)
-    sim.external_wrench = np.array([2.0, 0, 0, 0, 0, 0])
-    x = []
-    for k in range(1300):
-        if k == 300:
-            sim.external_wrench = np.zeros(6)
-        rcc.step(sim)
-        sim.advance()
-        if k >= 300:
-            x.append(pin.log6(design.home.actInv(sim.platform_pose)).vector[0])
-    wn, zeta = fit_damped_oscillation(np.arange(len(x)) * sim.dt, x)
+    wn, zeta = free_return_mode(design, c)
     assert abs(zeta - z_pred) <= 0.10 * z_pred
     assert abs(wn - w_pred) <= 0.10 * w_pred
 
