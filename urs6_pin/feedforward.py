@@ -331,10 +331,9 @@ class Feedforward(OwnGravity):
         self._gram_rows = self._vec[_CDD:_D + 1].transpose(1, 0, 2)     # (6, 3, 3) views
         self._gram_cols = self._vec[_CD:_U + 1].transpose(1, 2, 0)      # (6, 3, 7)
         self._gram = np.zeros((n6, 3, _U - _CD + 1))
-        self._gram_flat = self._gram.reshape(n6, -1)
         self._basis = self._vec[_D:_E0 + 1].transpose(1, 0, 2)          # (6, 4, 3): d, n, w, e0
 
-        # ---- per-leg constants, as Python floats for the scalar algebra
+        # ---- per-leg constants (6, 14) for the leg kernel (the order it unpacks them in)
         un = (n0 * u).sum(1)                        # u . n, u . w, u . e0: constant as the leg turns about u
         uw = (w0 * u).sum(1)
         ue = (e0 * u).sum(1)
