@@ -20,11 +20,11 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
-from urs6_pin.closed_loop import ClosedLoopModel
+from urs6_pin.analysis.geometry import SymmetricGeometry, symmetric_legs
+from urs6_pin.analysis.workspace import VERIFIED_WORKSPACE
 from urs6_pin.collision import SelfCollisionChecker
-from urs6_pin.contact import HoleBlock, PegContactModel
-from urs6_pin.geometry import SymmetricGeometry, symmetric_legs
-from urs6_pin.workspace import VERIFIED_WORKSPACE
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel
+from urs6_pin.sim.contact import HoleBlock, PegContactModel
 
 
 def median_us(fn, args_list, repeat=3):

@@ -22,7 +22,7 @@ import pinocchio as pin
 
 import controllers as ctl
 import urs6_pin as u
-from urs6_pin.kinematics import DKPSolver, FastDKP
+from urs6_pin.model.kinematics import DKPSolver, FastDKP
 from urs6_pin.sim import Simulator
 
 

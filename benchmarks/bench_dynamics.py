@@ -17,9 +17,9 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
+from urs6_pin.analysis.workspace import VERIFIED_WORKSPACE
 from urs6_pin.dynamics import MotorDynamics
 from urs6_pin.sim import Simulator
-from urs6_pin.workspace import VERIFIED_WORKSPACE
 
 from timing import median_us
 
@@ -38,8 +38,8 @@ def main():
     dyn = MotorDynamics(d)
     t_ref = median_us(dyn.inverse_dynamics, states)
     print(f"inverse dynamics, reference (tree state + rnea + [S^T Jc^T] solve): {t_ref:.1f} us median")
-    if importlib.util.find_spec("urs6_pin.feedforward"):
-        from urs6_pin.feedforward import Feedforward
+    if importlib.util.find_spec("urs6_pin.dynamics.feedforward"):
+        from urs6_pin.dynamics.feedforward import Feedforward
         ff = Feedforward(d)
         t_ff = median_us(ff.torques, states)
         print(f"inverse dynamics, Feedforward.torques: {t_ff:.1f} us median ({t_ref / t_ff:.1f}x faster)   "
@@ -50,7 +50,7 @@ def main():
     t_mref = median_us(lambda M: dyn.mass_matrix(dyn.clm.q_from_pose(M)), [(M,) for M in poses])
     print(f"mass matrix M(theta), reference MotorDynamics.mass_matrix: {t_mq:.1f} us median from q, "
           f"{t_mref:.1f} us from the pose (with clm.q_from_pose)")
-    if importlib.util.find_spec("urs6_pin.feedforward"):
+    if importlib.util.find_spec("urs6_pin.dynamics.feedforward"):
         t_m = median_us(ff.mass_matrix, [(M,) for M in poses])
         print(f"mass matrix M(theta), Feedforward.mass_matrix from the pose: {t_m:.1f} us median "
               f"({t_mref / t_m:.1f}x faster than the reference from the pose)")
@@ -88,10 +88,10 @@ def main():
         print(f"  the same without the marker's {n_pairs - len(old.pairs)} pairs ({len(old.pairs)} pairs): "
               f"{median_us(old.check, qs):.1f} us median")
 
-    if importlib.util.find_spec("mujoco") and importlib.util.find_spec("urs6_pin.mjcf"):
+    if importlib.util.find_spec("mujoco") and importlib.util.find_spec("urs6_pin.description.mjcf"):
         import mujoco
 
-        from urs6_pin.mjcf import mjcf_string
+        from urs6_pin.description.mjcf import mjcf_string
         mj = mujoco.MjModel.from_xml_string(mjcf_string(d))
         md = mujoco.MjData(mj)
         mj.opt.timestep = 1e-3

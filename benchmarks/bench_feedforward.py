@@ -1,4 +1,4 @@
-"""Feedforward benchmark: ``Feedforward.torques`` (urs6_pin.feedforward) against
+"""Feedforward benchmark: ``Feedforward.torques`` (urs6_pin.dynamics.feedforward) against
 the reference ``MotorDynamics.inverse_dynamics(...).torques`` on the same
 target-workspace states (twists ~0.1 m/s and ~1 rad/s, accelerations ~1 m/s^2
 and ~10 rad/s^2, gravity along -z or tilted).
@@ -26,11 +26,11 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
-from urs6_pin.closed_loop import ClosedLoopModel
+from urs6_pin.analysis.workspace import VERIFIED_WORKSPACE
 from urs6_pin.conventions import STANDARD_GRAVITY
 from urs6_pin.dynamics import MotorDynamics
-from urs6_pin.feedforward import Feedforward
-from urs6_pin.workspace import VERIFIED_WORKSPACE
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel
+from urs6_pin.dynamics.feedforward import Feedforward
 
 
 def states(design, n, rng, wrench: bool):

@@ -20,8 +20,8 @@ from scipy.optimize import root
 from tqdm import tqdm
 
 import urs6_pin as u
-from urs6_pin import kinematics as kin
-from urs6_pin.workspace import VERIFIED_WORKSPACE
+from urs6_pin.analysis.workspace import VERIFIED_WORKSPACE
+from urs6_pin.model import kinematics as kin
 
 from timing import median_us
 

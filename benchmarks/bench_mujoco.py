@@ -20,10 +20,10 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
-from urs6_pin.closed_loop import ClosedLoopModel
+from urs6_pin.analysis.workspace import VERIFIED_WORKSPACE
+from urs6_pin.description.mjcf import StateMap, mjcf_string
 from urs6_pin.dynamics import MotorDynamics
-from urs6_pin.mjcf import StateMap, mjcf_string
-from urs6_pin.workspace import VERIFIED_WORKSPACE
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel
 
 from timing import calls_us
 

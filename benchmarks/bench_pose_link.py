@@ -23,7 +23,7 @@ import numpy as np
 import pinocchio as pin
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from urs6_pin import pose_link as pl  # noqa: E402
+from urs6_pin.vision import pose_link as pl  # noqa: E402
 
 from timing import calls_and_passes  # noqa: E402
 from timing import calls_us as timed

@@ -20,9 +20,9 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
-from urs6_pin import workspace as ws
-from urs6_pin.clearance import smallest_clearance
+from urs6_pin.analysis import workspace as ws
 from urs6_pin.collision import SelfCollisionChecker
+from urs6_pin.collision.clearance import smallest_clearance
 
 
 def segment_distance_rows(p0, p1, q0, q1):
@@ -42,7 +42,7 @@ def segment_distance_rows(p0, p1, q0, q1):
 
 
 def baseline_clearance(d, b, c):
-    """The link pairs of urs6_pin.clearance in the (..., 3) form (the bulk of its work)."""
+    """The link pairs of urs6_pin.collision.clearance in the (..., 3) form (the bulk of its work)."""
     s = d.shapes
     i, j = np.triu_indices(6, 1)
     oi, oj = np.nonzero(~np.eye(6, dtype=bool))

@@ -38,10 +38,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import urs6_pin as u  # noqa: E402
 from controllers import PositionController, VisionGuidedController  # noqa: E402
 from controllers import trajectory as tr  # noqa: E402
-from controllers.vision_scene import default_scene  # noqa: E402
-from urs6_pin.pose_link import PoseReceiver, PoseSender, generate_key  # noqa: E402
+from controllers.scenarios.vision_scene import default_scene  # noqa: E402
 from urs6_pin.robot import Robot  # noqa: E402
 from urs6_pin.vision import MarkerDetector, VirtualCamera, facing_random_walk, marker_target  # noqa: E402
+from urs6_pin.vision.pose_link import PoseReceiver, PoseSender, generate_key  # noqa: E402
 
 
 class StillRobot(Robot):

@@ -22,10 +22,10 @@ import time
 import numpy as np
 
 import urs6_pin as u
-from urs6_pin import workspace as ws
-from urs6_pin.figures import all_figures
-from urs6_pin.force import force_capability_batch
-from urs6_pin.kinematics import inverse_kinematics_batch, singularity_measures_batch
+from urs6_pin.analysis import workspace as ws
+from urs6_pin.analysis.figures import all_figures
+from urs6_pin.analysis.force import force_capability_batch
+from urs6_pin.model.kinematics import inverse_kinematics_batch, singularity_measures_batch
 
 
 def best_of(fn, repeat):

@@ -8,34 +8,26 @@ the law (:mod:`~controllers.position`, :mod:`~controllers.rcc`,
 :mod:`~controllers.vision_guided`), the limit
 layer (:mod:`controllers.qp`), the currents; :mod:`controllers.base` makes a
 failing tick safe, :mod:`controllers.observer` estimates the external wrench,
-:mod:`controllers.runner` runs and logs.  The vision-guided scene
-(:mod:`~controllers.vision_scene`, :mod:`~controllers.vision_link`: the
-camera in its own process) and the whole scenario of ``urs6 demo``
-(:mod:`~controllers.demo`) are imported on demand, as is the peg-in-hole scene
-(:mod:`~controllers.peg_in_hole`): ``controllers.peg_in_hole.run_trial`` works after
-``import controllers``.
+:mod:`controllers.runner` runs and logs.  The scenes and runs built on the controllers (peg-in-hole, the
+vision scene, the whole ``urs6 demo``) are in :mod:`controllers.scenarios`,
+the layer above; the simulated camera process is the plant's
+(:mod:`urs6_pin.sim.vision_process`).
 """
-import importlib as _importlib
-
-from . import trajectory
-from .base import Controller, Demand
-from .observer import MomentumObserver
-from .position import JointGains, PositionController
-from .qp import TorqueQP, TorqueQPResult
-from .rcc import Compliance, RCCController
-from .runner import RunLog, run, run_paced
-from .state import StateEstimator, TickState
-from .vision_guided import OnlineTrajectory, VisionGuidedController
+from controllers import trajectory
+from controllers.base import Controller, Demand
+from controllers.observer import MomentumObserver
+from controllers.position import JointGains, PositionController
+from controllers.qp import TorqueQP, TorqueQPResult
+from controllers.rcc import Compliance, RCCController
+from controllers.runner import RunLog, run, run_paced
+from controllers.state import StateEstimator, TickState
+from controllers.vision_guided import OnlineTrajectory, VisionGuidedController
+from urs6_pin import legacy_paths as _legacy_paths
 
 __all__ = ["trajectory", "TorqueQP", "TorqueQPResult", "Controller", "Demand", "StateEstimator", "TickState",
            "JointGains", "PositionController", "Compliance", "RCCController", "MomentumObserver", "RunLog", "run",
            "run_paced", "VisionGuidedController", "OnlineTrajectory"]
 
-_ON_DEMAND = ("peg_in_hole", "vision_scene", "vision_link", "demo")
-
-
-def __getattr__(name):
-    """The on-demand submodules (``_ON_DEMAND``), imported at first use."""
-    if name in _ON_DEMAND:
-        return _importlib.import_module(f".{name}", __name__)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+# the module paths of 0.1 (controllers.peg_in_hole, .demo, ...), for one release (urs6_pin.legacy_paths)
+_legacy_paths.install(__name__, _legacy_paths.CONTROLLERS_ALIASES)
+__getattr__ = _legacy_paths.module_getattr(__name__, _legacy_paths.CONTROLLERS_ALIASES)

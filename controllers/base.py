@@ -34,11 +34,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from controllers.qp import TorqueQP
+from controllers.state import StateEstimator, TickState
 from urs6_pin.conventions import GRAVITY_DOWN
-from urs6_pin.design import Design
-
-from .qp import TorqueQP
-from .state import StateEstimator, TickState
+from urs6_pin.model.design import Design
 
 __all__ = ["Controller", "Demand", "SAFE_DAMPING"]
 

@@ -4,7 +4,7 @@ the standard for sensorless contact and collision detection, and what a
 backdrivable robot makes possible: the motors' currents and the model are
 the force sensor.
 
-Motor-space dynamics (urs6_pin.feedforward.Feedforward.motor_dynamics)::
+Motor-space dynamics (urs6_pin.dynamics.feedforward.Feedforward.motor_dynamics)::
 
     M(theta) theta_ddot + n(theta, theta_dot) = tau - tau_f(theta_dot) + tau_ext,
     n = C theta_dot + g,   tau_ext = K J^-T w_ext
@@ -21,7 +21,7 @@ torques of the interval are those commanded at its start.  The wrench on the
 platform is ``w_ext = J^T K^-1 r`` (base frame, ``[force, moment about P]``,
 the environment's wrench on the platform, urs6_pin.conventions).
 
-Friction is the design's law (urs6_pin.friction); any error in it, in the
+Friction is the design's law (urs6_pin.dynamics.friction); any error in it, in the
 masses or in the rate estimate appears in ``r``: it is an estimate, and its
 errors against the simulator's true wrench are measured in the tests and
 reported in the README.
@@ -30,10 +30,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from urs6_pin.design import Design
+from controllers.state import TickState
 from urs6_pin.inputs import finite_number
-
-from .state import TickState
+from urs6_pin.model.design import Design
 
 __all__ = ["MomentumObserver"]
 

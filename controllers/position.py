@@ -2,7 +2,7 @@
 PID with anti-windup + dynamic feedforward -> QP limits -> currents.
 
 Each tick the trajectory is sampled at ``robot.time``; one
-:class:`urs6_pin.feedforward.Feedforward` pass at the desired motion gives the
+:class:`urs6_pin.dynamics.feedforward.Feedforward` pass at the desired motion gives the
 desired motor angles, rates and the feedforward torques (inertia,
 Coriolis, gravity of the tick state's gravity vector, friction: the closed-loop
 dynamics, not the paper's constant average inertia).  The joint PID acts on
@@ -16,12 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from urs6_pin.design import Design
+from controllers.base import Controller, Demand
+from controllers.state import TickState
+from urs6_pin.dynamics.feedforward import Feedforward
 from urs6_pin.exceptions import InvalidInput
-from urs6_pin.feedforward import Feedforward
-
-from .base import Controller, Demand
-from .state import TickState
+from urs6_pin.model.design import Design
 
 __all__ = ["JointGains", "PositionController"]
 

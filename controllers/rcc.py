@@ -38,12 +38,11 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.design import Design
+from controllers.base import Controller, Demand
+from controllers.state import TickState
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.inputs import as_float_array, as_pose
-
-from .base import Controller, Demand
-from .state import TickState
+from urs6_pin.model.design import Design
 
 __all__ = ["Compliance", "RCCController", "compliance_errors", "cartesian_inertia", "damping_stability_margin",
            "linearised_mode", "stiffness_matrix", "damping_matrix", "centre_map"]
@@ -109,8 +108,8 @@ def cartesian_inertia(design: Design, pose=None) -> np.ndarray:
     ``[v_P, w]``, wrench ``[F, M_P]``), seen through the motors at ``pose``
     (default home): ``Lambda = A^T M A`` with ``theta_dot = A xdot``, ``A =
     K^-1 J`` and M the motor-space mass matrix (kg, kg m, kg m^2)."""
-    from urs6_pin.feedforward import Feedforward
-    from urs6_pin.kinematics import jacobians_diag
+    from urs6_pin.dynamics.feedforward import Feedforward
+    from urs6_pin.model.kinematics import jacobians_diag
     pose = design.home if pose is None else as_pose(pose)
     M = Feedforward(design).mass_matrix(pose)
     Kd, J = jacobians_diag(design, pose)

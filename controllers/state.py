@@ -35,7 +35,7 @@ impedance about a far centre of compliance ring (the rotational mode of the
 light platform sits near 40 Hz).  One count is 1.5 mrad; a plain difference
 at 1 kHz would read 1.5 rad/s per count.
 
-Pose: :class:`urs6_pin.kinematics.FastDKP` from the previous pose moved by
+Pose: :class:`urs6_pin.model.kinematics.FastDKP` from the previous pose moved by
 ``dx = J^-1 K dtheta``, the first-order change the measured angle change
 implies (K and J of the previous tick): it contains the count flips of the
 encoders, which a prediction from the rates cannot know (on the shipped
@@ -54,13 +54,13 @@ import pinocchio as pin
 from scipy.linalg.lapack import dgesv
 
 from urs6_pin.conventions import GRAVITY_DOWN
-from urs6_pin.design import Design
+from urs6_pin.dynamics.feedforward import Feedforward
+from urs6_pin.dynamics.friction import motor_friction
 from urs6_pin.exceptions import InvalidInput, NoConvergence, SingularConfiguration
-from urs6_pin.feedforward import Feedforward
-from urs6_pin.friction import motor_friction
 from urs6_pin.inputs import as_float_array, finite_number
-from urs6_pin.kinematics import DKPSolver, FastDKP, forward_kinematics, jacobians_diag
-from urs6_pin.legs import check_serial_singularity
+from urs6_pin.model.design import Design
+from urs6_pin.model.kinematics import DKPSolver, FastDKP, forward_kinematics, jacobians_diag
+from urs6_pin.model.legs import check_serial_singularity
 
 __all__ = ["TickState", "StateEstimator"]
 
@@ -97,7 +97,7 @@ class TickState:
 
     def friction(self) -> np.ndarray:
         """The design's friction torques (6,), Nm, at the estimated rates
-        (:func:`urs6_pin.friction.motor_friction`; opposing the motion):
+        (:func:`urs6_pin.dynamics.friction.motor_friction`; opposing the motion):
         computed at most once a tick, shared by the compensation, the rate
         observer and the momentum observer.  Read-only."""
         if self._friction is None:
@@ -106,7 +106,7 @@ class TickState:
 
     def dynamics(self):
         """``(M (6, 6), bias (6,) = C theta_dot + g, g (6,))`` at this state
-        (:meth:`urs6_pin.feedforward.Feedforward.motor_dynamics`): computed at
+        (:meth:`urs6_pin.dynamics.feedforward.Feedforward.motor_dynamics`): computed at
         most once a tick, and with ``StateEstimator(dynamics_period=n)`` once
         every n ticks (the terms change with the pose and the rates, slowly
         at 1 kHz; the model-based rates and the gravity compensation then use

@@ -45,7 +45,7 @@ own motion during the latency: the target lags the base by the vision latency.
 Time base: the controller works in robot time (``robot.time``); a packet's
 capture time must be on the same clock.  On hardware that means the vision
 machine's clock synchronised to the controller's (NTP/PTP, docs in the
-README); in the simulated scene (:mod:`controllers.vision_link`) the
+README); in the simulated scene (:mod:`urs6_pin.sim.vision_process`) the
 simulator's time is sent to the vision process with each frame request and
 comes back as the packet's capture time.
 
@@ -70,12 +70,11 @@ import numpy as np
 import pinocchio as pin
 from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ruckig, Synchronization
 
-from urs6_pin.design import Design
+from controllers.position import PositionController
+from controllers.state import TickState
 from urs6_pin.exceptions import InvalidInput, Urs6Error
 from urs6_pin.inputs import as_float_array, as_pose, finite_number
-
-from .position import PositionController
-from .state import TickState
+from urs6_pin.model.design import Design
 
 __all__ = ["marker_on_platform", "camera_in_base", "target_platform_pose",
            "target_platform_position", "clamp_to_sphere", "PoseHistory", "OnlineTrajectory",
@@ -87,7 +86,7 @@ _ISOTROPIC = np.full(3, 1.0 / math.sqrt(3.0))
 
 def marker_on_platform(design: Design) -> pin.SE3:
     """``T_P_M``: the marker's placement in the platform frame, ``design.marker.pose`` (the design file's
-    ``marker`` section, :class:`urs6_pin.design.MarkerPlate`: a 72 mm plate holding the 40 mm marker on a
+    ``marker`` section, :class:`urs6_pin.model.design.MarkerPlate`: a 72 mm plate holding the 40 mm marker on a
     bracket at the platform's -x side, its face looking along -x_P, 46 mm above P and 73 mm from the tool
     axis; the collision model checks it against the legs, tests/test_collision.py)."""
     return pin.SE3(as_pose(design.marker.pose, "design.marker.pose"))
@@ -328,7 +327,7 @@ class VisionGuidedController(PositionController):
     """Brings the marker to ``marker_target`` (``T_C_M*``, pin.SE3 or 4x4, marker in the camera frame; only
     its position is used, see the module docstring) from the packets of ``receiver``.
 
-    ``receiver``: a :class:`urs6_pin.pose_link.PoseReceiver` (or an object with the same ``poll(now)``,
+    ``receiver``: a :class:`urs6_pin.vision.pose_link.PoseReceiver` (or an object with the same ``poll(now)``,
     ``fresh(now)``, ``latest`` and ``max_age``), polled once a tick with the robot's time, which must be the
     clock of the packets' capture times.  ``marker_pose``: ``T_P_M`` (default :func:`marker_on_platform`).
     ``max_speed``, ``max_acceleration``, ``max_jerk``: the Cartesian limits of the generator (norms, m/s,

@@ -21,9 +21,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import urs6_pin as u  # noqa: E402
-from urs6_pin.browser import screenshot  # noqa: E402
-from urs6_pin.contact import HoleBlock  # noqa: E402
-from urs6_pin.viewer import ReplayRecorder, RobotViewer  # noqa: E402
+from urs6_pin.sim.contact import HoleBlock  # noqa: E402
+from urs6_pin.viz.browser import screenshot  # noqa: E402
+from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer  # noqa: E402
 
 OUT = ROOT / "docs" / "replay.png"
 

@@ -20,8 +20,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from urs6_pin import synthesis as syn  # noqa: E402
-from urs6_pin.design import Design  # noqa: E402
+from urs6_pin.analysis import synthesis as syn  # noqa: E402
+from urs6_pin.model.design import Design  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--evaluations", type=int, default=12000)

@@ -20,7 +20,7 @@ import matplotlib
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.viewer import ReplayRecorder, RobotViewer
+from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer
 
 matplotlib.use("Agg")
 

@@ -16,7 +16,7 @@ import pinocchio as pin
 from tqdm import tqdm
 
 import urs6_pin as u
-from controllers import peg_in_hole as ph
+from controllers.scenarios import peg_in_hole as ph
 
 from example_io import finish, open_view, parse_args, record
 

@@ -24,7 +24,7 @@ import pinocchio as pin
 import controllers as ctl
 import urs6_pin as u
 from controllers.rcc import compliance_errors, linearised_mode
-from controllers.response import free_return_mode
+from controllers.scenarios.free_return import free_return_mode
 from urs6_pin.sim import Simulator
 
 from example_io import finish, open_view, parse_args, record

@@ -25,7 +25,7 @@ import numpy as np
 import pinocchio as pin
 
 import urs6_pin as u
-from controllers import vision_scene as vs
+from controllers.scenarios import vision_scene as vs
 from controllers.vision_guided import SPHERE_RADIUS
 
 from example_io import finish, open_view, parse_args
@@ -93,7 +93,7 @@ fig.tight_layout()
 
 # the replay: the last run, in the base frame, with the controller's target
 view = open_view(args, d)
-from urs6_pin.viewer import ReplayRecorder  # noqa: E402
+from urs6_pin.viz.viewer import ReplayRecorder  # noqa: E402
 
 name, r = list(runs.items())[-1]
 rec = ReplayRecorder(view, fps=30)

@@ -3,7 +3,7 @@
 # Frames and vector orders: urs6_pin/conventions.py.  Loaded and validated by
 # urs6_pin.load_design(); regenerate the URDF after editing: `urs6 urdf`.
 #
-# Geometry from the design synthesis (urs6_pin.synthesis, CMA-ES), seed 0:
+# Geometry from the design synthesis (urs6_pin.analysis.synthesis, CMA-ES), seed 0:
 #   urs6 design --seed 0 --evaluations 12000 --name urs6-default --out robot_description/synthesis --install
 # three-fold symmetric parameters (m, rad):
 #   base_radius = 0.16283340717569145
@@ -119,7 +119,7 @@ collision_shapes:
   tool_radius: 0.005               # a 10 mm peg (the peg-in-hole scenario)
   tool_length: 0.05
 
-# The ArUco marker the vision tasks track (urs6_pin.design.MarkerPlate), m: a
+# The ArUco marker the vision tasks track (urs6_pin.model.design.MarkerPlate), m: a
 # square plate standing on a bracket at the platform's -x side, its face
 # looking along -x_P, above the ball-joint plane (no leg reaches it).
 # position / rpy_deg: the marker frame (OpenCV's: origin at the marker centre

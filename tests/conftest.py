@@ -3,7 +3,7 @@ import pinocchio as pin
 import pytest
 
 import urs6_pin
-from urs6_pin.workspace import TargetWorkspace
+from urs6_pin.analysis.workspace import TargetWorkspace
 
 
 @pytest.fixture(scope="session")

@@ -1,6 +1,6 @@
 """The urs6 command: workspace figures and the design synthesis end to end."""
-from urs6_pin.cli import main
-from urs6_pin.design import load_design
+from urs6_cli.cli import main
+from urs6_pin.model.design import load_design
 
 FIGURES = {"fig3_workspace_3d", "fig4_det_sign", "fig6_load_torques", "fig7_force_ratio_x", "orientation_map",
            "orientation_failures", "force_map"}
@@ -47,13 +47,13 @@ import pytest  # noqa: E402
 import yaml  # noqa: E402
 
 import urs6_pin as u  # noqa: E402
-from urs6_pin.design import default_design_path  # noqa: E402
+from urs6_pin.model.design import default_design_path  # noqa: E402
 from urs6_pin.sim import Simulator  # noqa: E402
 
 
 def run_urs6(*args, timeout=60):
     """The installed command in a subprocess: (exit status, stdout, stderr)."""
-    r = subprocess.run([sys.executable, "-m", "urs6_pin.cli", *args], capture_output=True, text=True,
+    r = subprocess.run([sys.executable, "-m", "urs6_cli.cli", *args], capture_output=True, text=True,
                        timeout=timeout)
     return r.returncode, r.stdout, r.stderr
 

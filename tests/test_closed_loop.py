@@ -4,7 +4,7 @@ import pinocchio as pin
 import pytest
 
 import urs6_pin as u
-from urs6_pin.closed_loop import ClosedLoopModel
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,8 @@ import pinocchio as pin
 import pytest
 
 import urs6_pin as u
-from urs6_pin.closed_loop import ClosedLoopModel
+from urs6_pin.analysis.geometry import SymmetricGeometry, symmetric_legs
+from urs6_pin.analysis.workspace import TargetWorkspace
 from urs6_pin.collision import (
     SelfCollisionChecker,
     collision_pairs,
@@ -17,10 +18,9 @@ from urs6_pin.collision import (
     robot_geometry_model,
     static_interferences,
 )
+from urs6_pin.description.urdf import leg_names
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel
 from urs6_pin.exceptions import DesignError, InvalidInput
-from urs6_pin.geometry import SymmetricGeometry, symmetric_legs
-from urs6_pin.urdf import leg_names
-from urs6_pin.workspace import TargetWorkspace
 
 
 # ------------------------------------------------------------------ helpers
@@ -120,10 +120,10 @@ def test_shapes_hang_on_the_right_joints_with_the_design_sizes(design, checker):
 
 def test_the_checker_shapes_are_the_urdf_parts_shape_by_shape(design, checker):
     """One description: the checker's coal shapes (built by Pinocchio from the
-    URDF's <collision> elements) are the parts of urs6_pin.parts, in their
+    URDF's <collision> elements) are the parts of urs6_pin.description.parts, in their
     order: shape type, size, placement and parent joint (the joint that moves
     the part's link)."""
-    from urs6_pin.parts import robot_parts
+    from urs6_pin.description.parts import robot_parts
     joint_of = {"base": "universe", "platform": "platform_free"}
     joint_of.update({leg_names(i)[k]: leg_names(i)[j] for i in range(6) for k, j in (("proximal", "spin"),
                                                                                      ("distal", "elbow"))})
@@ -287,7 +287,7 @@ def test_motor_turned_drives_a_proximal_link_into_another_motor(design):
     motor's cylinder (a point of the link axis inside it, checked by hand):
     the checker reports that pair.  On a more compact earlier geometry: the
     shipped design's motors are too far apart for a crank to reach another."""
-    from urs6_pin.geometry import SymmetricGeometry, build_design
+    from urs6_pin.analysis.geometry import SymmetricGeometry, build_design
     design = build_design(SymmetricGeometry(0.10904542458256575, 0.6101582151597625, 1.9744339289446533,
                                             0.288713826905572, 0.09776192706841334, -1.1110544998009941,
                                             0.02029106953127782, 0.4475619994258483, 0.3608170032228345), design)
@@ -352,7 +352,7 @@ def test_the_marker_plate_is_clear_of_the_legs_over_the_workspace(design, checke
     target (tilt 30 deg, torsion 60 deg, 10 cm sphere); at home 3.8 mm,
     between the bracket's underside and a ball joint (the distal links leave
     the platform downwards, the marker parts stand above it)."""
-    from urs6_pin.workspace import TargetWorkspace
+    from urs6_pin.analysis.workspace import TargetWorkspace
     idx = [k for k, p in enumerate(checker.pairs) if {"marker_plate", "marker_bracket"} & set(p)]
     assert len(idx) == 38
     g = np.arange(-0.06, 0.0601, 0.02)

@@ -4,10 +4,10 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.contact import CompliantContact, HoleBlock
 from urs6_pin.dynamics import MotorDynamics
+from urs6_pin.model.statics import joint_torques
 from urs6_pin.sim import Simulator
-from urs6_pin.statics import joint_torques
+from urs6_pin.sim.contact import CompliantContact, HoleBlock
 
 
 def block_above(design, gap=0.004, x=0.0):

@@ -13,10 +13,11 @@ import pytest
 
 import controllers as ctl
 import urs6_pin as u
-from controllers import peg_in_hole
 from controllers.rcc import compliance_errors, linearised_mode
-from controllers.response import fit_damped_oscillation, free_return_mode
-from urs6_pin.feedforward import Feedforward
+from controllers.scenarios import peg_in_hole
+from controllers.scenarios.free_return import free_return_mode
+from urs6_pin.analysis.response import fit_damped_oscillation
+from urs6_pin.dynamics.feedforward import Feedforward
 from urs6_pin.sim import Simulator
 
 
@@ -64,7 +65,7 @@ def test_rcc_steady_deflection_is_the_stiffness_about_the_centre(design, offset)
     else:
         # no moment about P: no rotation, to the encoders' quantisation (half a count on every motor,
         # mapped through J^-1 K: 4-9 mrad; a centre 5 cm off would turn it by d x F / k = 80 mrad)
-        K, J = u.kinematics.jacobians(design, design.home)[:2]
+        K, J = u.jacobians(design, design.home)[:2]
         half_count = math.pi / design.motor.encoder_counts
         quantum = (np.abs(np.linalg.solve(J, K)[3:]) * half_count).sum(1)
         assert (np.abs(e_r) <= quantum).all(), (e_r, quantum)

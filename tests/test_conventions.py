@@ -11,9 +11,9 @@ import pytest
 
 import urs6_pin as u
 from urs6_pin.dynamics import MotorDynamics
-from urs6_pin.feedforward import Feedforward
+from urs6_pin.dynamics.feedforward import Feedforward
+from urs6_pin.model.statics import joint_torques, platform_wrench
 from urs6_pin.sim import Simulator
-from urs6_pin.statics import joint_torques, platform_wrench
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("urs6_pin", "controllers", "robot_description")
@@ -84,7 +84,7 @@ def test_no_module_takes_another_modules_private_names(path):
 
 def test_the_private_name_check_can_fail(tmp_path):
     f = tmp_path / "m.py"
-    f.write_text("from urs6_pin.kinematics import _secret\nfrom .legs import fine\nx = other._hidden\n"
+    f.write_text("from urs6_pin.model.kinematics import _secret\nfrom .legs import fine\nx = other._hidden\n"
                  "y = self._mine\n")
     assert [(line, name) for line, _, name in _imported_private_names(f)] == [(1, "_secret"), (3, "_hidden")]
 

@@ -29,7 +29,7 @@ def children_of(pid: int) -> set[int]:
 def demo_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("demo")
     before = children_of(os.getpid())
-    r = subprocess.run([sys.executable, "-m", "urs6_pin.cli", "demo", "--no-viewer", "--out", str(out)], cwd=ROOT,
+    r = subprocess.run([sys.executable, "-m", "urs6_cli.cli", "demo", "--no-viewer", "--out", str(out)], cwd=ROOT,
                        capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
     return r, out, before
 
@@ -71,7 +71,7 @@ def test_the_demo_leaves_no_process_or_socket_behind(demo_run):
 
 
 def test_a_demo_user_error_is_one_line_before_any_work(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "urs6_pin.cli", "demo", "--out", "/proc/xx"], cwd=ROOT,
+    r = subprocess.run([sys.executable, "-m", "urs6_cli.cli", "demo", "--out", "/proc/xx"], cwd=ROOT,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and r.stdout == ""
     assert len(r.stderr.strip().splitlines()) == 1 and "cannot write into /proc/xx" in r.stderr

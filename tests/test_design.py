@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 import urs6_pin as u
-from urs6_pin.design import default_design_path, design_from_dict
+from urs6_pin.model.design import default_design_path, design_from_dict
 
 
 @pytest.fixture(scope="module")
@@ -108,8 +108,8 @@ def test_the_marker_section_is_optional_and_round_trips(raw, design):
     """Without a ``marker`` section the defaults of MarkerPlate (those of the
     shipped file); the shipped file's values read back as written; the
     writer writes the section and it loads again to the same plate."""
-    from urs6_pin.design import MarkerPlate
-    from urs6_pin.design_writer import design_yaml
+    from urs6_pin.model.design import MarkerPlate
+    from urs6_pin.model.design_writer import design_yaml
     d = copy.deepcopy(raw)
     del d["marker"]
     plain = design_from_dict(d).marker

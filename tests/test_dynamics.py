@@ -6,7 +6,7 @@ import pytest
 
 import urs6_pin as u
 from urs6_pin.dynamics import MotorDynamics
-from urs6_pin.statics import joint_torques
+from urs6_pin.model.statics import joint_torques
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +103,7 @@ def test_friction_is_added_at_the_motors(dyn, design, rng):
     without = dyn.inverse_dynamics(pose, tw, twd, friction=False).torques
     thd = u.joint_velocities(design, pose, tw)
     m = design.motor
-    # the one friction law (urs6_pin.friction): viscous + Coulomb smoothed over 0.05 rad/s
+    # the one friction law (urs6_pin.dynamics.friction): viscous + Coulomb smoothed over 0.05 rad/s
     assert np.allclose(with_f - without, m.viscous_friction * thd + m.coulomb_friction * np.tanh(thd / 0.05),
                        atol=1e-14)
 
@@ -111,8 +111,8 @@ def test_friction_is_added_at_the_motors(dyn, design, rng):
 def test_the_friction_law_has_one_meaning_in_both_its_forms(design, rng):
     """motor_friction (arrays) and motor_friction_scalar (one float, the
     feedforward's leg loop) agree, and the fast feedforward adds exactly it."""
-    from urs6_pin.feedforward import Feedforward
-    from urs6_pin.friction import motor_friction, motor_friction_scalar
+    from urs6_pin.dynamics.feedforward import Feedforward
+    from urs6_pin.dynamics.friction import motor_friction, motor_friction_scalar
     m = design.motor
     thd = np.concatenate([rng.normal(size=50) * 2.0, [0.0, 1e-4, -1e-4, 0.05, -0.05]])
     scalar = [motor_friction_scalar(m.viscous_friction, m.coulomb_friction, x) for x in thd]
@@ -143,7 +143,7 @@ def test_bad_inputs_raise(dyn, design):
 
 
 def test_figure_6_loads_equal_the_pinocchio_route(dyn, design):
-    from urs6_pin.statics import load_torques_along_vertical
+    from urs6_pin.model.statics import load_torques_along_vertical
     z, tau = load_torques_along_vertical(design, load=3.0, span=0.06, n=5, directions={"-X": (-1, 0, 0)})
     dyn.gravity = (0, 0, 0)
     try:
@@ -157,7 +157,7 @@ def test_figure_6_loads_equal_the_pinocchio_route(dyn, design):
 
 def test_the_compiled_friction_law_is_the_same_law(design, rng):
     """motor_friction_compiled (numba, the compiled loops' form) equals motor_friction."""
-    from urs6_pin.friction import motor_friction, motor_friction_compiled
+    from urs6_pin.dynamics.friction import motor_friction, motor_friction_compiled
     m = design.motor
     thd = np.concatenate([rng.normal(size=50) * 2.0, [0.0, 1e-4, -1e-4, 0.05, -0.05]])
     compiled = [motor_friction_compiled(m.viscous_friction, m.coulomb_friction, x) for x in thd]

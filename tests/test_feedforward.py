@@ -1,4 +1,4 @@
-"""The fast feedforward (urs6_pin.feedforward) against the reference inverse
+"""The fast feedforward (urs6_pin.dynamics.feedforward) against the reference inverse
 dynamics (MotorDynamics.inverse_dynamics: linear solves on the constraint
 Jacobian and a 24x24 solve) and the gravity torques.  No timing here: see
 benchmarks/bench_feedforward.py."""
@@ -7,9 +7,9 @@ import pinocchio as pin
 import pytest
 
 import urs6_pin as u
-from urs6_pin.closed_loop import STANDARD_GRAVITY, ClosedLoopModel
 from urs6_pin.dynamics import MotorDynamics
-from urs6_pin.feedforward import Feedforward
+from urs6_pin.dynamics.closed_loop import STANDARD_GRAVITY, ClosedLoopModel
+from urs6_pin.dynamics.feedforward import Feedforward
 
 GRAVITIES = {"down": (0.0, 0.0, -STANDARD_GRAVITY),
              # the base carried by a person, tilted by ~37 deg

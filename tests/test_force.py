@@ -2,8 +2,8 @@
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.force import force_capability, force_capability_batch, force_ratio
-from urs6_pin.statics import joint_torques, platform_wrench
+from urs6_pin.analysis.force import force_capability, force_capability_batch, force_ratio
+from urs6_pin.model.statics import joint_torques, platform_wrench
 
 
 def test_guaranteed_force_is_the_worst_sampled_direction(design, target, rng):

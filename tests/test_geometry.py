@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 import urs6_pin as u
-from urs6_pin.design import load_design
-from urs6_pin.design_writer import design_yaml, write_design
+from urs6_pin.analysis.geometry import LegGeometry, SymmetricGeometry, build_design, leg_points
 from urs6_pin.exceptions import DesignError
-from urs6_pin.geometry import LegGeometry, SymmetricGeometry, build_design, leg_points
+from urs6_pin.model.design import load_design
+from urs6_pin.model.design_writer import design_yaml, write_design
 
 G = SymmetricGeometry(base_radius=0.13, base_half_angle=0.5, axis_azimuth=-1.8, axis_elevation=-0.4,
                       crank_length=0.077, crank_angle=-1.3, platform_radius=0.024, platform_half_angle=0.25,
@@ -70,7 +70,7 @@ def test_design_file_round_trip(design, tmp_path):
     assert np.array_equal(e.working_mode, d.working_mode)
     # the shipped file is what the writer makes of it (apart from its header)
     body = lambda s: s[s.index("name:"):]                                         # noqa: E731
-    assert body(design_yaml(design)) == body(u.design.default_design_path().read_text())
+    assert body(design_yaml(design)) == body(u.default_design_path().read_text())
 
 
 def test_ball_axis_entries_are_validated(design, tmp_path):
@@ -81,7 +81,7 @@ def test_ball_axis_entries_are_validated(design, tmp_path):
         load_design(bad)
     import yaml
 
-    from urs6_pin.design import design_from_dict
+    from urs6_pin.model.design import design_from_dict
     data = yaml.safe_load(text)
     del data["legs"][3]["ball_axis"]
     with pytest.raises(DesignError, match="every leg or for none"):

@@ -8,8 +8,8 @@ import pytest
 from conftest import random_pose
 
 import urs6_pin as u
-from urs6_pin import kinematics as kin
-from urs6_pin.statics import joint_torques, platform_wrench
+from urs6_pin.model import kinematics as kin
+from urs6_pin.model.statics import joint_torques, platform_wrench
 
 
 def leg_lengths(design, pose, theta):

@@ -4,9 +4,9 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from urs6_pin.design import ROBOT_DESCRIPTION
-from urs6_pin.mjcf import mjcf_string
-from urs6_pin.urdf import urdf_string
+from urs6_pin.description.mjcf import mjcf_string
+from urs6_pin.description.urdf import urdf_string
+from urs6_pin.model.design import ROBOT_DESCRIPTION
 
 MJCF = ROBOT_DESCRIPTION / "urs6.xml"
 

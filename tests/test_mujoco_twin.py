@@ -1,4 +1,4 @@
-"""The MuJoCo twin (urs6_pin.mjcf) against the Pinocchio closed-loop model.
+"""The MuJoCo twin (urs6_pin.description.mjcf) against the Pinocchio closed-loop model.
 
 Two independent engines on the same rigid-body system: any disagreement beyond
 MuJoCo's documented softness points at the URDF generator, closed_loop.py or
@@ -15,12 +15,12 @@ import pytest
 mujoco = pytest.importorskip("mujoco", minversion="3.7")
 
 import urs6_pin as u  # noqa: E402
-from urs6_pin.closed_loop import ClosedLoopModel  # noqa: E402
+from urs6_pin.analysis.workspace import TargetWorkspace  # noqa: E402
+from urs6_pin.description.mjcf import StateMap, mjcf_string  # noqa: E402
+from urs6_pin.description.urdf import leg_names  # noqa: E402
 from urs6_pin.dynamics import MotorDynamics  # noqa: E402
-from urs6_pin.kinematics import singularity_measures  # noqa: E402
-from urs6_pin.mjcf import StateMap, mjcf_string  # noqa: E402
-from urs6_pin.urdf import leg_names  # noqa: E402
-from urs6_pin.workspace import TargetWorkspace  # noqa: E402
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel  # noqa: E402
+from urs6_pin.model.kinematics import singularity_measures  # noqa: E402
 
 N_EQ_ROWS = 18          # 6 connect constraints x 3 rows: more rows means a joint limit is active
 
@@ -150,10 +150,10 @@ def test_state_maps_round_trip_and_give_the_same_point_velocities(twin, pin_side
 def test_geoms_are_the_parts_pinocchio_builds_from_the_urdf(design, twin, pin_side):
     """One description, seen by both engines: at qpos0 (MuJoCo) and q = 0
     (Pinocchio, the URDF's collision shapes) every part has the same type,
-    size, world placement (1e-15) and colour (urs6_pin.parts.MATERIALS)."""
+    size, world placement (1e-15) and colour (urs6_pin.description.parts.MATERIALS)."""
     import coal
 
-    from urs6_pin.parts import MATERIALS, robot_parts, urdf_geometry_model
+    from urs6_pin.description.parts import MATERIALS, robot_parts, urdf_geometry_model
     m, d = twin.m, mujoco.MjData(twin.m)
     mujoco.mj_forward(m, d)
     pm = pin_side.model
@@ -184,8 +184,8 @@ def test_mujoco_reads_the_urdf_itself_with_the_same_parts_at_its_zero(design, pi
     where Pinocchio puts the parts at q = 0, the platform at home."""
     import coal
 
-    from urs6_pin.design import ROBOT_DESCRIPTION
-    from urs6_pin.parts import urdf_geometry_model
+    from urs6_pin.description.parts import urdf_geometry_model
+    from urs6_pin.model.design import ROBOT_DESCRIPTION
     m = mujoco.MjModel.from_xml_path(str(ROBOT_DESCRIPTION / "urs6.urdf"))
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)

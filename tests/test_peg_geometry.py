@@ -1,4 +1,4 @@
-"""Peg-in-hole contact geometry (urs6_pin.contact: the hole block, coal
+"""Peg-in-hole contact geometry (urs6_pin.sim.contact: the hole block, coal
 penetrations with the peg), checked against geometry computed here by hand."""
 import math
 
@@ -7,8 +7,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from urs6_pin.contact import CompliantContact, Contact, HoleBlock, PegContactModel, peg_contacts
 from urs6_pin.exceptions import InvalidInput
+from urs6_pin.sim.contact import CompliantContact, Contact, HoleBlock, PegContactModel, peg_contacts
 
 # -------------------------------------------------------------- peg in hole
 BLOCK_POSE = pin.SE3(pin.rpy.rpyToMatrix(0.3, -0.2, 0.5), np.array([0.01, 0.02, 0.5]))

@@ -18,8 +18,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from urs6_pin import pose_link as pl
 from urs6_pin.exceptions import InvalidInput, Urs6Error
+from urs6_pin.vision import pose_link as pl
 
 KEY = bytes(range(32))
 T0 = 1_000_000.0                      # s on the fake clock; multiples of 1/1024 are exact in f64

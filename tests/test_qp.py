@@ -27,7 +27,7 @@ from controllers.qp import (
     make_backend,
     stack_objectives,
 )
-from urs6_pin.design import DriveData
+from urs6_pin.model.design import DriveData
 
 DET = dict(derandomize=True, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 BACKENDS = ["daqp", "osqp", "proxqp", "qpsolvers:daqp", "qpsolvers:osqp", "qpsolvers:proxqp"]

@@ -13,9 +13,9 @@ import pytest
 
 import urs6_pin as u
 from robot_description import PATH as ROBOT_DESCRIPTION
-from urs6_pin.design import default_design_path
-from urs6_pin.synthesis import Targets, verify_design
-from urs6_pin.workspace import check_orientation_shell, classify, interference_free
+from urs6_pin.analysis.synthesis import Targets, verify_design
+from urs6_pin.analysis.workspace import check_orientation_shell, classify, interference_free
+from urs6_pin.model.design import default_design_path
 
 SYN = ROBOT_DESCRIPTION / "synthesis"
 COARSE = dict(point_spacing=0.02, n_azimuth=6, n_tilt=1, n_torsion=3)      # a second sampling of the shells, cheap
@@ -48,7 +48,7 @@ def test_the_force_target_holds_over_the_12cm_sphere(design, verification):
     assert verification.min_force >= Targets().force
     # and at hand-picked points: home and the six extreme points of the sphere
 
-    from urs6_pin.force import force_capability
+    from urs6_pin.analysis.force import force_capability
     for off in [np.zeros(3)] + [s * 0.06 * e for e in np.eye(3) for s in (1, -1)]:
         assert force_capability(design, pin.SE3(design.home.rotation, design.home.translation + off)).force >= 10.0
 

@@ -7,9 +7,9 @@ import pytest
 
 import urs6_pin as u
 from urs6_pin.dynamics import MotorDynamics
+from urs6_pin.model.statics import joint_torques
 from urs6_pin.robot import Robot, counts_to_angles
 from urs6_pin.sim import BaseMotion, Simulator
-from urs6_pin.statics import joint_torques
 
 TWIST = np.array([0.05, 0.02, -0.03, 0.2, -0.1, 0.3])
 
@@ -218,7 +218,7 @@ def test_the_plant_applies_the_one_friction_law(design):
     """One step with friction and no current equals one step without friction
     commanded the currents that make exactly ``-motor_friction(theta_dot)``;
     and friction is not negligible there (it changes the step)."""
-    from urs6_pin.friction import motor_friction
+    from urs6_pin.dynamics.friction import motor_friction
     kt = design.motor.torque_constant
 
     def moving(**kw):

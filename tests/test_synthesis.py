@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 import urs6_pin as u
-from urs6_pin import synthesis as syn
-from urs6_pin.design import load_design
+from urs6_pin.analysis import synthesis as syn
+from urs6_pin.analysis import workspace as ws
+from urs6_pin.model.design import load_design
 
 
 @pytest.fixture(scope="module")
@@ -24,15 +25,15 @@ def test_the_metrics_are_the_worst_values_over_the_samples(problem, design):
     m = problem.metrics(x)
     d = problem.design(x)
     R, P = problem.poses(d, ("home",))
-    c = u.workspace.classify(d, R, P, force_threshold=0.0)
+    c = ws.classify(d, R, P, force_threshold=0.0)
     assert math.isclose(m["home_force"], c.force.min(), rel_tol=1e-9)
-    pm = u.workspace.pose_measures(d, R, P)
+    pm = ws.pose_measures(d, R, P)
     assert math.isclose(m["home_cone"], pm.cone.max(), rel_tol=1e-9)
     assert math.isclose(m["home_k_signed"], pm.k_min.min(), rel_tol=1e-9)
     # sockets centred on the sampled distal directions: a smaller worst cone than the home-centred ones
     Ro, Po = problem.poses(d, ("orient",))
     home_axes = d.replace(ball_axis=None)
-    assert u.workspace.pose_measures(d, Ro, Po).cone.max() < u.workspace.pose_measures(home_axes, Ro, Po).cone.max()
+    assert ws.pose_measures(d, Ro, Po).cone.max() < ws.pose_measures(home_axes, Ro, Po).cone.max()
     assert problem.metrics(np.array([0.1, 0.5, 0, 0, 1e-7, 0, 0.02, 0.3, 0.3]))["cost"] == syn.BAD
 
 

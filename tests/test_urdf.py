@@ -4,8 +4,8 @@ import pinocchio as pin
 import pytest
 import yaml
 
-from urs6_pin.design import ROBOT_DESCRIPTION
-from urs6_pin.urdf import closures_string, leg_names, urdf_string
+from urs6_pin.description.urdf import closures_string, leg_names, urdf_string
+from urs6_pin.model.design import ROBOT_DESCRIPTION
 
 URDF = ROBOT_DESCRIPTION / "urs6.urdf"
 CLOSURES = ROBOT_DESCRIPTION / "urs6_closures.yaml"
@@ -101,7 +101,7 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
     yourdfpy's zero configuration the platform is at home (q = 0 is home for
     other tools too)."""
     yourdfpy = pytest.importorskip("yourdfpy")
-    from urs6_pin.parts import MATERIALS, robot_parts, urdf_geometry_model
+    from urs6_pin.description.parts import MATERIALS, robot_parts, urdf_geometry_model
     robot = yourdfpy.URDF.load(str(URDF), load_meshes=False, build_scene_graph=True)
     model, collision, visual = pin.buildModelsFromUrdf(str(URDF))
     parts = {p.name: p for p in robot_parts(design)}
@@ -134,7 +134,7 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
 def test_capsules_are_drawn_as_a_cylinder_and_two_end_spheres(design):
     """The visual of a capsule part: its cylinder and spheres of its radius at
     both ends of the segment (A_i, B_i for a proximal link), in the link frame."""
-    from urs6_pin.parts import robot_parts, urdf_geometry_model
+    from urs6_pin.description.parts import robot_parts, urdf_geometry_model
     model = pin.buildModelFromUrdf(str(URDF))
     vis = urdf_geometry_model(design, model, visual=True)
     data = model.createData()

@@ -1,4 +1,4 @@
-"""The meshcat viewer (urs6_pin.viewer): what it draws, checked against the
+"""The meshcat viewer (urs6_pin.viz.viewer): what it draws, checked against the
 kinematics; the replay page, decoded; the live server's sockets (127.0.0.1
 only) and its end; and, when a Chromium is installed, the page rendered by a
 real browser (tests/test_viewer.py::test_a_browser_*)."""
@@ -15,9 +15,9 @@ import pytest
 import umsgpack
 
 import urs6_pin as u
-from urs6_pin.browser import find_chromium
-from urs6_pin.contact import HoleBlock
-from urs6_pin.viewer import ReplayRecorder, RobotViewer
+from urs6_pin.sim.contact import HoleBlock
+from urs6_pin.viz.browser import find_chromium
+from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -51,7 +51,7 @@ def test_the_robot_is_drawn_where_the_kinematics_puts_its_parts(design, view, rn
     """display_pose: the tool's node at pose * (tool centre), the proximal
     links' end spheres at A_i and B_i (the IKP), the distal ones' at C_i,
     the ArUco face on the marker plate; display_q of the same q draws the same."""
-    from urs6_pin.workspace import TargetWorkspace
+    from urs6_pin.analysis.workspace import TargetWorkspace
     pose = TargetWorkspace(radius=0.05).sample_poses(design, 1, rng)[0]
     q = view.display_pose(pose)
     T = transforms(page_commands(view.static_html()))
@@ -247,7 +247,7 @@ def test_the_live_server_listens_on_loopback_only_and_stops_with_close(design):
 def test_the_server_ends_when_its_parent_dies():
     """A script that starts a server and is killed (SIGKILL: no atexit) leaves
     no server: the child watches its parent."""
-    code = ("from urs6_pin.meshcat_server import start_server; import time; s = start_server(); "
+    code = ("from urs6_pin.viz.meshcat_server import start_server; import time; s = start_server(); "
             "print(s.pid, flush=True); time.sleep(60)")
     proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, cwd=ROOT)
     try:
@@ -278,7 +278,7 @@ def project(points, size):
     target, z up)."""
     import math
 
-    from urs6_pin.viewer import DEFAULT_CAMERA
+    from urs6_pin.viz.viewer import DEFAULT_CAMERA
     eye, target = (np.array(x, dtype=float) for x in DEFAULT_CAMERA)
     f = (target - eye) / np.linalg.norm(target - eye)
     r = np.cross(f, [0, 0, 1.0])
@@ -300,7 +300,7 @@ def test_a_browser_draws_the_replay_and_plays_it(design, tmp_path):
     where the base stands."""
     from PIL import Image
 
-    from urs6_pin.browser import screenshot
+    from urs6_pin.viz.browser import screenshot
     view = RobotViewer(design, server=False)
     rec = ReplayRecorder(view, fps=30)
     for k in range(31):
@@ -338,7 +338,7 @@ def test_a_browser_shows_the_marker_opencv_can_read(design, tmp_path):
     round, for the vision tasks."""
     import cv2
 
-    from urs6_pin.browser import screenshot
+    from urs6_pin.viz.browser import screenshot
     view = RobotViewer(design, server=False)
     marker = design.home * design.marker.pose
     view.set_camera(marker.act(np.array([0, 0, 0.3])), marker.translation)

@@ -13,8 +13,8 @@ import pinocchio as pin
 import pytest
 
 from controllers import vision_guided as vg
-from controllers import vision_scene as vs
-from controllers.vision_link import SimulatedVision
+from controllers.scenarios import vision_scene as vs
+from urs6_pin.sim.vision_process import SimulatedVision
 
 
 def random_se3(rng, scale=0.1):
@@ -296,8 +296,8 @@ def test_the_vision_process_ends_when_its_parent_is_killed(tmp_path):
     script.write_text(
         "import os, signal, sys\n"
         "import urs6_pin as u\n"
-        "from controllers import vision_scene as vs\n"
-        "from controllers.vision_link import SimulatedVision\n"
+        "from controllers.scenarios import vision_scene as vs\n"
+        "from urs6_pin.sim.vision_process import SimulatedVision\n"
         "v = SimulatedVision(vs.default_scene(u.Design.default()).camera_config(render=False), mode='process')\n"
         "print(v.pid, flush=True)\n"
         "os.kill(os.getpid(), signal.SIGKILL)\n")

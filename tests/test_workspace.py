@@ -6,7 +6,7 @@ import pinocchio as pin
 import pytest
 
 import urs6_pin as u
-from urs6_pin.workspace import classify
+from urs6_pin.analysis.workspace import classify
 
 
 def _cls(design, poses, **kw):
@@ -60,9 +60,9 @@ def test_cone_and_elbow_limits(design):
 
 
 # ------------------------------------------------------------------ fast paths against the reference functions
-from urs6_pin import workspace as ws  # noqa: E402
-from urs6_pin.force import force_capability_batch, force_ratio, force_ratio_batch  # noqa: E402
-from urs6_pin.geometry import SymmetricGeometry, build_design  # noqa: E402
+from urs6_pin.analysis import workspace as ws  # noqa: E402
+from urs6_pin.analysis.force import force_capability_batch, force_ratio, force_ratio_batch  # noqa: E402
+from urs6_pin.analysis.geometry import SymmetricGeometry, build_design  # noqa: E402
 
 
 def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
@@ -80,7 +80,7 @@ def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
         np.array_equal(a, b) for a, b in zip(c1, c3, strict=True))
     reach = c1.reachable
     assert 0.2 < reach.mean() < 0.99 and 0.05 < c1.ok.mean() < 0.95        # the set straddles every boundary
-    from urs6_pin.kinematics import singularity_measures_batch
+    from urs6_pin.model.kinematics import singularity_measures_batch
     m = singularity_measures_batch(design, R[reach], P[reach])
     home_sign = np.sign(u.singularity_measures(design, design.home).det_J)
     regular = (np.sign(m.det_J) == home_sign) & (m.sigma_min > 0.05) & (m.k_min > 0.1)
@@ -153,7 +153,7 @@ def test_a_constructed_interference_is_found_by_coal_and_the_clearances(design, 
     assert ws.classify(d, H.rotation, H.translation[None]).ok[0]          # kinematically fine
     assert not ws.interference_free(d, H.rotation, H.translation[None])[0]
     assert ws.interference_free(design, design.home.rotation, design.home.translation[None])[0]
-    from urs6_pin.clearance import clearances
+    from urs6_pin.collision.clearance import clearances
     s = ws.leg_state_batch(d, H.rotation[None], H.translation[None])
     b = d.a + s.bma
     cl = clearances(d, b, b + s.cmb, H.translation[None], H.rotation[None])
@@ -167,8 +167,8 @@ def test_a_constructed_interference_is_found_by_coal_and_the_clearances(design, 
 def test_clearances_are_conservative_against_coal(design, rng):
     """Capsules contain the coal shapes: the vectorised clearance never
     exceeds coal's smallest distance, over poses of the 6D target."""
-    from urs6_pin.clearance import clearances
     from urs6_pin.collision import SelfCollisionChecker
+    from urs6_pin.collision.clearance import clearances
     R, P = ws.TargetWorkspace(0.06, math.radians(30), math.radians(60)).sample(design, 150, rng,
                                                                               corner_fraction=0.5)
     keep = ws.classify(design, R, P).reachable
@@ -331,8 +331,8 @@ def test_the_capsule_screen_never_misses_a_coal_interference(design, rng):
     interference always has a clearance below 0, below any screen margin;
     poses at the bottom and top of the 12 cm sphere with full tilt, where
     the cranks meet the base plate, give real interferences."""
-    from urs6_pin.clearance import smallest_clearance
     from urs6_pin.collision import SelfCollisionChecker
+    from urs6_pin.collision.clearance import smallest_clearance
     n = 400
     az = rng.uniform(-math.pi, math.pi, n)
     tor = rng.choice(np.radians([-60, -30, 0, 30, 60]), n)
@@ -358,9 +358,9 @@ def test_clearances_cover_the_platform_against_the_base(design, rng):
     coal's distance of those pairs, over platform poses low over the base
     (the legs left out: these pairs do not involve them), some of them in
     contact."""
-    from urs6_pin.clearance import clearances
-    from urs6_pin.closed_loop import ClosedLoopModel
     from urs6_pin.collision import SelfCollisionChecker
+    from urs6_pin.collision.clearance import clearances
+    from urs6_pin.dynamics.closed_loop import ClosedLoopModel
     chk = SelfCollisionChecker(design)
     to_q = ClosedLoopModel(design).platform_q_from_pose
     base, moving = {"base_plate"} | {f"motor{i + 1}" for i in range(6)}, {"platform", "tool"}

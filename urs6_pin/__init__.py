@@ -2,10 +2,8 @@
 
 Conventions (units, frames, twist/wrench order) are in :mod:`urs6_pin.conventions`.
 """
-from . import legs
-from .conventions import GRAVITY_DOWN, QUATERNION_ORDER, STANDARD_GRAVITY, TWIST_ORDER, WRENCH_ORDER, leg_label
-from .design import Design, default_design_path, load_design
-from .exceptions import (
+from urs6_pin.conventions import GRAVITY_DOWN, QUATERNION_ORDER, STANDARD_GRAVITY, TWIST_ORDER, WRENCH_ORDER, leg_label
+from urs6_pin.exceptions import (
                          DesignError,
                          InvalidInput,
                          NoConvergence,
@@ -14,7 +12,9 @@ from .exceptions import (
                          UnreachablePose,
                          Urs6Error,
 )
-from .kinematics import (
+from urs6_pin.model import legs
+from urs6_pin.model.design import Design, default_design_path, load_design
+from urs6_pin.model.kinematics import (
                          DKPSolver,
                          as_pose,
                          assembly_modes,
@@ -32,7 +32,7 @@ from .kinematics import (
                          reachability,
                          singularity_measures,
 )
-from .rotations import (
+from urs6_pin.rotations import (
                          quaternion_to_rotation,
                          rotation_exp,
                          rotation_log,
@@ -52,3 +52,9 @@ __all__ = [
     "joint_velocities", "joint_accelerations", "singularity_measures", "legs", "rotation_to_quaternion",
     "quaternion_to_rotation", "rotation_log", "rotation_exp", "tilt_torsion_to_rotation", "rotation_to_tilt_torsion",
 ]
+
+# the flat module paths of 0.1, for one release (urs6_pin.legacy_paths)
+from urs6_pin import legacy_paths as _legacy_paths  # noqa: E402
+
+_legacy_paths.install(__name__, _legacy_paths.URS6_PIN_ALIASES)
+__getattr__ = _legacy_paths.module_getattr(__name__, _legacy_paths.URS6_PIN_ALIASES)

@@ -14,8 +14,8 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from .exceptions import InvalidInput
-from .rotations import ORTHONORMAL_TOL
+from urs6_pin.exceptions import InvalidInput
+from urs6_pin.rotations import ORTHONORMAL_TOL
 
 __all__ = ["as_float_array", "vector6", "angles6", "finite_number", "check_rotation_translation", "as_pose"]
 

@@ -1,6 +1,6 @@
 """The interface controllers talk to: encoder counts in, motor currents out.
 
-The simulator (:class:`urs6_pin.sim.Simulator`) implements it; a hardware
+The simulator (:class:`urs6_pin.sim.simulator.Simulator`) implements it; a hardware
 backend (drives on a fieldbus, encoder counters) can implement the same four
 members later.  Encoders are incremental, zeroed at the home pose (theta = 0),
 counting ``counts_per_turn`` per revolution of the motor in the positive

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from .exceptions import InvalidInput
+from urs6_pin.exceptions import InvalidInput
 
 __all__ = [
     "check_rotation",

@@ -1,0 +1,40 @@
+"""Robot descriptions generated from the design: the parts as simple shapes, the URDF (six legs
+as a tree, the six ball joints as loop closures) and the MuJoCo twin (MJCF).
+"""
+from .mjcf import (
+    DEFAULT_EQ_SOLIMP,
+    DEFAULT_EQ_SOLREF,
+    DEFAULT_TIMESTEP,
+    MJCF_NAME,
+    StateMap,
+    equality_names,
+    mjcf_string,
+    write_mjcf,
+)
+from .parts import (
+    BRACKET_THICKNESS,
+    BRACKET_WIDTH,
+    MATERIALS,
+    Part,
+    frame_with_z,
+    lowest_motor_point,
+    platform_top,
+    robot_parts,
+    segment_placement,
+    urdf_geometry_model,
+)
+from .urdf import (
+    CLOSURES_NAME,
+    URDF_NAME,
+    LegJointGeometry,
+    closures_dict,
+    elbow_joint_limits,
+    leg_joint_geometry,
+    leg_names,
+    slender_inertia,
+    urdf_string,
+    visual_elements,
+    write_robot_description,
+)
+
+__all__ = ['mjcf_string', 'write_mjcf', 'StateMap', 'MJCF_NAME', 'DEFAULT_TIMESTEP', 'DEFAULT_EQ_SOLREF', 'DEFAULT_EQ_SOLIMP', 'equality_names', 'Part', 'robot_parts', 'urdf_geometry_model', 'MATERIALS', 'BRACKET_WIDTH', 'BRACKET_THICKNESS', 'lowest_motor_point', 'platform_top', 'frame_with_z', 'segment_placement', 'urdf_string', 'closures_dict', 'write_robot_description', 'leg_names', 'leg_joint_geometry', 'LegJointGeometry', 'elbow_joint_limits', 'slender_inertia', 'visual_elements', 'URDF_NAME', 'CLOSURES_NAME']

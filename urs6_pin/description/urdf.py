@@ -1,0 +1,259 @@
+"""URDF and loop-closure file generated from a :class:`~urs6_pin.model.design.Design`.
+
+The URDF is the robot opened into a tree: the platform hangs from the base on a
+``floating`` joint whose origin is the home pose, and each leg ``legN`` (N =
+1..6) is a chain of three ``revolute`` joints::
+
+    base --legN_motor (axis u_i, at A_i)--> legN_yoke
+         --legN_spin (axis A_i B_i)-------> legN_proximal
+         --legN_elbow (at B_i, axis normal to the home leg plane)--> legN_distal
+         --legN_tip_fixed-----------------> legN_tip   (distal tip, |B_i tip| = h_i)
+    platform --legN_ball_fixed------------> legN_ball  (C_i on the platform)
+
+All joint angles are zero at the home pose, where every ``legN_tip`` frame
+coincides with its ``legN_ball`` frame, and the free joint's configuration is
+the platform pose relative to home: the zero configuration (Pinocchio's
+``neutral``) is the assembled home pose, every ball joint closed.  (Build or
+read the platform part of a configuration with
+:meth:`urs6_pin.dynamics.closed_loop.ClosedLoopModel.platform_q_from_pose` /
+``platform_pose``.)
+
+Every link carries the ``<visual>`` and ``<collision>`` elements of its parts
+(:mod:`urs6_pin.description.parts`, from the design's ``collision_shapes`` and ``marker``),
+with their materials: capsules as a cylinder and two spheres (visual) and as
+their cylinder marked a capsule for Pinocchio (collision, ``<collision_checking>``).
+Element names are the part names (``legN_proximal``, ``motorN``, ...); a
+capsule's visual shapes are ``<name>_cylinder`` and its end spheres
+``<name>_end0`` (at the segment's start) and ``<name>_end1`` (the capsule
+marker names the collision element only).
+
+The six spherical joints are the 3D
+point closures between those frame pairs, written to ``urs6_closures.yaml`` in
+the "extended URDF" convention of Pinocchio's parallel-robot tooling (Gepetto's
+``example-parallel-robots``): ``closed_loop`` (frame pairs), ``type`` ('3d') and
+``name_mot`` (actuated joints).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+import yaml
+
+from urs6_pin.conventions import N_LEGS
+from urs6_pin.description.parts import MATERIALS, Part, robot_parts
+from urs6_pin.model.design import Design, LinkInertia
+
+__all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names", "leg_joint_geometry",
+           "LegJointGeometry", "elbow_joint_limits", "slender_inertia", "visual_elements", "URDF_NAME",
+           "CLOSURES_NAME"]
+
+URDF_NAME = "urs6.urdf"
+CLOSURES_NAME = "urs6_closures.yaml"
+MAX_JOINT_VELOCITY = 20.0   # rad/s, a URDF attribute only: the robot is slow by design
+
+
+def leg_names(i: int) -> dict:
+    """Joint and frame names of leg i (0-based)."""
+    n = f"leg{i + 1}"
+    return dict(motor=f"{n}_motor", spin=f"{n}_spin", elbow=f"{n}_elbow", yoke=f"{n}_yoke",
+                proximal=f"{n}_proximal", distal=f"{n}_distal", tip=f"{n}_tip", ball=f"{n}_ball")
+
+
+def _fmt(x) -> str:
+    return " ".join(f"{float(v):.17g}" if abs(v) > 1e-300 else "0" for v in np.ravel(x))
+
+
+def _rpy(R: np.ndarray) -> np.ndarray:
+    import pinocchio as pin
+    return pin.rpy.matrixToRpy(R)
+
+
+def _leg_frame(u: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Rotation whose z is u and x the crank direction r projected normal to u."""
+    x = r - u * (u @ r)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(u, x), u])
+
+
+class LegJointGeometry(NamedTuple):
+    """Joint frames of one leg as the URDF has them (all joint angles zero at
+    home).  ``motor_frame`` (3, 3): rotation of the motor joint frame at A_i
+    in the base frame (z = u_i); in that frame: ``crank`` = B_i - A_i at
+    home, ``spin_axis`` its unit vector (the U joint's second axis),
+    ``distal`` = C_i - B_i at home, ``distal_axis`` its unit vector, and
+    ``elbow_axis`` = spin_axis x distal_axis normalised (the elbow's axis)."""
+    motor_frame: np.ndarray
+    crank: np.ndarray
+    spin_axis: np.ndarray
+    distal: np.ndarray
+    distal_axis: np.ndarray
+    elbow_axis: np.ndarray
+
+
+def leg_joint_geometry(design: Design, i: int) -> LegJointGeometry:
+    """The :class:`LegJointGeometry` of leg i (0-based)."""
+    c_home = design.home.act(design.c_platform[i])
+    r = design.b0[i] - design.a[i]
+    F = _leg_frame(design.u[i], r)
+    r_loc = F.T @ r
+    nr = r_loc / np.linalg.norm(r_loc)
+    d_loc = F.T @ (c_home - design.b0[i])
+    nd = d_loc / np.linalg.norm(d_loc)
+    e = np.cross(nr, nd)
+    e /= np.linalg.norm(e)
+    return LegJointGeometry(F, r_loc, nr, d_loc, nd, e)
+
+
+def slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
+    """Inertia tensor (3, 3) about the centre of mass of a slender link along
+    the unit vector ``n``, kg m^2."""
+    return link.transverse * (np.eye(3) - np.outer(n, n)) + link.axial * np.outer(n, n)
+
+
+def _inertial(mass: float, com: np.ndarray, I: np.ndarray) -> str:
+    return (f'    <inertial>\n      <origin xyz="{_fmt(com)}" rpy="0 0 0"/>\n      <mass value="{mass:.17g}"/>\n'
+            f'      <inertia ixx="{I[0, 0]:.17g}" ixy="{I[0, 1]:.17g}" ixz="{I[0, 2]:.17g}" '
+            f'iyy="{I[1, 1]:.17g}" iyz="{I[1, 2]:.17g}" izz="{I[2, 2]:.17g}"/>\n    </inertial>\n')
+
+
+def elbow_joint_limits(design: Design, i: int) -> tuple[float, float]:
+    """Limits (rad) of the elbow joint of leg i from the interior-angle range.
+
+    The elbow axis is normal to the plane of A_i B_i C_i at home, so a rotation
+    beta increases the exterior angle: interior = pi - (phi0 + beta)."""
+    c_home = design.home.act(design.c_platform[i])
+    r = design.b0[i] - design.a[i]
+    d = c_home - design.b0[i]
+    phi0 = math.acos(np.clip(r @ d / (np.linalg.norm(r) * np.linalg.norm(d)), -1, 1))
+    lo, hi = design.limits.elbow
+    return math.pi - hi - phi0, math.pi - lo - phi0
+
+
+def _origin(M) -> str:
+    return f'<origin xyz="{_fmt(M.translation)}" rpy="{_fmt(_rpy(M.rotation))}"/>'
+
+
+def _geometry(kind: str, size) -> str:
+    if kind in ("cylinder", "capsule"):
+        return f'<cylinder radius="{size[0]:.17g}" length="{size[1]:.17g}"/>'
+    if kind == "box":
+        return f'<box size="{_fmt(size)}"/>'
+    if kind == "sphere":
+        return f'<sphere radius="{size[0]:.17g}"/>'
+    raise ValueError(f"unknown shape kind {kind!r}")          # pragma: no cover
+
+
+def _material(name: str) -> str:
+    return f'<material name="{name}"><color rgba="{_fmt(MATERIALS[name])}"/></material>'
+
+
+def visual_elements(part: Part) -> list[tuple[str, str, tuple, object]]:
+    """The URDF visual shapes of a part: ``(name, kind, size, placement in
+    the link frame)``; a capsule is its cylinder and two end spheres."""
+    import pinocchio as pin
+    if part.kind != "capsule":
+        return [(part.name, part.kind, part.size, part.placement)]
+    r, length = part.size
+    ends = [(f"{part.name}_end{k}", "sphere", (r,),
+             part.placement * pin.SE3(np.eye(3), np.array([0.0, 0.0, (k - 0.5) * length]))) for k in (0, 1)]
+    return [(f"{part.name}_cylinder", "cylinder", part.size, part.placement)] + ends
+
+
+def _link_shapes(parts: list[Part]) -> str:
+    out = []
+    for p in parts:
+        for name, kind, size, M in visual_elements(p):
+            out.append(f'    <visual name="{name}">\n      {_origin(M)}\n      <geometry>{_geometry(kind, size)}</geometry>\n'
+                       f'      {_material(p.material)}\n    </visual>\n')
+    for p in parts:
+        out.append(f'    <collision name="{p.name}">\n      {_origin(p.placement)}\n'
+                   f'      <geometry>{_geometry(p.kind, p.size)}</geometry>\n    </collision>\n')
+    caps = [p.name for p in parts if p.kind == "capsule"]
+    if caps:
+        out.append("    <collision_checking>" + "".join(f'<capsule name="{c}"/>' for c in caps)
+                   + "</collision_checking>\n")
+    return "".join(out)
+
+
+def urdf_string(design: Design) -> str:
+    """The URDF text of a design (deterministic: same design, same bytes)."""
+    out = [f'<?xml version="1.0"?>\n<!-- Generated from {Path(design.source).name} by urs6_pin.description.urdf; '
+           f'do not edit: run `urs6 urdf` -->\n<robot name="urs6">\n']
+    by_link: dict[str, list[Part]] = {}
+    for p in robot_parts(design):
+        by_link.setdefault(p.link, []).append(p)
+    out.append('  <link name="base">\n' + _link_shapes(by_link.pop("base", [])) + '  </link>\n')
+    out.append('  <joint name="platform_free" type="floating">\n    <parent link="base"/>\n'
+               f'    <child link="platform"/>\n    {_origin(design.home)}\n  </joint>\n')
+    out.append('  <link name="platform">\n' + _inertial(design.platform_mass, design.platform_com,
+                                                       design.platform_inertia)
+               + _link_shapes(by_link.pop("platform", [])) + '  </link>\n')
+    effort = design.motor.peak_torque
+    for i in range(N_LEGS):
+        n = leg_names(i)
+        a = design.a[i]
+        F, r_loc, nr, d_loc, nd, e = leg_joint_geometry(design, i)
+        lo, hi = design.limits.theta[i]
+        slo, shi = design.limits.spin
+        elo, ehi = elbow_joint_limits(design, i)
+        out.append(f'  <!-- leg {i + 1} -->\n')
+        out.append(f'  <joint name="{n["motor"]}" type="revolute">\n    <parent link="base"/>\n'
+                   f'    <child link="{n["yoke"]}"/>\n    <origin xyz="{_fmt(a)}" rpy="{_fmt(_rpy(F))}"/>\n'
+                   f'    <axis xyz="0 0 1"/>\n    <limit lower="{lo:.17g}" upper="{hi:.17g}" '
+                   f'effort="{effort:.17g}" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        Iy = design.yoke.transverse * np.eye(3)
+        out.append(f'  <link name="{n["yoke"]}">\n' + _inertial(design.yoke.mass, np.zeros(3), Iy) + '  </link>\n')
+        out.append(f'  <joint name="{n["spin"]}" type="revolute">\n    <parent link="{n["yoke"]}"/>\n'
+                   f'    <child link="{n["proximal"]}"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n'
+                   f'    <axis xyz="{_fmt(nr)}"/>\n    <limit lower="{slo:.17g}" upper="{shi:.17g}" '
+                   f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        pr = design.proximal
+        out.append(f'  <link name="{n["proximal"]}">\n'
+                   + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr))
+                   + _link_shapes(by_link.pop(n["proximal"], [])) + '  </link>\n')
+        out.append(f'  <joint name="{n["elbow"]}" type="revolute">\n    <parent link="{n["proximal"]}"/>\n'
+                   f'    <child link="{n["distal"]}"/>\n    <origin xyz="{_fmt(r_loc)}" rpy="0 0 0"/>\n'
+                   f'    <axis xyz="{_fmt(e)}"/>\n    <limit lower="{elo:.17g}" upper="{ehi:.17g}" '
+                   f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        di = design.distal
+        out.append(f'  <link name="{n["distal"]}">\n'
+                   + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd))
+                   + _link_shapes(by_link.pop(n["distal"], [])) + '  </link>\n')
+        out.append(f'  <joint name="{n["tip"]}_fixed" type="fixed">\n    <parent link="{n["distal"]}"/>\n'
+                   f'    <child link="{n["tip"]}"/>\n    <origin xyz="{_fmt(d_loc)}" rpy="0 0 0"/>\n  </joint>\n'
+                   f'  <link name="{n["tip"]}"/>\n')
+        out.append(f'  <joint name="{n["ball"]}_fixed" type="fixed">\n    <parent link="platform"/>\n'
+                   f'    <child link="{n["ball"]}"/>\n    <origin xyz="{_fmt(design.c_platform[i])}" rpy="0 0 0"/>\n'
+                   f'  </joint>\n  <link name="{n["ball"]}"/>\n')
+    if by_link:                                                          # pragma: no cover
+        raise ValueError(f"parts on links the URDF does not have: {sorted(by_link)}")
+    out.append('</robot>\n')
+    return "".join(out)
+
+
+def closures_dict(design: Design) -> dict:
+    """Loop closures in the extended-URDF YAML convention."""
+    names = [leg_names(i) for i in range(N_LEGS)]
+    return {"closed_loop": [[n["tip"], n["ball"]] for n in names],
+            "type": ["3d"] * N_LEGS,
+            "name_mot": [n["motor"] for n in names]}
+
+
+def closures_string(design: Design) -> str:
+    head = ("# Loop closures of urs6.urdf (the six spherical joints at C_i), generated by urs6_pin.description.urdf.\n"
+            "# closed_loop: frame pairs that coincide; type: 3d = point contact (ball joint);\n"
+            "# name_mot: actuated joints.\n")
+    return head + yaml.safe_dump(closures_dict(design), default_flow_style=None, sort_keys=False)
+
+
+def write_robot_description(design: Design, folder) -> tuple[Path, Path]:
+    """Write ``urs6.urdf`` and ``urs6_closures.yaml`` into ``folder``."""
+    folder = Path(folder)
+    u = folder / URDF_NAME
+    c = folder / CLOSURES_NAME
+    u.write_text(urdf_string(design))
+    c.write_text(closures_string(design))
+    return u, c
