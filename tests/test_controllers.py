@@ -4,8 +4,6 @@ about a movable centre, the momentum observer against the simulator's true
 wrench, a peg-in-hole trial, and failures injected into running ticks.
 No timing is asserted here (benchmarks/bench_controllers.py measures it)."""
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pinocchio as pin
@@ -216,14 +214,7 @@ def test_the_chamfers_push_turns_the_peg_as_the_lever_about_the_centre_says(desi
         assert r.alignment_change < -math.radians(0.2)
 
 
-def test_the_issues_public_names_resolve_after_import_controllers():
-    """``ctl.peg_in_hole.run_trial`` (and the vision modules) as the issues write them, in a fresh
-    interpreter where nothing imported the submodules first; an unknown name is still an AttributeError."""
-    code = ("import controllers as ctl\n"
-            "assert callable(ctl.peg_in_hole.run_trial) and ctl.vision_link.DirectLink and ctl.demo\n"
-            "try:\n    ctl.no_such_module\nexcept AttributeError:\n    print('ok')\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
+# ``ctl.peg_in_hole.run_trial`` after a bare ``import controllers``: tests/test_layers.py (the 0.1 paths)
 
 
 # ------------------------------------------------------------------ failures inside a tick

@@ -97,8 +97,14 @@ def test_the_design_holds_no_mutable_state(design):
             assert not value.flags.writeable, f"Design.{name} is writeable"
 
 
-def test_one_gravity_constant():
-    assert u.STANDARD_GRAVITY == 9.80665 and u.GRAVITY_DOWN == (0.0, 0.0, -9.80665)
-    hits = [p for p in ROOT.joinpath("urs6_pin").rglob("*.py") if "9.80665" in p.read_text() or "9.81" in
-            p.read_text()]
-    assert [p.name for p in hits] == ["conventions.py"]
+def test_every_owner_of_a_model_defaults_to_standard_gravity_down(design):
+    """The one constant, as every owner of a model uses it by default: 9.80665
+    m/s^2 (ISO 80000-3's standard acceleration of gravity) along -z of the base
+    frame, the base upright (``conventions``)."""
+    from urs6_pin.dynamics import Feedforward, MotorDynamics
+    from urs6_pin.sim import Simulator
+
+    iso = np.array([0.0, 0.0, -9.80665])
+    assert np.array_equal(u.GRAVITY_DOWN, iso) and u.STANDARD_GRAVITY == 9.80665
+    for owner in (MotorDynamics(design), Feedforward(design), Simulator(design)):
+        assert np.array_equal(owner.gravity, iso), type(owner).__name__

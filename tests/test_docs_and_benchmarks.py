@@ -18,8 +18,13 @@ def readme_python_blocks() -> list[str]:
     return re.findall(r"^```python\n(.*?)^```", (ROOT / "README.md").read_text(), flags=re.S | re.M)
 
 
-def test_readme_has_python_blocks():
-    assert len(readme_python_blocks()) >= 3
+def test_every_python_fence_of_the_readme_is_a_block_that_runs():
+    """The block parser finds every ```python fence (counted line by line,
+    independently of its regex), so no snippet escapes the test below."""
+    text = (ROOT / "README.md").read_text()
+    fences = [line for line in text.splitlines() if line.startswith("```python")]
+    assert fences == ["```python"] * len(fences), "a python fence with extra words is not parsed as a block"
+    assert len(readme_python_blocks()) == len(fences) > 0
 
 
 def test_readme_python_blocks_run_in_order(tmp_path, monkeypatch):
