@@ -23,9 +23,21 @@ Gravity is not part of the description: ``ClosedLoopModel.model`` has zero
 gravity, and whoever computes dynamics (urs6_pin.dynamics.reference, .feedforward,
 .sim) owns a copy of the model with its own gravity
 (:meth:`ClosedLoopModel.dynamics_model`), set explicitly.
+
+Sharing: parse the URDF once per design and hand the ``ClosedLoopModel`` to
+every object of that design (``Feedforward(design, clm)``, ``MotorDynamics(design,
+clm)``, ``Simulator(design, closed_loop=clm)``, ``RobotViewer(design,
+closed_loop=clm)``, the controllers' ``closed_loop=``): they only read its tree
+model and constants.  Its ``data`` and closure datas are scratch space that
+each method call fills again; an owner that keeps scratch between calls, or
+sets the closures' Baumgarte gains (the simulator), works on
+:meth:`ClosedLoopModel.with_own_data`, which shares the parsed model and has
+its own scratch.  :func:`shared_closed_loop` is the one check that a model
+given to an object belongs to its design.
 """
 from __future__ import annotations
 
+import copy
 import math
 from typing import NamedTuple
 
@@ -39,7 +51,7 @@ from urs6_pin.inputs import as_float_array, as_pose
 from urs6_pin.model.design import Design
 from urs6_pin.model.kinematics import forward_kinematics, inverse_kinematics, joint_velocities, proximal_points
 
-__all__ = ["ClosedLoopModel", "LegJointFrames", "OwnGravity", "STANDARD_GRAVITY", "gravity_motion"]
+__all__ = ["ClosedLoopModel", "LegJointFrames", "OwnGravity", "STANDARD_GRAVITY", "gravity_motion", "shared_closed_loop"]
 
 
 def gravity_motion(gravity) -> pin.Motion:
@@ -47,6 +59,22 @@ def gravity_motion(gravity) -> pin.Motion:
     InvalidInput unless 3 finite numbers."""
     g = as_float_array(gravity, "gravity", (3,), "3 numbers (base frame, m/s^2)")
     return pin.Motion(g, np.zeros(3))
+
+
+def shared_closed_loop(design: Design, closed_loop: "ClosedLoopModel | None") -> "ClosedLoopModel":
+    """``closed_loop`` if it was built for ``design`` (the same object: a
+    Design compares by identity), a new :class:`ClosedLoopModel` of the design
+    if None; InvalidInput otherwise (a model of another design would give
+    silently wrong dynamics)."""
+    if closed_loop is None:
+        return ClosedLoopModel(design)
+    if not isinstance(closed_loop, ClosedLoopModel):
+        raise InvalidInput(f"closed_loop must be a ClosedLoopModel, got {type(closed_loop).__name__}")
+    if closed_loop.design is not design:
+        raise InvalidInput(f"closed_loop was built for another Design object than this one ({design.name!r}; "
+                           "designs compare by identity, two loads of one file included): pass the "
+                           "ClosedLoopModel(design) built from this very Design")
+    return closed_loop
 
 
 class OwnGravity:
@@ -123,22 +151,7 @@ class ClosedLoopModel:
         arm[self.motor_v] = design.motor.rotor_inertia
         m.armature = arm
         m.gravity = pin.Motion.Zero()
-        self.data = m.createData()
-
-        # Pinocchio's calls take StdVec containers, which hold copies of what is appended;
-        # the Python lists reference the StdVec's own elements (iterating a StdVec is slow)
-        self.constraint_models = pin.StdVec_RigidConstraintModel()
-        for tip, ball in zip(self.tip_frames, self.ball_frames):
-            ft, fb = m.frames[tip], m.frames[ball]
-            self.constraint_models.append(pin.RigidConstraintModel(
-                pin.ContactType.CONTACT_3D, m, ft.parentJoint, ft.placement, fb.parentJoint, fb.placement,
-                pin.ReferenceFrame.LOCAL))
-        self.constraint_datas = pin.StdVec_RigidConstraintData()
-        for k in range(N_LEGS):
-            self.constraint_datas.append(self.constraint_models[k].createData())
-        self.constraint_list = [self.constraint_models[k] for k in range(N_LEGS)]
-        self.constraint_data_list = [self.constraint_datas[k] for k in range(N_LEGS)]
-        self._closure_pairs = list(zip(self.constraint_list, self.constraint_data_list))
+        self._make_scratch()
 
         # selection of the motor velocities: S v = theta_dot
         self.S = np.zeros((N_LEGS, m.nv))
@@ -155,6 +168,36 @@ class ClosedLoopModel:
             phi0=np.arctan2(np.linalg.norm(np.cross(spin_axis, nd0), axis=1), (spin_axis * nd0).sum(1)))
         for a in self.joint_frames:
             a.setflags(write=False)
+
+    def _make_scratch(self) -> None:
+        """This object's own ``data`` and closures (models with their Baumgarte
+        gains, and their datas)."""
+        m = self.model
+        self.data = m.createData()
+        # Pinocchio's calls take StdVec containers, which hold copies of what is appended;
+        # the Python lists reference the StdVec's own elements (iterating a StdVec is slow)
+        self.constraint_models = pin.StdVec_RigidConstraintModel()
+        for tip, ball in zip(self.tip_frames, self.ball_frames):
+            ft, fb = m.frames[tip], m.frames[ball]
+            self.constraint_models.append(pin.RigidConstraintModel(
+                pin.ContactType.CONTACT_3D, m, ft.parentJoint, ft.placement, fb.parentJoint, fb.placement,
+                pin.ReferenceFrame.LOCAL))
+        self.constraint_datas = pin.StdVec_RigidConstraintData()
+        for k in range(N_LEGS):
+            self.constraint_datas.append(self.constraint_models[k].createData())
+        self.constraint_list = [self.constraint_models[k] for k in range(N_LEGS)]
+        self.constraint_data_list = [self.constraint_datas[k] for k in range(N_LEGS)]
+        self._closure_pairs = list(zip(self.constraint_list, self.constraint_data_list))
+
+    def with_own_data(self) -> "ClosedLoopModel":
+        """A ClosedLoopModel of the same design that shares this one's parsed
+        tree model and constants (nothing is parsed again: about 0.2 ms against
+        20 ms) and has its own scratch: ``data``, the closures' models (their
+        Baumgarte gains are its own) and datas.  For an owner that keeps
+        scratch between calls or changes the closures (the simulator)."""
+        other = copy.copy(self)
+        other._make_scratch()
+        return other
 
     def dynamics_model(self, gravity=GRAVITY_DOWN) -> pin.Model:
         """A copy of the tree model (rotor inertia as armature) with its own

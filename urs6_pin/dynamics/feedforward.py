@@ -92,7 +92,7 @@ import pinocchio as pin
 from scipy.linalg.lapack import dgesv
 
 from urs6_pin.conventions import GRAVITY_DOWN, N_LEGS, leg_label
-from urs6_pin.dynamics.closed_loop import ClosedLoopModel, OwnGravity
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel, OwnGravity, shared_closed_loop
 from urs6_pin.dynamics.friction import motor_friction_compiled
 from urs6_pin.exceptions import InvalidInput, SingularConfiguration
 from urs6_pin.inputs import as_pose, check_rotation_translation
@@ -251,12 +251,13 @@ class Feedforward(OwnGravity):
     ``torques(pose, twist, twist_dot, external_wrench=None, friction=True)``
     returns what ``MotorDynamics(design, gravity=g).inverse_dynamics(...).torques``
     returns (to rounding), with this object's gravity ``g`` (3,), m/s^2,
-    base frame (default: along -z).
+    base frame (default: along -z).  ``closed_loop``: the design's
+    :class:`ClosedLoopModel` to share (only read; built when None).
     """
 
     def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None, gravity=GRAVITY_DOWN):
         self.design = design
-        self.clm = clm = closed_loop or ClosedLoopModel(design)
+        self.clm = clm = shared_closed_loop(design, closed_loop)     # read only: shared, never parsed again
         self.model = clm.dynamics_model(gravity)    # our own copy: its gravity is ours
         self.data = self.model.createData()         # our own: calls on clm.data do not interfere
         k = self._k = design.legs

@@ -31,7 +31,7 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.conventions import GRAVITY_DOWN, N_LEGS
-from urs6_pin.dynamics.closed_loop import ClosedLoopModel, OwnGravity
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel, OwnGravity, shared_closed_loop
 from urs6_pin.dynamics.friction import motor_friction
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.inputs import as_float_array, as_pose, vector6
@@ -56,11 +56,12 @@ class InverseDynamicsResult(NamedTuple):
 
 
 class MotorDynamics(OwnGravity):
-    """Motor-space dynamics of a design, on a :class:`ClosedLoopModel`."""
+    """Motor-space dynamics of a design, on a :class:`ClosedLoopModel`
+    (``closed_loop``: the design's, to share; built when None)."""
 
     def __init__(self, design: Design, closed_loop: ClosedLoopModel | None = None, gravity=GRAVITY_DOWN):
         self.design = design
-        self.clm = closed_loop or ClosedLoopModel(design)
+        self.clm = shared_closed_loop(design, closed_loop)    # shared: its calls refill its scratch each time
         self.model = self.clm.dynamics_model(gravity)         # our own copy: its gravity is ours
         self.data = self.model.createData()
         self._ST = self.clm.S.T

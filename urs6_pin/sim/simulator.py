@@ -52,7 +52,7 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.conventions import GRAVITY_DOWN, leg_label
-from urs6_pin.dynamics.closed_loop import ClosedLoopModel, gravity_motion
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel, gravity_motion, shared_closed_loop
 from urs6_pin.dynamics.friction import motor_friction_compiled
 from urs6_pin.exceptions import InvalidInput, NoConvergence, SimulationDiverged
 from urs6_pin.inputs import angles6, as_float_array, as_pose, finite_number
@@ -99,14 +99,19 @@ class BaseMotion:
 
 
 class Simulator(Robot):
-    """The robot, simulated.  Implements :class:`urs6_pin.robot.Robot`."""
+    """The robot, simulated.  Implements :class:`urs6_pin.robot.Robot`.
+
+    ``closed_loop``: the design's :class:`ClosedLoopModel` to share (its
+    parsed model is not built again; the simulator works on
+    :meth:`ClosedLoopModel.with_own_data`, with its own scratch and Baumgarte
+    gains), or None to build one."""
 
     def __init__(self, design: Design, dt: float = 1e-3, substeps: int = 1, *,
                  world_gravity=GRAVITY_DOWN, base_motion: BaseMotion | None = None,
                  encoder_noise: float = 0.0, seed: int = 0, baumgarte=(400.0, 40.0),
                  project_every: int = 0, closure_tolerance: float = 1e-6, initial_pose=None,
                  friction: bool = True, environment: Sequence = (), stops: bool = True,
-                 max_step_angle: float = 0.01):
+                 max_step_angle: float = 0.01, closed_loop: ClosedLoopModel | None = None):
         dt = finite_number(dt, "dt", positive=True)
         if not (isinstance(substeps, (int, np.integer)) and substeps >= 1):
             raise InvalidInput(f"substeps must be an integer >= 1, got {substeps!r}")
@@ -115,7 +120,9 @@ class Simulator(Robot):
         self.substeps = int(substeps)
         self.physics_dt = self.dt / self.substeps
         self.counts_per_turn = design.motor.encoder_counts
-        self.clm = ClosedLoopModel(design)
+        # our own scratch and closures (their Baumgarte gains are set below), on a shared parse if given one
+        self.clm = (ClosedLoopModel(design) if closed_loop is None
+                    else shared_closed_loop(design, closed_loop).with_own_data())
         self.world_gravity = as_float_array(world_gravity, "world_gravity", (3,), "3 numbers (m/s^2)")
         self.model = self.clm.dynamics_model(self.world_gravity)    # our own: its gravity follows the base
         self.data = self.model.createData()

@@ -70,7 +70,7 @@ from meshcat.servers.tree import SceneTree, find_node, walk  # noqa: E402
 
 from urs6_pin.collision.self_collision import robot_geometry_model
 from urs6_pin.description.parts import urdf_geometry_model
-from urs6_pin.dynamics.closed_loop import ClosedLoopModel
+from urs6_pin.dynamics.closed_loop import ClosedLoopModel, shared_closed_loop
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.inputs import as_pose
 from urs6_pin.model.design import Design
@@ -274,7 +274,7 @@ class RobotViewer:
                  closed_loop: ClosedLoopModel | None = None):
         from pinocchio.visualize import MeshcatVisualizer
         self.design = design
-        self.clm = closed_loop or ClosedLoopModel(design)
+        self.clm = shared_closed_loop(design, closed_loop)       # only read: its tree model and q layout
         self._server = start_server() if server else None
         try:
             self._window = _SceneWindow(self._server.zmq_url if self._server else None)
