@@ -3,6 +3,7 @@
 the simulator agree on it), and no module reaching into another's private
 names."""
 import ast
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -89,12 +90,106 @@ def test_the_private_name_check_can_fail(tmp_path):
     assert [(line, name) for line, _, name in _imported_private_names(f)] == [(1, "_secret"), (3, "_hidden")]
 
 
-def test_the_design_holds_no_mutable_state(design):
-    assert not hasattr(design, "_cache")
-    for name, value in vars(design).items():
-        assert not isinstance(value, (dict, list, set)), f"Design.{name} is a mutable {type(value).__name__}"
-        if isinstance(value, np.ndarray):
-            assert not value.flags.writeable, f"Design.{name} is writeable"
+def _snapshot(value):
+    """A comparable copy of a value the design hands out."""
+    if isinstance(value, pin.SE3):
+        return ("SE3", value.homogeneous.tolist())
+    if isinstance(value, np.ndarray):
+        return ("array", value.dtype.str, value.shape, value.tolist())
+    if isinstance(value, (tuple, list)):
+        return tuple(_snapshot(v) for v in value)
+    if dataclasses.is_dataclass(value):
+        return None                               # walked field by field
+    return value
+
+
+def _mutate(value) -> None:
+    """Change ``value`` in place in every way it allows: an SE3 randomised,
+    a writeable array changed (a read-only one must refuse), a tuple's
+    elements likewise."""
+    if isinstance(value, pin.SE3):
+        value.setRandom()
+        value.translation[0] += 1.0
+    elif isinstance(value, np.ndarray):
+        if value.flags.writeable:
+            value[...] = value + 1
+        else:
+            with pytest.raises(ValueError):
+                value.flat[0] = 1
+    elif isinstance(value, (tuple, list)):
+        for v in value:
+            _mutate(v)
+
+
+def _mutation_leaks(obj, path: str) -> list[str]:
+    """Paths of the values ``obj`` (a dataclass) hands out through which the
+    object can be changed: a field assignment that succeeds, an in-place
+    change of a field's or a property's value that a fresh read shows, a
+    dict, list or set in its state.  Nested dataclasses are walked."""
+    leaks = []
+    cls = type(obj)
+    names = [f.name for f in dataclasses.fields(obj)]
+    names += [n for n in dir(cls) if isinstance(getattr(cls, n, None), property)]
+    for name in names:
+        value = getattr(obj, name)
+        where = f"{path}.{name}"
+        try:
+            setattr(obj, name, value)
+            leaks.append(f"{where} (assignable)")
+        except dataclasses.FrozenInstanceError:
+            pass
+        if isinstance(value, (dict, list, set)):
+            leaks.append(f"{where} (a mutable {type(value).__name__})")
+        if dataclasses.is_dataclass(value):
+            leaks += _mutation_leaks(value, where)
+            continue
+        before = _snapshot(value)
+        _mutate(value)
+        if _snapshot(getattr(obj, name)) != before:
+            leaks.append(where)
+    return leaks
+
+
+def test_the_design_holds_no_mutable_state():
+    """Everything a design hands out (arrays, poses, the nested dataclasses'
+    fields, the derived properties) is changed in every way it allows, and a
+    fresh read is the same: the design is immutable (urs6_pin.inputs: copies)."""
+    d = u.Design.default()                                 # not the session fixture: the test tries to change it
+    fresh = u.Design.default()
+    assert not hasattr(d, "_cache")
+    assert _mutation_leaks(d, "design") == []
+    assert _snapshot(d.home) == _snapshot(fresh.home) and _snapshot(d.marker.pose) == _snapshot(fresh.marker.pose)
+    assert np.array_equal(d.legs.klm_flat, fresh.legs.klm_flat)
+    # what was given to replace() is copied, not aliased
+    a = np.array(d.a)
+    d2 = d.replace(a=a)
+    a[0, 0] += 1.0
+    assert d2.a[0, 0] == d.a[0, 0] and not d2.a.flags.writeable
+    home = d.home
+    d3 = d.replace(home=home)
+    home.translation[2] += 0.01
+    assert _snapshot(d3.home) == _snapshot(fresh.home)
+
+
+def test_the_mutation_walk_finds_what_leaks():
+    """The walk above reports a kept SE3, a writeable array and an assignable
+    field (so that its empty answer on the design means something)."""
+    @dataclasses.dataclass(frozen=True)
+    class Leaky:
+        pose: pin.SE3
+        values: np.ndarray
+
+    @dataclasses.dataclass
+    class Open:
+        x: float = 1.0
+
+    @dataclasses.dataclass(frozen=True)
+    class Holder:
+        leaky: Leaky
+        inner: Open
+
+    h = Holder(Leaky(pin.SE3.Identity(), np.zeros(3)), Open())
+    assert sorted(_mutation_leaks(h, "h")) == ["h.inner.x (assignable)", "h.leaky.pose", "h.leaky.values"]
 
 
 def test_every_owner_of_a_model_defaults_to_standard_gravity_down(design):

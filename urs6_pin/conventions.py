@@ -21,6 +21,11 @@ Frames
     a ``pinocchio.SE3`` (a 4x4 homogeneous matrix is accepted at the edges):
     ``x_B = pose.rotation @ x_P + pose.translation``.
 
+    Poses are handed around as values: ``pin.SE3`` is mutable, so an object
+    keeps its own copy of a pose it is given and hands out copies, and
+    ``inputs.as_pose`` always returns a new SE3 (the rule, and the one pose
+    validator with its tolerance, are in :mod:`urs6_pin.inputs`).
+
 Twists and wrenches  (Pinocchio's order: linear first, then angular)
     twist ``xdot = [pdot, omega]`` (6,): ``pdot`` the velocity of point P and
     ``omega`` the angular velocity of the platform, both expressed in the base

@@ -6,6 +6,27 @@ with (a float array of the expected shape, a ``pinocchio.SE3``) or raises
 was expected: wrong types (a string, None), wrong shapes, NaN or inf, a
 rotation that is not a proper orthonormal matrix.  They are written for the
 1 kHz loop: the accepting path is a handful of cheap operations.
+
+Poses: one validator, one rule
+    A pose is a ``pinocchio.SE3`` or a 4x4 homogeneous matrix (last row
+    ``[0, 0, 0, 1]`` to 1e-12), finite, whose rotation is orthonormal to
+    :data:`ORTHONORMAL_TOL` (``max |R^T R - I|``, the one tolerance of the
+    package, :mod:`urs6_pin.rotations`) with det +1.  :func:`as_pose`,
+    :func:`read_pose` and :func:`check_rotation_translation` apply exactly
+    this; every module validates poses through them.
+
+Copies of poses (``pin.SE3`` is mutable: ``M.translation[0] += 1`` changes M)
+    * :func:`as_pose` always returns a *new* ``pin.SE3``, which the caller
+      owns: what it changes in it never reaches the object it came from.
+    * An object that keeps a pose it was given keeps ``as_pose(pose)``, its own
+      copy, and every attribute, property or method that hands a kept pose
+      out returns a copy (:class:`PoseField` does both for an attribute).
+      So neither the caller's later changes to the pose it passed in nor its
+      changes to a pose it got back alter the object's behaviour.  Arrays an
+      object keeps are its own copies, read-only.
+    * :func:`read_pose` validates without copying an SE3: for functions that
+      only read the pose during the call and neither keep it nor return it
+      (the 1 kHz paths: a copy costs about 0.2 us).
 """
 from __future__ import annotations
 
@@ -17,7 +38,8 @@ import pinocchio as pin
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.rotations import ORTHONORMAL_TOL
 
-__all__ = ["as_float_array", "vector6", "angles6", "finite_number", "check_rotation_translation", "as_pose"]
+__all__ = ["as_float_array", "vector6", "angles6", "finite_number", "check_rotation_translation", "as_pose",
+           "read_pose", "PoseField", "ORTHONORMAL_TOL"]
 
 
 def as_float_array(x, name: str, shape: tuple | None = None, what: str = "numbers") -> np.ndarray:
@@ -95,13 +117,31 @@ def check_rotation_translation(R: np.ndarray, p: np.ndarray, name: str = "pose")
         raise InvalidInput(f"{name} translation contains NaN or inf")
 
 
-def as_pose(pose, name: str = "pose") -> pin.SE3:
-    """``pose`` as a validated ``pin.SE3``; accepts an SE3 or a 4x4
-    homogeneous matrix.  Raises InvalidInput on a wrong type or shape, NaN or
-    inf, a non-orthonormal rotation or a reflection."""
+def read_pose(pose, name: str = "pose") -> pin.SE3:
+    """``pose`` validated as :func:`as_pose` does, for reading only: an SE3 is
+    returned as the caller's own object (no copy), a 4x4 matrix as a new SE3.
+    Use it where the pose is read during the call and neither kept nor handed
+    back; anything kept or returned must come from :func:`as_pose`."""
     if isinstance(pose, pin.SE3):
         check_rotation_translation(pose.rotation, pose.translation, name)
         return pose
+    return _pose_from_matrix(pose, name)
+
+
+def as_pose(pose, name: str = "pose") -> pin.SE3:
+    """``pose`` (a ``pin.SE3`` or a 4x4 homogeneous matrix) as a validated,
+    *new* ``pin.SE3`` that the caller owns (module docstring: copies).
+    Raises InvalidInput naming ``name`` on a wrong type or shape, NaN or inf,
+    a last row other than [0, 0, 0, 1], a rotation that is not orthonormal
+    to ``ORTHONORMAL_TOL`` or a reflection."""
+    if isinstance(pose, pin.SE3):
+        check_rotation_translation(pose.rotation, pose.translation, name)
+        return pose.copy()
+    return _pose_from_matrix(pose, name)
+
+
+def _pose_from_matrix(pose, name: str) -> pin.SE3:
+    """A new SE3 from a 4x4 homogeneous matrix, validated."""
     try:
         T = np.asarray(pose, dtype=float)
     except (TypeError, ValueError):
@@ -109,7 +149,59 @@ def as_pose(pose, name: str = "pose") -> pin.SE3:
     if T.shape != (4, 4):
         raise InvalidInput(f"{name} must be a pinocchio.SE3 or a 4x4 homogeneous matrix, got shape {T.shape}")
     if not np.isfinite(T).all() or np.abs(T[3] - (0, 0, 0, 1)).max() > 1e-12:
-        raise InvalidInput(f"{name}: a 4x4 pose must be finite with last row [0, 0, 0, 1]")
+        raise InvalidInput(f"{name}: a 4x4 pose must be finite with last row [0, 0, 0, 1], got {T.tolist()}")
     R, p = T[:3, :3], T[:3, 3]
     check_rotation_translation(R, p, name)
-    return pin.SE3(R.copy(), p.copy())
+    return pin.SE3(R, p)                                # copies R and p into the SE3
+
+
+_NO_DEFAULT = object()
+
+
+class PoseField:
+    """An attribute holding a pose as its owner's own copy (module docstring).
+
+    Assigning validates with :func:`as_pose` and keeps the copy (``None`` too
+    if ``optional``); reading returns a new copy, so a caller changing the
+    pose it passed in or the one it read back does not change the owner.
+    The kept pose is in the instance's ``__dict__`` under ``"_" + name``: the
+    owner's own methods may read ``self._<name>`` without a copy where they
+    neither change it nor hand it out.
+
+    Works as a plain class attribute and as a dataclass field (frozen ones
+    too: the dataclass's ``__init__`` assigns through it)::
+
+        @dataclass(frozen=True)
+        class Tool:
+            tip: pin.SE3 = PoseField(pin.SE3.Identity())   # PoseField() for a required field
+
+    ``label``: how messages name the attribute (default its name)."""
+
+    def __init__(self, default=_NO_DEFAULT, *, optional: bool = False, label: str | None = None):
+        self.optional = bool(optional)
+        self.label = label
+        if default is not _NO_DEFAULT and not (default is None and optional):
+            default = as_pose(default, "default")
+        self._default = default
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name, self.key = name, "_" + name
+        if self.label is None:
+            self.label = name
+
+    def __get__(self, obj, owner=None):
+        if obj is None:                          # class access: the default (a dataclass reads it once)
+            if self._default is _NO_DEFAULT:
+                raise AttributeError(f"{owner.__name__}.{self.name} has no default")
+            return None if self._default is None else self._default.copy()
+        try:
+            M = obj.__dict__[self.key]
+        except KeyError:
+            raise AttributeError(f"{type(obj).__name__}.{self.name} was never set") from None
+        return None if M is None else M.copy()
+
+    def __set__(self, obj, value) -> None:
+        if value is None and self.optional:
+            obj.__dict__[self.key] = None
+            return
+        obj.__dict__[self.key] = as_pose(value, self.label)

@@ -16,6 +16,14 @@ in metres and radians (see :mod:`urs6_pin.conventions`):
 ``marker``            the ArUco marker plate on the platform (:class:`MarkerPlate`)
 
 Any malformed or inconsistent entry raises :class:`DesignError` naming it.
+
+Immutable means that nothing a design hands out can change it (the copy rule
+of :mod:`urs6_pin.inputs`): the dataclasses are frozen, every array is the
+design's own read-only copy (made when the design is built, so arrays passed
+to ``Design(...)`` or :meth:`Design.replace` are not aliased), and the poses
+(``home``, ``marker.pose``) are :class:`~urs6_pin.inputs.PoseField` s: each
+read returns a new ``pin.SE3``, so ``d.home.translation[0] += 0.01`` changes
+that copy only.
 """
 from __future__ import annotations
 
@@ -31,6 +39,7 @@ import yaml
 
 from urs6_pin.conventions import N_LEGS, leg_label
 from urs6_pin.exceptions import DesignError
+from urs6_pin.inputs import PoseField
 from urs6_pin.model.legs import LegConstants, ikp_coefficients, leg_branch_angles, leg_constants
 
 __all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "CollisionShapes", "MarkerPlate",
@@ -104,6 +113,18 @@ def _readonly(a: np.ndarray) -> np.ndarray:
     return a
 
 
+def _own_arrays(obj) -> None:
+    """Replace every array field of the frozen dataclass ``obj`` by its own
+    read-only copy (same dtype): the object then shares no writeable array
+    with whoever built it."""
+    for f in fields(obj):
+        v = getattr(obj, f.name, None)
+        if isinstance(v, np.ndarray):
+            a = np.array(v)
+            a.setflags(write=False)
+            object.__setattr__(obj, f.name, a)
+
+
 # ------------------------------------------------------------------- data classes
 @dataclass(frozen=True)
 class LinkInertia:
@@ -148,6 +169,9 @@ class Limits:
     spin: tuple[float, float]
     elbow: tuple[float, float]
     ball_cone: float
+
+    def __post_init__(self):
+        _own_arrays(self)
 
 
 @dataclass(frozen=True)
@@ -214,10 +238,9 @@ class MarkerPlate:
     marker_length: float = 0.04
     marker_id: int = 0
     dictionary: str = "DICT_4X4_50"
-    pose: pin.SE3 = field(default_factory=_default_marker_pose)
+    pose: pin.SE3 = PoseField(_default_marker_pose(), label="marker.pose")   # kept and handed out as copies
 
     def __post_init__(self):
-        object.__setattr__(self, "pose", pin.SE3(self.pose))    # a copy: the description is immutable
         for name in ("plate_size", "plate_thickness", "marker_length"):
             x = getattr(self, name)
             if not (isinstance(x, (int, float)) and math.isfinite(x) and x > 0):
@@ -250,7 +273,7 @@ class Design:
     b0: np.ndarray
     h: np.ndarray
     c_platform: np.ndarray
-    home: pin.SE3
+    home: pin.SE3 = PoseField()        # each read is a new copy (module docstring)
     working_mode: np.ndarray
     limits: Limits
     yoke: LinkInertia
@@ -274,16 +297,18 @@ class Design:
     legs: LegConstants = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
+        _own_arrays(self)                      # arrays passed in (Design(...), replace()) are not aliased
+        home = self._home                      # the design's own pose (PoseField), read only here
         if self.ball_axis is None:
-            R = self.home.rotation
-            c = self.c_platform @ R.T + self.home.translation
+            R = home.rotation
+            c = self.c_platform @ R.T + home.translation
             with np.errstate(all="ignore"):
                 dl = (self.b0 - c) @ R
                 axes = dl / np.linalg.norm(dl, axis=1, keepdims=True)
             object.__setattr__(self, "ball_axis", _readonly(axes))
         with np.errstate(all="ignore"):        # a degenerate geometry is reported by _validate
             legs = leg_constants(self.a, self.u, self.b0, self.h, self.c_platform, self.working_mode,
-                                 self.home.rotation, self.home.translation)
+                                 home.rotation, home.translation)
         object.__setattr__(self, "legs", legs)
 
     # derived quantities -----------------------------------------------------
