@@ -494,3 +494,115 @@ def test_forward_kinematics_from_two_threads_at_once(design, rng):
     finally:
         sys.setswitchinterval(switch)
     assert len(errors[0]) == len(errors[1]) == 100 and max(errors[0] + errors[1]) < 1e-10
+
+
+# ------------------------------------------------------------ forward_kinematics: warm FastDKP, 12-unknown fallback
+def _spy(monkeypatch, cls, fail: bool = False):
+    """Count the calls of ``cls.solve`` (and make them raise NoConvergence if ``fail``)."""
+    calls = []
+    original = cls.solve
+
+    def solve(self, *args, **kw):
+        calls.append(args)
+        if fail:
+            raise u.NoConvergence(f"{cls.__name__} made to fail by the test", 0, math.inf)
+        return original(self, *args, **kw)
+    monkeypatch.setattr(cls, "solve", solve)
+    return calls
+
+
+def test_warm_forward_kinematics_is_fast_dkp_and_agrees_with_the_12_unknown_solver(design, rng, monkeypatch):
+    """Warm (a guess 2 mm / 1 deg off), forward_kinematics solves with FastDKP
+    alone, and gives the pose of the 12-unknown DKPSolver from the same guess
+    to 1e-10 over 100 target poses (and the pose the IKP started from)."""
+    fast_calls = _spy(monkeypatch, kin.FastDKP)
+    full_calls = _spy(monkeypatch, kin.DKPSolver)
+    for _ in range(100):
+        pose = random_pose(design, rng)
+        theta = u.inverse_kinematics(design, pose)
+        guess = pin.SE3(pin.exp3(rng.normal(size=3) * 0.01) @ pose.rotation, pose.translation + rng.normal(size=3) * 1e-3)
+        M = u.forward_kinematics(design, theta, guess)
+        assert len(full_calls) == 0
+        ref = kin.DKPSolver(design).solve(theta, guess)
+        assert np.abs(M.homogeneous - ref.homogeneous).max() < 1e-10
+        assert np.abs(M.homogeneous - pose.homogeneous).max() < 1e-10
+        full_calls.clear()
+    assert len(fast_calls) == 100
+
+
+def test_warm_forward_kinematics_falls_back_to_the_12_unknown_solver(design, rng, monkeypatch):
+    """When FastDKP does not converge, forward_kinematics takes the
+    12-unknown DKPSolver from the same guess (same pose as that solver
+    alone); when both fail, the DKPSolver's NoConvergence is raised; the
+    cold path never asks FastDKP."""
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    guess = pin.SE3(pose.rotation, pose.translation + 1e-3)
+    fast_calls = _spy(monkeypatch, kin.FastDKP, fail=True)
+    full_calls = _spy(monkeypatch, kin.DKPSolver)
+    M = u.forward_kinematics(design, theta, guess)
+    assert len(fast_calls) == 1 and len(full_calls) == 1
+    assert M == kin.DKPSolver(design).solve(theta, guess)
+    # a FastDKP that truly fails (iteration cap 1 from 3 cm away) falls back too, through the real solver
+    monkeypatch.undo()
+    far = pin.SE3(pin.exp3(np.array([0.3, 0.0, 0.0])) @ pose.rotation, pose.translation + 0.02)
+    with pytest.raises(u.NoConvergence):
+        kin.FastDKP(design, max_iter=1).solve(theta, far)
+    full_calls = _spy(monkeypatch, kin.DKPSolver)
+    try:
+        M = u.forward_kinematics(design, theta, far, max_iter=1)
+    except u.NoConvergence as e:                  # the 12-unknown Newton capped at 1 iteration fails too
+        assert "DKP Newton did not converge" in str(e)
+    assert len(full_calls) == 1
+    monkeypatch.undo()
+    _spy(monkeypatch, kin.FastDKP, fail=True)
+    _spy(monkeypatch, kin.DKPSolver, fail=True)
+    with pytest.raises(u.NoConvergence, match="DKPSolver made to fail"):
+        u.forward_kinematics(design, theta, guess)
+    monkeypatch.undo()
+    fast_calls = _spy(monkeypatch, kin.FastDKP)
+    cold = u.forward_kinematics(design, theta)
+    assert fast_calls == [] and cold == kin.DKPSolver(design).solve(theta)
+
+
+# ------------------------------------------------------------ jacobians refuse a theta of another pose
+def test_jacobians_refuse_a_theta_that_does_not_close_the_legs(design, rng):
+    """A theta passed with a pose must close every leg to THETA_CLOSURE_TOL
+    (leg lengths computed here from proximal_points and platform_points):
+    another branch's IKP closes them and is accepted; a theta moved on one leg
+    so that its length is off by 0.9 tol is accepted, by 1.1 tol refused,
+    naming theta, the leg and the error; so is the theta of a pose 0.1 mm
+    away; every function taking (pose, theta) shares the check."""
+    tol = kin.THETA_CLOSURE_TOL
+    pose = random_pose(design, rng)
+    theta = u.inverse_kinematics(design, pose)
+    u.jacobians(design, pose, u.inverse_kinematics(design, pose, branch=63))
+
+    def leg_error(th, i):
+        return np.linalg.norm(u.platform_points(design, pose)[i] - u.proximal_points(design, th)[i]) - design.h[i]
+
+    i = 3
+    lo, hi = 0.0, 0.1                               # bisect the angle change of leg i giving an error of 1.1 tol
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        th = theta.copy()
+        th[i] += mid
+        lo, hi = (mid, hi) if abs(leg_error(th, i)) < 1.1 * tol else (lo, mid)
+    for factor, ok in ((0.9, True), (1.1, False)):
+        th = theta.copy()
+        th[i] += hi * factor / 1.1                  # the error is linear in the angle at this scale
+        assert abs(abs(leg_error(th, i)) / tol - factor) < 1e-3
+        if ok:
+            u.jacobians(design, pose, th)
+        else:
+            with pytest.raises(u.InvalidInput, match=r"theta does not close the legs.*leg 4 \(index 3\)"):
+                u.jacobians(design, pose, th)
+    moved = pin.SE3(pose.rotation, pose.translation + [1e-4, 0.0, 0.0])
+    other = u.inverse_kinematics(design, moved)
+    for call in (lambda: u.jacobians(design, pose, other), lambda: u.jacobians_diag(design, pose, other),
+                 lambda: u.joint_velocities(design, pose, np.zeros(6), other),
+                 lambda: u.singularity_measures(design, pose, other),
+                 lambda: joint_torques(design, pose, np.zeros(6), other)):
+        with pytest.raises(u.InvalidInput, match="theta") as e:
+            call()
+        assert "THETA_CLOSURE_TOL" in str(e.value)

@@ -29,15 +29,16 @@ Direct kinematics
 from __future__ import annotations
 
 import math
+import threading
 from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 from scipy.linalg.lapack import dgesv
 
-from urs6_pin.conventions import N_LEGS
+from urs6_pin.conventions import N_LEGS, leg_label
 from urs6_pin.exceptions import InvalidInput, NoConvergence, UnreachablePose
-from urs6_pin.inputs import angles6, as_pose, check_rotation_translation, vector6
+from urs6_pin.inputs import angles6, as_pose, check_rotation_translation, read_pose, vector6
 from urs6_pin.model.design import Design
 from urs6_pin.model.legs import (
     SINGULAR_TOL,
@@ -58,7 +59,17 @@ __all__ = [
     "jacobians", "jacobians_diag", "jacobian_derivatives", "joint_velocities", "joint_accelerations",
     "singularity_measures", "SingularityMeasures", "Reachability", "branch_bits",
     "jacobians_batch", "singularity_measures_batch", "dimensionless_jacobian", "SINGULAR_TOL",
+    "THETA_CLOSURE_TOL",
 ]
+
+THETA_CLOSURE_TOL = 1e-5
+"""Largest leg-length error ``| |c_i - b_i(theta)| - h_i |`` (m) with which a
+``theta`` passed with a pose (:func:`jacobians` and the functions built on
+it) is accepted as the motor angles of that pose: 10 um, ten times the
+simulator's closure guard and three times the half-count error of the
+encoders, while a theta of a pose 0.1 mm away, or one leg on its other
+branch, is far beyond it.  J's rows are ``c_i - b_i``, so an error within it
+moves J by at most about ``THETA_CLOSURE_TOL / h_i`` (1e-4) relative."""
 
 
 def branch_bits(branch) -> np.ndarray:
@@ -76,7 +87,7 @@ def branch_bits(branch) -> np.ndarray:
 # ------------------------------------------------------------- geometry of a pose
 def platform_points(design: Design, pose) -> np.ndarray:
     """Ball-joint centres C_i (6, 3) in the base frame for a pose."""
-    pose = as_pose(pose)
+    pose = read_pose(pose)
     return design.c_platform @ pose.rotation.T + pose.translation
 
 
@@ -116,7 +127,7 @@ def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
         R, p = pose.rotation, pose.translation
         check_rotation_translation(R, p)
     else:
-        pose = as_pose(pose)                           # validates
+        pose = read_pose(pose)                         # validates
         R, p = pose.rotation, pose.translation
     k = design.legs
     ca = k.cp @ R.T
@@ -134,7 +145,7 @@ def inverse_kinematics(design: Design, pose, branch=None) -> np.ndarray:
 
 def inverse_kinematics_all(design: Design, pose) -> np.ndarray:
     """All 64 IKP solutions (64, 6); row k has leg i on branch (k >> i) & 1."""
-    pose = as_pose(pose)
+    pose = read_pose(pose)
     c = platform_points(design, pose)[None]
     K, L, M = ikp_coefficients(design.legs, c)
     disc = L * L + M * M - K * K
@@ -211,13 +222,40 @@ def _batch(rotations, positions):
 
 
 def _legs_state(design: Design, pose, theta):
-    """(p, c, b, theta) of a pose: platform point, ball centres, elbows, angles."""
-    pose = as_pose(pose)
+    """(p, c, b, theta) of a pose: platform point, ball centres, elbows, angles.
+    A given ``theta`` must close the legs at the pose (``_check_closure``)."""
+    pose = read_pose(pose)
     R, p = pose.rotation, pose.translation
-    th = inverse_kinematics(design, pose) if theta is None else angles6(theta)
     c = design.c_platform @ R.T + p
-    b = elbow_points(design.legs, th)
+    if theta is None:
+        th = inverse_kinematics(design, pose)
+        b = elbow_points(design.legs, th)
+    else:
+        th = angles6(theta)
+        b = elbow_points(design.legs, th)
+        _check_closure(design.legs, c, b)
     return p, c, b, th
+
+
+def _check_closure(k, c: np.ndarray, b: np.ndarray) -> None:
+    """InvalidInput unless every leg closes, ``| |c_i - b_i| - h_i | <=
+    THETA_CLOSURE_TOL``.  Cheap test first: with ``e = |cb| - h``,
+    ``|cb|^2 - h^2 = e (2 h + e)``, and ``|e (2 h + e)| <= tol (2 h_min - tol)``
+    implies ``|e| <= tol``; past it the exact errors decide (and name the leg)."""
+    cb = c - b
+    f = np.vecdot(cb, cb)
+    f -= k.h2
+    tol = THETA_CLOSURE_TOL
+    if not max(map(abs, f.tolist())) <= tol * (2.0 * min(k.h.tolist()) - tol):   # NaN fails too
+        err = np.sqrt(np.vecdot(cb, cb)) - k.h
+        i = int(np.argmax(np.nan_to_num(np.abs(err), nan=np.inf)))
+        if abs(err[i]) <= tol:
+            return
+        raise InvalidInput(f"theta does not close the legs at this pose: |C_i - B_i(theta)| - h_i is "
+                           f"{err[i]:.3g} m at {leg_label(i)} (largest of the six; tolerance "
+                           f"THETA_CLOSURE_TOL = {THETA_CLOSURE_TOL:g} m), so J and K would be those of no "
+                           "configuration; pass theta=None for the working-mode IKP of the pose, or the angles "
+                           "of this pose (inverse_kinematics(design, pose, branch))")
 
 
 def jacobians_diag(design: Design, pose, theta=None):
@@ -231,8 +269,11 @@ def jacobians(design: Design, pose, theta=None):
     """K (6, 6, diagonal) and J (6, 6) of eqs. 22-24 with ``K theta_dot = J xdot``
     and ``xdot = [pdot, omega]`` (base frame).  Row i of J is
     ``[(c_i - b_i)^T, ((c_i - p) x (c_i - b_i))^T]``; ``K_ii = ((b_i - a_i) x
-    (c_i - a_i)) . u_i``.  ``theta`` defaults to the working-mode IKP; pass it
-    to evaluate another branch (it must be consistent with the pose)."""
+    (c_i - a_i)) . u_i``.  ``theta`` (rad) defaults to the working-mode IKP;
+    pass it to evaluate another branch: it must close every leg at the pose
+    to :data:`THETA_CLOSURE_TOL` (m of leg length), else :class:`InvalidInput`
+    names theta, the leg and the error (the same for every function here that
+    takes a pose and a theta)."""
     Kd, J = jacobians_diag(design, pose, theta)
     return np.diag(Kd), J
 
@@ -490,7 +531,7 @@ class DKPSolver:
         if guess is None:
             return self._continuation(th)
         if not isinstance(guess, pin.SE3):     # only a seed: Newton copes with a poor one
-            guess = as_pose(guess, "guess")
+            guess = read_pose(guess, "guess")
         X = self.unknowns_from_pose(guess)
         b = (self.k.elbow_map @ np.exp(1j * th).view(np.float64)).reshape(6, 3)
         b += self.k.base_b
@@ -615,7 +656,7 @@ class FastDKP:
         residual non-finite, so it always does)."""
         th = angles6(theta)
         if not isinstance(guess, pin.SE3):
-            guess = as_pose(guess, "guess")
+            guess = read_pose(guess, "guess")
         k = self.k
         z = self._z
         np.multiply(th, 1j, out=z)
@@ -678,16 +719,45 @@ def forward_kinematics(design: Design, theta, guess=None, *, tol: float | None =
                        max_iter: int | None = None) -> pin.SE3:
     """Direct kinematics: the platform pose for actuated angles theta (rad).
 
-    ``guess``: a pose to start Newton from (e.g. the previous control tick's
-    pose); None for a cold start by continuation from home.  ``tol`` (m, on
-    the leg lengths; default 1e-12) and ``max_iter`` (default 25) as in
-    :class:`DKPSolver`; in a loop, keep one ``DKPSolver`` instead (this
-    function makes one per call, so calls from several threads are
-    independent).  Raises :class:`NoConvergence`, and :class:`InvalidInput`
-    for a bad theta or guess.
+    ``guess``: a pose to start from (e.g. the previous control tick's pose):
+    the warm path, :class:`FastDKP` (Newton on SE3, six unknowns), and if it
+    does not converge the paper's 12-unknown :class:`DKPSolver` from the same
+    guess, whose :class:`NoConvergence` is raised if it fails too.  ``None``:
+    the cold start, :class:`DKPSolver`'s continuation from home (the assembly
+    mode connected to home).  ``tol`` (m, on the leg lengths; default 1e-12)
+    and ``max_iter`` (default 25) apply to either solver.  In a loop, keep a
+    ``FastDKP`` (and a ``DKPSolver`` as its fallback) instead: this function
+    keeps one FastDKP per thread, design and settings (the last few), so calls
+    from several threads are independent.  Raises :class:`InvalidInput` for
+    a bad theta or guess.
     """
-    return DKPSolver(design, tol=1e-12 if tol is None else tol,
-                     max_iter=25 if max_iter is None else max_iter).solve(theta, guess)
+    tol = 1e-12 if tol is None else tol
+    max_iter = 25 if max_iter is None else max_iter
+    if guess is not None:
+        try:
+            return _thread_fast_dkp(design, tol, max_iter).solve(theta, guess)
+        except NoConvergence:
+            pass                                  # the 12-unknown Newton from the same guess, below
+    return DKPSolver(design, tol=tol, max_iter=max_iter).solve(theta, guess)
+
+
+_FAST_DKP = threading.local()      # .solvers: {(id(design), tol, max_iter): (design, FastDKP)} of this thread
+_FAST_DKP_KEPT = 8                 # solvers kept per thread (a FastDKP costs ~10 us to build, a solve ~19 us)
+
+
+def _thread_fast_dkp(design: Design, tol: float, max_iter: int) -> FastDKP:
+    """This thread's FastDKP for ``design`` and these settings (the design is
+    held with it, so its id is not reused while the entry lives)."""
+    solvers = getattr(_FAST_DKP, "solvers", None)
+    if solvers is None:
+        solvers = _FAST_DKP.solvers = {}
+    key = (id(design), tol, max_iter)
+    entry = solvers.get(key)
+    if entry is None:
+        if len(solvers) >= _FAST_DKP_KEPT:
+            solvers.clear()
+        entry = solvers[key] = (design, FastDKP(design, tol=tol, max_iter=max_iter))
+    return entry[1]
 
 
 def assembly_modes(design: Design, theta, n_starts: int = 500, seed: int = 0,

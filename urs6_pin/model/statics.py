@@ -24,7 +24,9 @@ __all__ = ["joint_torques", "platform_wrench", "load_torques_along_vertical", "A
 def joint_torques(design: Design, pose, wrench, theta=None) -> np.ndarray:
     """Motor torques (6,), Nm, whose actuation wrench on the platform is
     ``wrench`` (eq. 30): what the platform then exerts on its environment.
-    Raises :class:`SingularConfiguration` where J is singular."""
+    ``theta`` (rad): as in :func:`~urs6_pin.model.kinematics.jacobians` (default
+    the working-mode IKP; given, it must close the legs at the pose).  Raises
+    :class:`SingularConfiguration` where J is singular."""
     Kd, J = jacobians_diag(design, pose, theta)
     if np.linalg.svd(dimensionless_jacobian(design, J), compute_uv=False)[-1] < SINGULAR_TOL:
         raise SingularConfiguration("J is singular at this pose (parallel singularity): "
@@ -34,7 +36,7 @@ def joint_torques(design: Design, pose, wrench, theta=None) -> np.ndarray:
 
 def platform_wrench(design: Design, pose, torques, theta=None) -> np.ndarray:
     """The actuation wrench (6,) ``[force, moment]`` the motor ``torques`` (Nm)
-    apply to the platform (eq. 32)."""
+    apply to the platform (eq. 32); ``theta`` as in :func:`joint_torques`."""
     Kd, J = jacobians_diag(design, pose, theta)
     check_serial_singularity(Kd, design.legs)
     return J.T @ (angles6(torques, "torques") / Kd)
