@@ -10,7 +10,12 @@ Every trajectory
       time derivatives of the two base-frame vectors of ``twist``
       (see :mod:`urs6_pin.conventions`).
 
-    Each call returns new objects; the caller may keep or modify them.
+    Each call returns new objects; the caller may keep or modify them.  A
+    trajectory keeps its own copies of the poses it is given (validated by
+    :func:`urs6_pin.inputs.as_pose`: ``pin.SE3`` or 4x4) and its pose
+    attributes (``start``, ``end``, ``goal``, ``centre``, ``stations``) read
+    back as new copies, so changing a pose passed in or read back does not
+    change the trajectory (the copy rule of :mod:`urs6_pin.inputs`).
     ``traj.duration`` is in s (``math.inf`` when unbounded), ``traj.start``
     the pose at ``t <= 0`` and ``traj.end`` the pose at ``t >= duration``
     (``None`` when unbounded).  Before ``t = 0`` a trajectory holds its start
@@ -43,7 +48,7 @@ Cartesian limits (defaults of every constructor, overridable per call)
     *reference*; the controller still applies its own torque and current
     limits.
 
-Minimum-jerk timing
+Minimum-jerk timing (:func:`minimum_jerk`, the package's one definition)
     ``s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5``, ``tau = t / T``: peak
     ``ds/dt = 1.875 / T`` at ``tau = 1/2``, peak ``|d2s/dt2| = (10 / sqrt 3) /
     T^2`` at ``tau = 1/2 -+ sqrt(3)/6``.  The speed ramps of the circle and the
@@ -65,6 +70,7 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.exceptions import InvalidInput, NoConvergence
+from urs6_pin.inputs import PoseField, as_pose
 
 __all__ = [
     "MAX_SPEED",
@@ -81,6 +87,7 @@ __all__ = [
     "Sequence",
     "PickAndPlace",
     "lead_in",
+    "minimum_jerk",
 ]
 
 MAX_SPEED = 0.1                    # m/s, speed of P
@@ -99,18 +106,6 @@ _RAMP_GRID = 1001                            # points of the ramp on which the p
 
 # --------------------------------------------------------------------------- helpers
 
-def _as_pose(pose, name: str) -> pin.SE3:
-    """Copy of ``pose`` (``pin.SE3`` or 4x4 array) as a ``pin.SE3``; finite, rotation orthonormal to 1e-9."""
-    M = np.asarray(pose.homogeneous if isinstance(pose, pin.SE3) else pose, dtype=float)
-    if M.shape != (4, 4) or not np.isfinite(M).all():
-        raise InvalidInput(f"{name} must be a pin.SE3 or a finite 4x4 homogeneous matrix, got shape {M.shape}")
-    R = M[:3, :3]
-    err = np.abs(R.T @ R - np.eye(3)).max()
-    if not err < 1e-9 or np.linalg.det(R) < 0:
-        raise InvalidInput(f"{name}: rotation is not a proper orthonormal matrix (max |R^T R - I| = {err:.3g})")
-    return pin.SE3(R.copy(), M[:3, 3].copy())
-
-
 def _positive(value, name: str, unit: str) -> float:
     value = float(value)
     if not (value > 0.0 and math.isfinite(value)):
@@ -124,15 +119,28 @@ def _within(what: str, value: float, limit: float, unit: str, hint: str) -> None
         raise InvalidInput(f"{what} {value:.6g} {unit} exceeds the limit {limit:.6g} {unit}; {hint}")
 
 
-def _quintic(tau: float):
-    """Minimum-jerk polynomial and its first two derivatives in ``tau`` (0 <= tau <= 1)."""
-    u = 1.0 - tau
-    t2 = tau * tau
-    return t2 * tau * (10.0 + tau * (6.0 * tau - 15.0)), 30.0 * t2 * u * u, 60.0 * tau * u * (1.0 - 2.0 * tau)
+def minimum_jerk(tau: float) -> tuple[float, float, float]:
+    """The minimum-jerk time scaling at normalised time ``tau = t / T``:
+    ``(s, ds/dtau, d2s/dtau2)`` with ``s = 10 tau^3 - 15 tau^4 + 6 tau^5``
+    for ``0 <= tau <= 1`` (rest to rest: s goes from 0 to 1 with zero rate
+    and acceleration at both ends).  Outside it the ends hold at rest, as
+    every trajectory does: ``(0, 0, 0)`` for ``tau < 0``, ``(1, 0, 0)`` for
+    ``tau > 1``.  Divide the derivatives by T and T^2 for time derivatives.
+    NaN raises :class:`InvalidInput`."""
+    if tau >= 1.0:
+        return 1.0, 0.0, 0.0
+    if tau > 0.0:
+        u = 1.0 - tau
+        t2 = tau * tau
+        return t2 * tau * (10.0 + tau * (6.0 * tau - 15.0)), 30.0 * t2 * u * u, 60.0 * tau * u * (1.0 - 2.0 * tau)
+    if tau <= 0.0:
+        return 0.0, 0.0, 0.0
+    raise InvalidInput(f"minimum_jerk: tau must be a number (t / T), got {tau!r}")
 
 
 def _rest(pose: pin.SE3):
-    return pin.SE3(pose), np.zeros(6), np.zeros(6)
+    """The sample of a pose held at rest (a copy of it: the caller may change it)."""
+    return pose.copy(), np.zeros(6), np.zeros(6)
 
 
 def _pose_gap(a: pin.SE3, b: pin.SE3):
@@ -157,14 +165,14 @@ class _SpeedProfile:
         V, Tr = self.speed, self.ramp_time
         if t < Tr:
             tau = t / Tr
-            s, ds, _ = _quintic(tau)
+            s, ds, _ = minimum_jerk(tau)
             t2 = tau * tau
             return self._vt * t2 * t2 * (2.5 + tau * (tau - 3.0)), V * s, self._a * ds
         tail = self.duration - t
         if tail >= Tr:
             return self._vt * 0.5 + V * (t - Tr), V, 0.0
         tau = tail / Tr
-        s, ds, _ = _quintic(tau)
+        s, ds, _ = minimum_jerk(tau)
         t2 = tau * tau
         return self.length - self._vt * t2 * t2 * (2.5 + tau * (tau - 3.0)), V * s, -self._a * ds
 
@@ -201,24 +209,25 @@ def _shortest_ramp(peak_of, limit: float, what: str, hint: str) -> float:
 class Trajectory(ABC):
     """A reference motion of the platform; see the module docstring for the contract.
 
-    Subclasses set ``duration`` (s), ``start`` and ``end`` (``pin.SE3``, ``end``
-    None when unbounded) and implement ``_inside(t)`` for ``0 < t < duration``.
+    Subclasses set ``duration`` (s), ``start`` and ``end`` (``pin.SE3`` or 4x4,
+    ``end`` None when unbounded; kept as the trajectory's own copies, read
+    back as new ones) and implement ``_inside(t)`` for ``0 < t < duration``.
     """
 
     duration: float
-    start: pin.SE3
-    end: pin.SE3 | None
+    start = PoseField()
+    end = PoseField(optional=True)
 
     def sample(self, t: float):
         """``(pose pin.SE3, twist (6,), twist_dot (6,))`` at time ``t`` (s); base frame, linear first."""
         if t > 0.0:
             if t < self.duration:
                 return self._inside(t)
-            if self.end is None:
+            if self._end is None:
                 raise InvalidInput(f"an unbounded {type(self).__name__} has no pose at t = {t!r}")
-            return _rest(self.end)
+            return _rest(self._end)
         if t <= 0.0:
-            return _rest(self.start)
+            return _rest(self._start)
         raise InvalidInput(f"sample time must be a number of seconds, got {t!r}")
 
     @abstractmethod
@@ -243,18 +252,20 @@ class MinimumJerk(Trajectory):
     duration that violates a limit raises :class:`InvalidInput`.
     """
 
+    goal = PoseField()
+
     def __init__(self, start, goal, duration: float | None = None, *, max_speed: float = MAX_SPEED,
                  max_angular_speed: float = MAX_ANGULAR_SPEED, max_acceleration: float = MAX_ACCELERATION,
                  max_angular_acceleration: float = MAX_ANGULAR_ACCELERATION):
-        self.start = _as_pose(start, "start")
-        self.end = self.goal = _as_pose(goal, "goal")
+        self.start = as_pose(start, "start")
+        self.end = self.goal = as_pose(goal, "goal")
         vmax = _positive(max_speed, "max_speed", "m/s")
         wmax = _positive(max_angular_speed, "max_angular_speed", "rad/s")
         amax = _positive(max_acceleration, "max_acceleration", "m/s^2")
         almax = _positive(max_angular_acceleration, "max_angular_acceleration", "rad/s^2")
-        R0, p0 = self.start.rotation, self.start.translation
-        d = self.end.translation - p0
-        phi = pin.log3(R0.T @ self.end.rotation)
+        R0, p0 = self._start.rotation, self._start.translation
+        d = self._end.translation - p0
+        phi = pin.log3(R0.T @ self._end.rotation)
         L, A = float(np.linalg.norm(d)), float(np.linalg.norm(phi))
         if duration is None and L <= NO_MOVE and A <= NO_MOVE:
             T = 0.0                                     # start equals goal up to rounding (log3 noise ~1e-17)
@@ -282,7 +293,7 @@ class MinimumJerk(Trajectory):
 
     def _inside(self, t):
         k = self._inv_T
-        s, ds, dds = _quintic(t * k)
+        s, ds, dds = minimum_jerk(t * k)
         pose = pin.SE3(self._R0 @ pin.exp3(self._phi * s), self._p0 + self._d * s)
         return pose, self._axis6 * (ds * k), self._axis6 * (dds * k * k)
 
@@ -291,14 +302,14 @@ class Dwell(Trajectory):
     """Hold ``pose`` at rest for ``duration`` s (>= 0, ``math.inf`` for ever)."""
 
     def __init__(self, pose, duration: float):
-        self.start = self.end = _as_pose(pose, "pose")
+        self.start = self.end = as_pose(pose, "pose")
         T = float(duration)
         if not T >= 0.0:
             raise InvalidInput(f"dwell duration must be >= 0 s, got {duration!r}")
         self.duration = T
 
     def _inside(self, t):
-        return _rest(self.start)
+        return _rest(self._start)
 
 
 # --------------------------------------------------------------------------- paths in the base X-Y plane
@@ -323,10 +334,12 @@ class Circle(Trajectory):
     turns >= speed ramp_time``) raise :class:`InvalidInput`.
     """
 
+    centre = PoseField()
+
     def __init__(self, centre, radius: float, speed: float, *, turns: float | None = None,
                  start_angle: float = 0.0, clockwise: bool = False, ramp_time: float | None = None,
                  max_speed: float = MAX_SPEED, max_acceleration: float = MAX_ACCELERATION):
-        self.centre = _as_pose(centre, "centre")
+        self.centre = as_pose(centre, "centre")
         self.radius = r = _positive(radius, "radius", "m")
         self.speed = V = _positive(speed, "speed", "m/s")
         vmax = _positive(max_speed, "max_speed", "m/s")
@@ -357,8 +370,8 @@ class Circle(Trajectory):
         self._profile = _SpeedProfile(V, ramp_time, length)
         self.duration = self._profile.duration
         self._sgn = -1.0 if clockwise else 1.0
-        self._R = self.centre.rotation.copy()
-        self._c = self.centre.translation.copy()
+        self._R = self._centre.rotation.copy()
+        self._c = self._centre.translation.copy()
         self.start = self._point(0.0)
         self.end = None if self.turns is None else self._point(length)
 
@@ -406,10 +419,12 @@ class Spiral(Trajectory):
     b) >= speed ramp_time``) raises :class:`InvalidInput`.
     """
 
+    centre = PoseField()
+
     def __init__(self, centre, pitch: float, speed: float, max_radius: float, *, start_angle: float = 0.0,
                  clockwise: bool = False, ramp_time: float | None = None, max_speed: float = MAX_SPEED,
                  max_acceleration: float = MAX_ACCELERATION):
-        self.centre = self.start = _as_pose(centre, "centre")
+        self.centre = self.start = as_pose(centre, "centre")
         self.pitch = _positive(pitch, "pitch", "m")
         self.speed = V = _positive(speed, "speed", "m/s")
         self.max_radius = _positive(max_radius, "max_radius", "m")
@@ -421,8 +436,8 @@ class Spiral(Trajectory):
         _within("spiral speed", V, vmax, "m/s", "give a lower speed")
         self._b = b = self.pitch / (2.0 * math.pi)
         self._sgn = -1.0 if clockwise else 1.0
-        self._R = self.centre.rotation.copy()
-        self._c = self.centre.translation.copy()
+        self._R = self._centre.rotation.copy()
+        self._c = self._centre.translation.copy()
         self.phi_max = self.max_radius / b
         length = self.arc_length(self.phi_max)
 
@@ -511,7 +526,7 @@ class Sequence(Trajectory):
             if k < len(segs) - 1 and not math.isfinite(seg.duration):
                 raise InvalidInput(f"segment {k} ({type(seg).__name__}) is unbounded; only the last one may be")
         for k in range(len(segs) - 1):
-            dp, dr = _pose_gap(segs[k].end, segs[k + 1].start)
+            dp, dr = _pose_gap(segs[k].end, segs[k + 1].start)     # copies: read once here
             if dp > JOIN_TOL or dr > JOIN_TOL:
                 raise InvalidInput(f"segment {k} ({type(segs[k]).__name__}) ends {dp:.3g} m and {dr:.3g} rad away "
                                    f"from the start of segment {k + 1} ({type(segs[k + 1]).__name__}); "
@@ -546,7 +561,7 @@ class PickAndPlace(Sequence):
                  max_speed: float = MAX_SPEED, max_angular_speed: float = MAX_ANGULAR_SPEED,
                  max_acceleration: float = MAX_ACCELERATION,
                  max_angular_acceleration: float = MAX_ANGULAR_ACCELERATION):
-        stations = [_as_pose(s, f"stations[{k}]") for k, s in enumerate(stations)]
+        stations = [as_pose(s, f"stations[{k}]") for k, s in enumerate(stations)]
         if not stations:
             raise InvalidInput("PickAndPlace needs at least one station")
         off = np.asarray(approach_offset, dtype=float)
@@ -554,14 +569,19 @@ class PickAndPlace(Sequence):
             raise InvalidInput(f"approach_offset must be 3 finite numbers (m, base axes), got {approach_offset!r}")
         limits = dict(max_speed=max_speed, max_angular_speed=max_angular_speed, max_acceleration=max_acceleration,
                       max_angular_acceleration=max_angular_acceleration)
-        segs, here = [], _as_pose(start, "start")
+        segs, here = [], as_pose(start, "start")
         for st in stations:
             above = pin.SE3(st.rotation, st.translation + off)
             segs += [MinimumJerk(here, above, **limits), MinimumJerk(above, st, **limits), Dwell(st, dwell_time),
                      MinimumJerk(st, above, **limits)]
             here = segs[-1].end
-        self.stations = tuple(stations)
+        self._stations = tuple(stations)
         super().__init__(segs)
+
+    @property
+    def stations(self) -> tuple:
+        """The stations (``pin.SE3``, base frame), as new copies."""
+        return tuple(M.copy() for M in self._stations)
 
 
 def lead_in(pose, trajectory: Trajectory, duration: float | None = None, **limits) -> Sequence:

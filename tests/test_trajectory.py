@@ -167,6 +167,78 @@ def test_samples_are_new_objects():
     assert traj.sample(0.3)[0].translation[0] != 9.0
 
 
+# the same kinds of trajectory built from three poses given by the test (so that it can change them afterwards)
+FROM_POSES = {
+    "minimum_jerk": lambda a, b, c: tr.MinimumJerk(a, b),
+    "minimum_jerk_4x4": lambda a, b, c: tr.MinimumJerk(a.homogeneous, b.homogeneous),
+    "circle": lambda a, b, c: tr.Circle(c, 0.025, 0.1, turns=1.5, start_angle=0.7),
+    "spiral": lambda a, b, c: tr.Spiral(a, 0.002, 0.01, 0.006),
+    "dwell": lambda a, b, c: tr.Dwell(b, 0.3),
+    "sequence": lambda a, b, c: tr.Sequence([tr.MinimumJerk(a, b), tr.Dwell(b, 0.2)]),
+    "pick_and_place": lambda a, b, c: tr.PickAndPlace(a, [b, c], dwell_time=0.3),
+    "lead_in_circle": lambda a, b, c: tr.lead_in(b, tr.Circle(a, 0.025, 0.1, turns=1.0)),
+}
+POSE_ATTRIBUTES = ("start", "end", "goal", "centre")
+
+
+def samples_of(traj):
+    """Every sample on a grid through the trajectory and its two holds, as plain lists."""
+    D = traj.duration
+    out = []
+    for t in np.linspace(-0.1, D + 0.1, 41):
+        p, tw, twd = traj.sample(float(t))
+        out.append((p.homogeneous.tolist(), tw.tolist(), twd.tolist()))
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(FROM_POSES))
+def test_a_trajectory_keeps_its_own_poses_and_hands_out_copies(name):
+    """Changing (in place) the poses a trajectory was built from, the samples
+    it returned and the poses its attributes hand out (start, end, goal,
+    centre, stations) does not change its samples: each is compared with
+    those of a twin built from untouched copies of the same poses."""
+    poses = [HOME.copy(), GOAL.copy(), TILTED.copy()]
+    traj = FROM_POSES[name](*poses)
+    twin = FROM_POSES[name](HOME.copy(), GOAL.copy(), TILTED.copy())
+    expected = samples_of(twin)
+    for M in poses:                                         # what was passed in
+        M.translation[:] += 1.0
+        M.rotation[:] = np.diag([1.0, -1.0, -1.0])
+    for t in (-1.0, 0.5 * traj.duration, traj.duration + 1.0):   # what sample() returned
+        p, tw, twd = traj.sample(t)
+        p.setRandom()
+        tw[:] = 7.0
+        twd[:] = 7.0
+    handed_out = [getattr(traj, a) for a in POSE_ATTRIBUTES if getattr(traj, a, None) is not None]
+    handed_out += list(getattr(traj, "stations", ()))
+    assert handed_out
+    for M in handed_out:
+        M.setRandom()
+    assert samples_of(traj) == expected
+    for a in POSE_ATTRIBUTES:
+        if getattr(twin, a, None) is not None:
+            assert_pose_equal(getattr(traj, a), getattr(twin, a), 0.0)
+
+
+def test_minimum_jerk_scaling_against_finite_differences_and_at_its_ends():
+    """minimum_jerk(tau) (the one definition, used by the trajectories and
+    the vision scene): s(0) = 0, s(1) = 1, s(1/2) = 1/2; its two derivatives
+    against central differences of s; the peaks the module docstring states;
+    the holds outside [0, 1]; NaN refused."""
+    h = 1e-6
+    for tau in np.linspace(0.01, 0.99, 50):
+        s, ds, dds = tr.minimum_jerk(tau)
+        sp, dsp, _ = tr.minimum_jerk(tau + h)
+        sm, dsm, _ = tr.minimum_jerk(tau - h)
+        assert abs((sp - sm) / (2 * h) - ds) < 1e-8 and abs((dsp - dsm) / (2 * h) - dds) < 1e-6
+    assert tr.minimum_jerk(0.0) == (0.0, 0.0, 0.0) and tr.minimum_jerk(1.0) == (1.0, 0.0, 0.0)
+    assert tr.minimum_jerk(0.5)[0] == 0.5 and tr.minimum_jerk(0.5)[1] == tr.QUINTIC_PEAK_RATE
+    assert abs(tr.minimum_jerk(0.5 - math.sqrt(3) / 6)[2] - tr.QUINTIC_PEAK_ACCEL) < 1e-12
+    assert tr.minimum_jerk(-0.5) == (0.0, 0.0, 0.0) and tr.minimum_jerk(7.0) == (1.0, 0.0, 0.0)
+    with pytest.raises(InvalidInput, match="tau"):
+        tr.minimum_jerk(math.nan)
+
+
 # --------------------------------------------------------------------------- minimum jerk
 
 def test_minimum_jerk_geometry():

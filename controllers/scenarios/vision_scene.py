@@ -37,6 +37,7 @@ import numpy as np
 import pinocchio as pin
 
 from controllers.state import StateEstimator
+from controllers.trajectory import minimum_jerk
 from controllers.vision_guided import VisionGuidedController, marker_on_platform
 from urs6_pin.conventions import STANDARD_GRAVITY
 from urs6_pin.exceptions import InvalidInput
@@ -136,11 +137,6 @@ def default_scene(design: Design, *, taught_offset=(0.01, 0.01, 0.0), distance: 
     return VisionScene(design, Camera.default_webcam(), T_W_C, T_P_M, target, taught, ref, hole)
 
 
-def _minimum_jerk(s: float) -> float:
-    s = min(1.0, max(0.0, s))
-    return s * s * s * (10.0 + s * (6.0 * s - 15.0))
-
-
 class OperatorMotion:
     """The base pose in the world, moved by the operator on the passive arm: ``pose(t) -> pin.SE3`` (T_W_B).
 
@@ -169,7 +165,7 @@ class OperatorMotion:
             return wps[0][1], wps[0][2]
         for (t0, d0, a0), (t1, d1, a1) in zip(wps, wps[1:]):
             if t < t1:
-                s = _minimum_jerk((t - t0) / (t1 - t0))
+                s = minimum_jerk((t - t0) / (t1 - t0))[0]
                 return d0 + s * (d1 - d0), a0 + s * (a1 - a0)
         return wps[-1][1], wps[-1][2]
 
