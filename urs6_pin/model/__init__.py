@@ -16,6 +16,7 @@ from .design import (
 from .design_writer import design_yaml, write_design
 from .kinematics import (
     SINGULAR_TOL,
+    THETA_CLOSURE_TOL,
     DKPSolver,
     FastDKP,
     Reachability,
@@ -56,4 +57,4 @@ from .legs import (
 )
 from .statics import AXIS_DIRECTIONS, joint_torques, load_torques_along_vertical, platform_wrench
 
-__all__ = ['Design', 'LinkInertia', 'MotorData', 'DriveData', 'Limits', 'CollisionShapes', 'MarkerPlate', 'load_design', 'default_design_path', 'ARUCO_DICTIONARIES', 'design_yaml', 'write_design', 'as_pose', 'platform_points', 'proximal_points', 'inverse_kinematics', 'inverse_kinematics_all', 'inverse_kinematics_batch', 'reachability', 'forward_kinematics', 'assembly_modes', 'DKPSolver', 'FastDKP', 'dkp_residual', 'jacobians', 'jacobians_diag', 'jacobian_derivatives', 'joint_velocities', 'joint_accelerations', 'singularity_measures', 'SingularityMeasures', 'Reachability', 'branch_bits', 'jacobians_batch', 'singularity_measures_batch', 'dimensionless_jacobian', 'SINGULAR_TOL', 'LegConstants', 'leg_constants', 'ikp_coefficients', 'ikp_root_terms', 'ikp_root', 'leg_branch_angles', 'elbow_points', 'leg_jacobian_rows', 'check_serial_singularity', 'unreachable_error', 'stretch_margin', 'joint_torques', 'platform_wrench', 'load_torques_along_vertical', 'AXIS_DIRECTIONS']
+__all__ = ['Design', 'LinkInertia', 'MotorData', 'DriveData', 'Limits', 'CollisionShapes', 'MarkerPlate', 'load_design', 'default_design_path', 'ARUCO_DICTIONARIES', 'design_yaml', 'write_design', 'as_pose', 'platform_points', 'proximal_points', 'inverse_kinematics', 'inverse_kinematics_all', 'inverse_kinematics_batch', 'reachability', 'forward_kinematics', 'assembly_modes', 'DKPSolver', 'FastDKP', 'dkp_residual', 'jacobians', 'jacobians_diag', 'jacobian_derivatives', 'joint_velocities', 'joint_accelerations', 'singularity_measures', 'SingularityMeasures', 'Reachability', 'branch_bits', 'jacobians_batch', 'singularity_measures_batch', 'dimensionless_jacobian', 'SINGULAR_TOL', 'THETA_CLOSURE_TOL', 'LegConstants', 'leg_constants', 'ikp_coefficients', 'ikp_root_terms', 'ikp_root', 'leg_branch_angles', 'elbow_points', 'leg_jacobian_rows', 'check_serial_singularity', 'unreachable_error', 'stretch_margin', 'joint_torques', 'platform_wrench', 'load_torques_along_vertical', 'AXIS_DIRECTIONS']
