@@ -19,21 +19,18 @@ import argparse
 import math
 import os
 import platform
+import sys
 import time
+from pathlib import Path
 
 import cv2
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.vision import (
-    REFINEMENTS,
-    Camera,
-    MarkerDetector,
-    VirtualCamera,
-    facing_angle,
-    facing_random_walk,
-    sample_facing_poses,
-)
+from urs6_pin.vision import REFINEMENTS, Camera, MarkerDetector, VirtualCamera, facing_angle
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))     # the pose samplers the tests use
+from facing_poses import facing_random_walk, sample_facing_poses  # noqa: E402
 
 L = 0.04
 OBJ = np.array([[-L / 2, L / 2, 0], [L / 2, L / 2, 0], [L / 2, -L / 2, 0], [-L / 2, -L / 2, 0]])

@@ -40,8 +40,11 @@ from controllers import PositionController, VisionGuidedController  # noqa: E402
 from controllers import trajectory as tr  # noqa: E402
 from controllers.scenarios.vision_scene import default_scene  # noqa: E402
 from urs6_pin.robot import Robot  # noqa: E402
-from urs6_pin.vision import MarkerDetector, VirtualCamera, facing_random_walk, marker_target  # noqa: E402
+from urs6_pin.vision import MarkerDetector, VirtualCamera, marker_target  # noqa: E402
 from urs6_pin.vision.pose_link import PoseReceiver, PoseSender, generate_key  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))     # the pose samplers the tests use
+from facing_poses import facing_random_walk  # noqa: E402
 
 
 class StillRobot(Robot):

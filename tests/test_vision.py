@@ -10,6 +10,7 @@ import cv2
 import numpy as np
 import pinocchio as pin
 import pytest
+from facing_poses import facing_random_walk, sample_facing_poses
 
 from urs6_pin.exceptions import InvalidInput, Urs6Error
 from urs6_pin.vision import (
@@ -20,13 +21,12 @@ from urs6_pin.vision import (
     PlanarTarget,
     VirtualCamera,
     calibrate_charuco,
+    camera_in_base,
     charuco_target,
     facing_angle,
-    facing_random_walk,
     marker_bits,
     marker_in_camera,
     marker_target,
-    sample_facing_poses,
 )
 
 L = 0.04
@@ -105,12 +105,26 @@ def test_camera_from_fov_and_bad_inputs():
         Camera.from_fov(0.5)
 
 
-def test_marker_in_camera_composes_the_frames():
+def test_marker_in_camera_is_what_a_camera_facing_the_marker_sees():
+    """A camera placed 0.5 m out along the marker's face normal, looking back at it with its image x along the
+    marker's x (placed from the marker's axes and origin, worked out point by point, not by composing poses),
+    sees the marker squarely at (0, 0, 0.5), its top-right corner right of and above the image centre where
+    the pinhole puts it; camera_in_base, from that measurement, gives the camera back."""
     rng = np.random.default_rng(3)
-    Ts = [pin.SE3(pin.exp3(rng.normal(size=3)), rng.normal(size=3)) for _ in range(3)]
-    M = marker_in_camera(Ts[0].homogeneous, Ts[1], Ts[2])
-    assert np.allclose(M.homogeneous, Ts[0].homogeneous @ Ts[1].homogeneous @ Ts[2].homogeneous)
-    assert np.allclose(marker_in_camera(Ts[0], Ts[1]).homogeneous, (Ts[0] * Ts[1]).homogeneous)
+    pinhole = Camera([[800.0, 0, 320.0], [0, 800.0, 240.0], [0, 0, 1]])
+    for _ in range(5):
+        T_B_P = pin.SE3(pin.exp3(rng.normal(size=3)), rng.normal(0, 0.1, 3))
+        T_P_M = pin.SE3(pin.exp3(rng.normal(size=3)), rng.normal(0, 0.05, 3))
+        R_BM = T_B_P.rotation @ T_P_M.rotation
+        origin = T_B_P.rotation @ T_P_M.translation + T_B_P.translation          # the marker centre, base frame
+        x, y, z = R_BM[:, 0], R_BM[:, 1], R_BM[:, 2]
+        T_B_C = pin.SE3(np.column_stack([x, -y, -z]), origin + 0.5 * z)
+        T_C_M = marker_in_camera(T_B_C.homogeneous, T_B_P, T_P_M.homogeneous)
+        assert np.allclose(T_C_M.translation, [0.0, 0.0, 0.5], atol=1e-12)
+        assert np.allclose(T_C_M.rotation, FACING, atol=1e-12)
+        corner = pinhole.project(T_C_M.act(np.array([L / 2, L / 2, 0.0])))[0]
+        assert corner == pytest.approx([320.0 + 800.0 * 0.02 / 0.5, 240.0 - 800.0 * 0.02 / 0.5], abs=1e-9)
+        assert np.allclose(camera_in_base(T_B_P, T_P_M, T_C_M).homogeneous, T_B_C.homogeneous, atol=1e-12)
 
 
 def test_pose_samplers_stay_in_the_cone():

@@ -18,7 +18,7 @@ that the marker, with the platform at the *taught pose* (home + 1 cm in X
 and Y, home orientation, the base at its reference pose), is at the image
 centre 0.55 m from the optical centre (the paper's test target), seen 15 deg
 above its face normal (a face-on view determines the marker's rotation
-weakly: urs6_pin.vision).  The target marker pose ``T_C_M*`` is that pose:
+weakly: urs6_pin.vision.marker).  The target marker pose ``T_C_M*`` is that pose:
 position (0, 0, 0.55) m exactly.  The hole block (optional) is fixed in the
 world with the peg of the taught pose ``gap`` short of its top face, hole
 on the peg's axis: the taught pose is "peg over the hole", as a person
@@ -38,7 +38,7 @@ import pinocchio as pin
 
 from controllers.state import StateEstimator
 from controllers.trajectory import minimum_jerk
-from controllers.vision_guided import VisionGuidedController, marker_on_platform
+from controllers.vision_guided import VisionGuidedController
 from urs6_pin.conventions import STANDARD_GRAVITY
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.inputs import as_float_array, as_pose
@@ -47,6 +47,7 @@ from urs6_pin.sim import BaseMotion, Simulator
 from urs6_pin.sim.contact import CompliantContact, HoleBlock
 from urs6_pin.sim.vision_process import CameraConfig, SimulatedVision
 from urs6_pin.vision import Camera
+from urs6_pin.vision.frames import marker_in_camera, marker_on_platform, target_platform_position
 
 __all__ = ["WORLD_GRAVITY", "VisionScene", "default_scene", "OperatorMotion", "ARM_AXIS", "ARM_AXIS_POINT",
            "moving_base_motion", "pushed_too_far_motion", "TrackingRun", "run_tracking", "base_gravity",
@@ -85,8 +86,9 @@ class VisionScene:
     world_gravity: tuple = WORLD_GRAVITY
 
     def marker_in_camera(self, base_pose, platform_pose) -> pin.SE3:
-        """T_C_M = T_W_C^-1 T_W_B T_B_P T_P_M: the true marker pose in the camera frame."""
-        return self.camera_pose.actInv(base_pose * platform_pose * self.marker_pose)
+        """T_C_M = T_W_C^-1 T_W_B T_B_P T_P_M: the true marker pose in the camera frame, for the base at
+        ``base_pose`` (T_W_B) and the platform at ``platform_pose`` (T_B_P)."""
+        return marker_in_camera(self.camera_pose, base_pose * platform_pose, self.marker_pose)
 
     def marker_error(self, base_pose, platform_pose) -> np.ndarray:
         """(3,) m, camera frame: the true marker position minus its target position."""
@@ -99,8 +101,8 @@ class VisionScene:
     def target_position(self, base_pose) -> np.ndarray:
         """(3,) m, base frame: the position of P (home orientation) that puts the marker on its target, for
         the base at ``base_pose`` (the truth the controller estimates; not clamped)."""
-        m = self.camera_in_base(base_pose).act(self.marker_target.translation)
-        return m - self.design.home.rotation @ self.marker_pose.translation
+        return target_platform_position(self.camera_in_base(base_pose), self.marker_target.translation,
+                                        self.marker_pose, self.design.home.rotation)
 
     def camera_config(self, **kw) -> CameraConfig:
         """The :class:`~urs6_pin.sim.vision_process.CameraConfig` of this camera and marker."""
@@ -126,7 +128,7 @@ def default_scene(design: Design, *, taught_offset=(0.01, 0.01, 0.0), distance: 
     e = math.radians(elevation_deg)
     cam_pos = M.translation + distance * (math.cos(e) * n + math.sin(e) * side)
     T_W_C = _look_at(cam_pos, M.translation, -up)
-    T_C_M = T_W_C.actInv(M)
+    T_C_M = marker_in_camera(T_W_C, ref * taught, T_P_M)
     target = pin.SE3(T_C_M.rotation, np.array([0.0, 0.0, distance]))      # exact: image centre at `distance`
     hole = None
     if block:

@@ -5,8 +5,8 @@ pose link in lockstep with the simulation: deterministic for a seed.
 (sec. 7.3): every ``period_ticks`` control ticks (33: 30.3 Hz) the simulation
 *captures* a frame, i.e. sends a frame request (frame number, the simulator's
 time, the true marker pose in the camera frame) to the vision worker, which
-renders the image (:class:`urs6_pin.vision.camera.VirtualCamera`, noise from the
-seed), finds the marker (:class:`urs6_pin.vision.camera.MarkerDetector`) and keeps
+renders the image (:class:`urs6_pin.vision.render.VirtualCamera`, noise from the
+seed), finds the marker (:class:`urs6_pin.vision.marker.MarkerDetector`) and keeps
 the result.  ``latency_ticks`` later (66: two camera periods, for the image
 transfer and the detection) the simulation *releases* the frame: the worker
 sends its packet (:class:`urs6_pin.vision.pose_link.PoseSender`, capture time = the
@@ -129,7 +129,7 @@ class _Worker:
     def __init__(self, cfg: CameraConfig):
         import cv2
 
-        from urs6_pin.vision.camera import Camera, MarkerDetector, VirtualCamera, marker_target
+        from urs6_pin.vision import Camera, MarkerDetector, VirtualCamera, marker_target
         self.cfg = cfg
         self.camera = Camera(np.array(cfg.K), np.array(cfg.dist), cfg.size)
         if cfg.render:
