@@ -41,7 +41,7 @@ import pinocchio as pin
 from controllers.base import Controller, Demand
 from controllers.state import TickState
 from urs6_pin.exceptions import InvalidInput
-from urs6_pin.inputs import as_float_array, as_pose
+from urs6_pin.inputs import PoseField, as_float_array, as_pose, read_pose
 from urs6_pin.model.design import Design
 
 __all__ = ["Compliance", "RCCController", "compliance_errors", "cartesian_inertia", "damping_stability_margin",
@@ -59,14 +59,16 @@ class Compliance:
     ``"centre"`` (the paper's eqs. 43-44: the translational damping acts on
     the velocity of the centre) or ``"platform"`` (it acts on the velocity
     of P, still along the centre's axes: a far centre then adds no
-    rotational damping about P; see the module docstring)."""
-    centre: pin.SE3 = pin.SE3.Identity()
+    rotational damping about P; see the module docstring).
+
+    Immutable: ``centre`` is kept as the compliance's own copy and read back
+    as a new one, the gains as read-only arrays (urs6_pin.inputs: copies)."""
+    centre: pin.SE3 = PoseField(pin.SE3.Identity())
     stiffness: tuple = ((500.0, 500.0, 1000.0), (2.0, 2.0, 2.0))
     damping: tuple = ((10.0, 10.0, 10.0), (0.02, 0.02, 0.02))
     damping_at: str = "centre"
 
     def __post_init__(self):
-        object.__setattr__(self, "centre", as_pose(self.centre, "centre"))
         if self.damping_at not in ("centre", "platform"):
             raise InvalidInput(f"Compliance.damping_at must be 'centre' or 'platform', got {self.damping_at!r}")
         for name in ("stiffness", "damping"):
@@ -110,7 +112,7 @@ def cartesian_inertia(design: Design, pose=None) -> np.ndarray:
     K^-1 J`` and M the motor-space mass matrix (kg, kg m, kg m^2)."""
     from urs6_pin.dynamics.feedforward import Feedforward
     from urs6_pin.model.kinematics import jacobians_diag
-    pose = design.home if pose is None else as_pose(pose)
+    pose = design.home if pose is None else read_pose(pose)
     M = Feedforward(design).mass_matrix(pose)
     Kd, J = jacobians_diag(design, pose)
     A = J / Kd[:, None]
@@ -129,7 +131,7 @@ def damping_stability_margin(design: Design, compliance: Compliance, dt: float =
     inertia there (:func:`cartesian_inertia`).  A sampled damper with a
     one-tick delay is unstable beyond about 1 (and an undelayed explicit
     one beyond 2)."""
-    pose = design.home if pose is None else as_pose(pose)
+    pose = design.home if pose is None else read_pose(pose)
     D = damping_matrix(compliance, *_seen_at_p(compliance, pose))
     ev = np.linalg.eigvals(np.linalg.solve(cartesian_inertia(design, pose), D))
     return float(np.max(ev.real)) * dt
@@ -143,7 +145,7 @@ def linearised_mode(design: Design, compliance: Compliance, axis: int = 0, pose=
     3-5 rotation), with :func:`cartesian_inertia` and the compliance's
     stiffness and damping seen at P.  Raises ``InvalidInput`` if no mode is
     oscillatory (an overdamped impedance has no damping ratio to predict)."""
-    pose = design.home if pose is None else as_pose(pose)
+    pose = design.home if pose is None else read_pose(pose)
     Lam = cartesian_inertia(design, pose)
     R, d = _seen_at_p(compliance, pose)
     K, D = stiffness_matrix(compliance, R, d), damping_matrix(compliance, R, d)
@@ -201,10 +203,12 @@ def damping_matrix(compliance: Compliance, R, d) -> np.ndarray:
 class RCCController(Controller):
     """Impedance about a movable centre of compliance (module docstring).
 
-    ``target``: the target pose of the platform (pin.SE3 or 4x4), or a
-    trajectory (``sample(t) -> (pose, twist, twist_dot)``: the impedance then
-    also damps the velocity relative to it); it can be changed between ticks
-    (:attr:`target`).  ``compliance``: a :class:`Compliance`.
+    ``target``: the target pose of the platform (pin.SE3 or 4x4; the
+    controller keeps its own copy), or a trajectory (``sample(t) -> (pose,
+    twist, twist_dot)``: the impedance then also damps the velocity relative
+    to it); it can be changed between ticks (:attr:`target`, which reads a
+    target pose back as a copy).  ``compliance``: a :class:`Compliance` (it
+    can be changed between ticks too).
     ``gravity_compensation``: add g(theta) at the measured pose;
     ``friction_compensation``: add the design's friction law at the
     estimated rates (so that the damping is the compliance's).  Other
@@ -212,8 +216,6 @@ class RCCController(Controller):
 
     def __init__(self, design: Design, target, compliance: Compliance = Compliance(), *,
                  gravity_compensation: bool = True, friction_compensation: bool = True, **kw):
-        if not isinstance(compliance, Compliance):
-            raise InvalidInput(f"compliance must be a controllers.Compliance, got {type(compliance).__name__}")
         self.compliance = compliance
         self.gravity_compensation = bool(gravity_compensation)
         self.friction_compensation = bool(friction_compensation)
@@ -221,9 +223,22 @@ class RCCController(Controller):
         super().__init__(design, **kw)
 
     @property
+    def compliance(self) -> Compliance:
+        """The :class:`Compliance` the law applies."""
+        return self._compliance
+
+    @compliance.setter
+    def compliance(self, value: Compliance) -> None:
+        if not isinstance(value, Compliance):
+            raise InvalidInput(f"compliance must be a controllers.Compliance, got {type(value).__name__}")
+        self._compliance = value
+        self._centre = value.centre                  # the controller's own copy, read each tick without copying
+
+    @property
     def target(self):
-        """The target: a pose, or a trajectory."""
-        return self._target
+        """The target: a pose (a copy of the controller's), or the trajectory."""
+        t = self._target
+        return t if hasattr(t, "sample") else t.copy()
 
     @target.setter
     def target(self, value) -> None:
@@ -235,22 +250,23 @@ class RCCController(Controller):
         self.impedance_wrench = np.zeros(6)
 
     def target_at(self, t: float):
-        """(pose, twist) of the target at time ``t``."""
+        """(pose, twist) of the target at time ``t`` (s): new objects, the
+        caller's to keep or change."""
         if hasattr(self._target, "sample"):
             pose, twist, _ = self._target.sample(t)
-            return pose, np.asarray(twist, dtype=float)
-        return self._target, np.zeros(6)
+            return pose, np.array(twist, dtype=float)
+        return self._target.copy(), np.zeros(6)
 
     def control(self, s: TickState) -> Demand:
-        c = self.compliance
-        target, target_twist = self.target_at(s.t)
-        e_t, e_r = compliance_errors(s.pose, target, c.centre)
-        Rc = s.pose.rotation @ c.centre.rotation
-        d = s.pose.rotation @ c.centre.translation                    # P -> centre, base axes
+        c, centre = self._compliance, self._centre
+        target, target_twist = self.target_at(s.t)                    # ours: handed out as desired_pose
+        e_t, e_r = compliance_errors(s.pose, target, centre)
+        Rc = s.pose.rotation @ centre.rotation
+        d = s.pose.rotation @ centre.translation                      # P -> centre, base axes
         v, w = s.twist[:3], s.twist[3:]
         if c.damping_at == "centre":
             vc = v + _cross(w, d)                                     # velocity of the centre
-            vcd = target_twist[:3] + _cross(target_twist[3:], target.rotation @ c.centre.translation)
+            vcd = target_twist[:3] + _cross(target_twist[3:], target.rotation @ centre.translation)
         else:
             vc, vcd = v, target_twist[:3]                             # velocity of P
         kt, kr = c.stiffness
