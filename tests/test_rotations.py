@@ -6,6 +6,7 @@ import pytest
 
 from urs6_pin import InvalidInput
 from urs6_pin.rotations import (
+    check_rotation,
     quaternion_to_rotation,
     rotation_exp,
     rotation_log,
@@ -13,6 +14,7 @@ from urs6_pin.rotations import (
     rotation_to_tilt_torsion,
     roty,
     rotz,
+    rpy_to_rotation,
     tilt_torsion_to_rotation,
 )
 
@@ -77,3 +79,36 @@ def test_bad_quaternion_raises():
         quaternion_to_rotation([0, 0, 0, 2.0])
     with pytest.raises(InvalidInput):
         quaternion_to_rotation([0, 0, 1.0])
+
+
+@pytest.mark.parametrize("args, name", [
+    (("a", 0.0, 0.0), "azimuth"),
+    ((0.0, None, 0.0), "tilt"),
+    ((0.0, 0.1, [0.2, "x"]), "torsion"),
+    ((0.0, math.nan, 0.0), "tilt"),
+    ((0.0, 0.0, [0.1, math.inf]), "torsion"),
+])
+def test_tilt_torsion_refuses_what_is_not_angles_naming_the_argument(args, name):
+    """Not a number, NaN or inf in one argument: InvalidInput naming it (a
+    bare ValueError, or NaN rotations, before); shapes that do not broadcast
+    are named with their shapes; what is accepted is unchanged."""
+    with pytest.raises(InvalidInput, match=rf"^{name} "):
+        tilt_torsion_to_rotation(*args)
+
+
+def test_tilt_torsion_shapes_and_the_other_constructors_refuse_bad_angles():
+    with pytest.raises(InvalidInput, match=r"tilt \(2,\), torsion \(3,\)"):
+        tilt_torsion_to_rotation(0.0, [0.1, 0.2], [0.1, 0.2, 0.3])
+    R = tilt_torsion_to_rotation([0.1, 0.2], 0.3, [[0.0, 0.5]])
+    assert R.shape == (1, 2, 3, 3)
+    assert np.allclose(R[0, 1], rotz(0.2) @ roty(0.3) @ rotz(0.5 - 0.2), atol=1e-15)
+    for call, name in ((lambda: rotz("q"), "angle"), (lambda: rpy_to_rotation(0.0, "x", 0.0), "pitch"),
+                       (lambda: rpy_to_rotation(0.0, 0.0, [1.0, 2.0]), "yaw"),
+                       (lambda: check_rotation("R"), "rotation"),
+                       (lambda: rotation_to_tilt_torsion("R"), "R"),
+                       (lambda: rotation_to_tilt_torsion(np.full((3, 3), np.nan)), "R"),
+                       (lambda: rotation_exp("w"), "rotation vector"),
+                       (lambda: quaternion_to_rotation("q"), "quaternion")):
+        with pytest.raises(InvalidInput, match=rf"^{name} "):
+            call()
+    assert np.allclose(rpy_to_rotation(0.1, 0.2, 0.3), pin.rpy.rpyToMatrix(0.1, 0.2, 0.3), atol=0)

@@ -26,13 +26,31 @@ __all__ = [
 ]
 
 ORTHONORMAL_TOL = 1e-9
+"""The package's one orthonormality tolerance: ``max |R^T R - I|`` of an
+accepted rotation (here and in :mod:`urs6_pin.inputs`' pose validator)."""
+
+
+def _floats(x, name: str, what: str) -> np.ndarray:
+    """``x`` as a float array, or InvalidInput naming it and saying ``what`` it should be."""
+    try:
+        return np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be {what}, got {x!r}") from None
+
+
+def _angles(x, name: str) -> np.ndarray:
+    """``x`` as a float array of finite angles (rad), or InvalidInput naming it."""
+    a = _floats(x, name, "an angle in rad (a number or an array of numbers)")
+    if not np.isfinite(a).all():
+        raise InvalidInput(f"{name} contains NaN or inf: {x!r}")
+    return a
 
 
 def check_rotation(R, name: str = "rotation") -> np.ndarray:
     """Return ``R`` as a float (3, 3) array, or raise :class:`InvalidInput`
     if it is not finite, not orthonormal to ``ORTHONORMAL_TOL`` or a
     reflection."""
-    R = np.asarray(R, dtype=float)
+    R = _floats(R, name, "a 3x3 rotation matrix")
     if R.shape != (3, 3):
         raise InvalidInput(f"{name} must be 3x3, got shape {R.shape}")
     if not np.isfinite(R).all():
@@ -53,7 +71,7 @@ def rotation_to_quaternion(R) -> np.ndarray:
 
 def quaternion_to_rotation(q) -> np.ndarray:
     """Rotation matrix of a quaternion ``[x, y, z, w]``; it must be unit to 1e-6."""
-    q = np.asarray(q, dtype=float)
+    q = _floats(q, "quaternion", "4 finite numbers [x, y, z, w]")
     if q.shape != (4,) or not np.isfinite(q).all():
         raise InvalidInput(f"quaternion must be 4 finite numbers [x, y, z, w], got {q!r}")
     n = np.linalg.norm(q)
@@ -70,14 +88,14 @@ def rotation_log(R) -> np.ndarray:
 
 def rotation_exp(w) -> np.ndarray:
     """Rotation matrix ``exp([w]x)`` of a rotation vector ``w`` (rad)."""
-    w = np.asarray(w, dtype=float)
+    w = _floats(w, "rotation vector", "3 finite numbers (rad)")
     if w.shape != (3,) or not np.isfinite(w).all():
         raise InvalidInput(f"rotation vector must be 3 finite numbers, got {w!r}")
     return pin.exp3(w)
 
 
-def _rot(axis: int, angle) -> np.ndarray:
-    angle = np.asarray(angle, dtype=float)
+def _rot(axis: int, angle, name: str = "angle") -> np.ndarray:
+    angle = _angles(angle, name)
     c, s = np.cos(angle), np.sin(angle)
     R = np.zeros(angle.shape + (3, 3))
     i, j = [(1, 2), (2, 0), (0, 1)][axis]
@@ -100,8 +118,14 @@ def roty(angle) -> np.ndarray:
 
 
 def rpy_to_rotation(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """URDF convention: ``R = Rz(yaw) Ry(pitch) Rx(roll)`` (rad)."""
-    return pin.rpy.rpyToMatrix(float(roll), float(pitch), float(yaw))
+    """URDF convention: ``R = Rz(yaw) Ry(pitch) Rx(roll)`` (rad, three finite numbers)."""
+    angles = []
+    for name, x in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
+        a = _angles(x, name)
+        if a.ndim != 0:
+            raise InvalidInput(f"{name} must be one angle in rad, got {x!r}")
+        angles.append(float(a))
+    return pin.rpy.rpyToMatrix(*angles)
 
 
 def tilt_torsion_to_rotation(azimuth, tilt, torsion) -> np.ndarray:
@@ -111,9 +135,17 @@ def tilt_torsion_to_rotation(azimuth, tilt, torsion) -> np.ndarray:
     inputs, result shape ``broadcast_shape + (3, 3)``.  The tilt is the angle
     between the platform z axis and the reference z axis, the azimuth the
     direction in which it tilts, the torsion the rotation about the tilted axis.
+    Raises :class:`InvalidInput` naming the argument that is not finite
+    numbers, or the shapes that do not broadcast.
     """
-    azimuth, tilt, torsion = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (azimuth, tilt, torsion)))
-    return rotz(azimuth) @ roty(tilt) @ rotz(torsion - azimuth)
+    args = {"azimuth": azimuth, "tilt": tilt, "torsion": torsion}
+    arrays = [_angles(x, name) for name, x in args.items()]
+    try:
+        azimuth, tilt, torsion = np.broadcast_arrays(*arrays)
+    except ValueError:
+        raise InvalidInput("azimuth, tilt and torsion must broadcast to one shape, got shapes "
+                           + ", ".join(f"{n} {a.shape}" for n, a in zip(args, arrays))) from None
+    return _rot(2, azimuth) @ _rot(1, tilt) @ _rot(2, torsion - azimuth)
 
 
 def rotation_to_tilt_torsion(R):
@@ -124,9 +156,14 @@ def rotation_to_tilt_torsion(R):
     as 0 (the torsion is then the rotation about z).  At tilt = pi the
     decomposition is singular; a valid (azimuth, torsion) pair is returned.
     """
-    R = np.asarray(R, dtype=float)
+    try:
+        R = np.asarray(R, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"R must be rotation matrices (..., 3, 3), got {R!r}") from None
     if R.shape[-2:] != (3, 3):
-        raise InvalidInput(f"expected (..., 3, 3) rotations, got shape {R.shape}")
+        raise InvalidInput(f"R must be rotation matrices (..., 3, 3), got shape {R.shape}")
+    if not np.isfinite(R).all():
+        raise InvalidInput("R contains NaN or inf")
     sin_tilt = np.hypot(R[..., 0, 2], R[..., 1, 2])
     tilt = np.arctan2(sin_tilt, R[..., 2, 2])
     tilted = sin_tilt > 1e-12
