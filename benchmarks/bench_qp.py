@@ -11,7 +11,8 @@ precomputed, passed with ``jacobians=``, as a controller does):
   and (when on) the 15 N collaborative force limits bind, a QP every tick.
 
 Per backend (DAQP, OSQP, ProxQP, persistent and warm-started) the whole
-``solve_wrench`` call is timed, then the backend's ``solve`` alone on the
+tick of the layer is timed (``solve_wrench`` and ``applied``, the commit of
+the torques), then the backend's ``solve`` alone on the
 recorded binding problems (warm, in sequence), then the baseline on the same
 problems: ``qpsolvers.solve_qp(P, q, G, h, lb=, ub=, solver=...)`` with the
 same tolerances, set up every call.  Medians and 99th percentiles in us; the
@@ -37,7 +38,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # the code next t
 
 import controllers as ctl  # noqa: E402
 import urs6_pin  # noqa: E402
-from controllers.qp import make_backend  # noqa: E402
+from controllers.qp import TorqueQPStatus, make_backend  # noqa: E402
 
 BACKENDS = ("daqp", "osqp", "proxqp")
 #: the persistent backends' default tolerances, given to the one-shot baseline too
@@ -78,7 +79,7 @@ def stats(ts):
 
 
 def run_ticks(qp, jac, wrenches, record=None):
-    """Time every solve_wrench call (s); optionally record the QP problems."""
+    """Time every tick, solve_wrench and applied (s); count the statuses; optionally record the QP problems."""
     if record is not None:
         solve = qp.backend.solve
 
@@ -91,9 +92,9 @@ def run_ticks(qp, jac, wrenches, record=None):
     for (Kd, J), w in zip(jac, wrenches, strict=True):
         t0 = clock()
         r = qp.solve_wrench(w, None, None, None, jacobians=(Kd, J))
+        qp.applied(r.torques)
         ts.append(clock() - t0)
-        key = r.status.split(":")[0]
-        statuses[key] = statuses.get(key, 0) + 1
+        statuses[r.status] = statuses.get(r.status, 0) + 1
     if record is not None:
         qp.backend.solve = solve
     return ts, statuses
@@ -142,7 +143,7 @@ def main(argv=None):
         for name in BACKENDS:
             qp = ctl.TorqueQP(design, solver=name, force_limit=force_limit, time_budget=math.inf)
             t_easy, s_easy = run_ticks(qp, jac, easy)
-            assert s_easy == {"unconstrained": n}, s_easy
+            assert s_easy == {TorqueQPStatus.UNCONSTRAINED: n}, s_easy
             qp.reset()
             rec = [] if name == "daqp" else None
             t_hard, s_hard = run_ticks(qp, jac, hard, rec)
@@ -156,8 +157,8 @@ def main(argv=None):
             (e50, e99), (h50, h99), (a50, a99), (o50, o99) = map(stats, (t_easy, t_hard, t_alone, t_shot))
             print(f"| {name} | {e50:.1f} (p99 {e99:.0f}) | {h50:.1f} (p99 {h99:.0f}) | {a50:.1f} (p99 {a99:.0f}) "
                   f"| {o50:.1f} (p99 {o99:.0f}) | {o50 / a50:.1f}x | {diff:.1e} |")
-            if s_hard.get("optimal", 0) < 0.9 * n:
-                print(f"  ({name}: statuses {s_hard})")
+            if s_hard.get(TorqueQPStatus.OPTIMAL, 0) < 0.9 * n:
+                print(f"  ({name}: statuses {({k.value: v for k, v in s_hard.items()})})")
     print(f"\nload average at the end: {os.getloadavg()[0]:.2f}")
 
 

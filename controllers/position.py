@@ -38,10 +38,10 @@ class JointGains:
     integral_limit: float = 0.2
 
     def __post_init__(self):
-        for name in ("kp", "kd", "ki", "integral_limit"):
-            v = getattr(self, name)
-            if not (np.isfinite(v) and v >= 0):
-                raise InvalidInput(f"JointGains.{name} must be finite and >= 0, got {v!r}")
+        from urs6_pin.inputs import finite_number
+        for name in ("kp", "kd", "ki", "integral_limit"):        # InvalidInput naming the gain, kept as a float
+            object.__setattr__(self, name, finite_number(getattr(self, name), f"JointGains.{name}",
+                                                         nonnegative=True))
 
 
 class PositionController(Controller):

@@ -1,6 +1,8 @@
 """The QP limit layer (controllers.qp): limits are never exceeded, the demand
 passes unchanged when nothing binds, the backends agree, the wrench objective
-keeps direction, the i^2 t budget behaves as a drive's, the fallback is safe.
+keeps direction, the i^2 t budget behaves as a drive's, the fallback is safe;
+solving changes no state (only ``applied`` does), ``build_*`` is the QP the
+tick solves, limits can be passed in.
 
 Every limit is checked here independently of the package: currents and force
 norms are recomputed from the torques and the jacobians, the i^2 t integrals
@@ -12,6 +14,7 @@ import warnings
 import numpy as np
 import pinocchio as pin
 import pytest
+import qpsolvers
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -20,9 +23,16 @@ import urs6_pin
 from controllers.qp import (
     Backend,
     BackendResult,
+    Bounds,
+    ForceLimit,
+    Limit,
+    ThermalLimit,
     TickData,
+    TorqueQPStatus,
+    TorqueRateLimit,
     WrenchTracking,
     covering_angle,
+    default_limits,
     geodesic_directions,
     make_backend,
     stack_objectives,
@@ -52,6 +62,15 @@ def pose_jacobians(design, rng):
     theta = urs6_pin.inverse_kinematics(design, pose)
     K, J = urs6_pin.jacobians(design, pose, theta)
     return pose, theta, (np.diag(K).copy(), J)
+
+
+UNCONSTRAINED, OPTIMAL, FALLBACK = TorqueQPStatus.UNCONSTRAINED, TorqueQPStatus.OPTIMAL, TorqueQPStatus.FALLBACK
+
+
+def tick(qp, r):
+    """One tick of a controller: the answer ``r`` is applied (committed), and returned."""
+    qp.applied(r.torques)
+    return r
 
 
 def actuation_wrench(jac, tau):
@@ -145,11 +164,12 @@ def test_no_limit_is_ever_exceeded(design, seed, objective, force_limit, voltage
             r = qp.solve_wrench(demand, None, None, theta_dot, jacobians=jac)
         else:
             r = qp.solve_wrench(demand, pose, theta, theta_dot)
+        qp.applied(r.torques)
         check_tick(design, r, prev, dt=1e-3, jac=jac, force_limit=force_limit, theta_dot=theta_dot,
                    voltage=voltage, rate_step=step, budgets=budgets)
         if r.rate_relaxed:   # the fold-back is slower than the rate: only voltage, or force after clipping
             assert voltage or force_limit, "only the voltage and force limits may move past the previous torques"
-        assert not r.fallback, r.status
+        assert not r.fallback, r.reason
         prev = r.torques
 
 
@@ -162,11 +182,11 @@ def test_nothing_binds_gives_the_unconstrained_answer(design, seed, force_limit)
     qp = ctl.TorqueQP(design, torque_rate=math.inf, force_limit=force_limit)
     tau_d = rng.uniform(-0.4, 0.4, 6)
     r = qp.solve_torques(tau_d, np.zeros(6), jacobians=jac)
-    assert r.status == "unconstrained" and not r.fallback and not r.saturated.any() and r.active == ()
+    assert r.status is UNCONSTRAINED and not r.fallback and not r.saturated.any() and r.active == ()
     assert np.array_equal(r.torques, tau_d)
     w = np.concatenate([rng.normal(size=3) * 2.0, rng.normal(size=3) * 0.02])
     r = qp.solve_wrench(w, pose, theta, np.zeros(6))
-    assert r.status == "unconstrained"
+    assert r.status is UNCONSTRAINED and r.reason == ""
     np.testing.assert_allclose(r.torques, demand_torques(*jac, w), rtol=0, atol=1e-9)
     np.testing.assert_allclose(actuation_wrench(jac, r.torques), w, rtol=0, atol=1e-9)
 
@@ -212,10 +232,10 @@ def test_backends_agree_on_binding_problems(design, seed, objective, force_limit
         out = []
         for dmd in demands:
             if objective == "torque":
-                r = qp.solve_torques(dmd, np.zeros(6), jacobians=jac)
+                r = tick(qp, qp.solve_torques(dmd, np.zeros(6), jacobians=jac))
             else:
-                r = qp.solve_wrench(dmd, None, None, np.zeros(6), jacobians=jac)
-            assert r.status in ("optimal", "unconstrained"), (solver, r.status)
+                r = tick(qp, qp.solve_wrench(dmd, None, None, np.zeros(6), jacobians=jac))
+            assert r.status in (OPTIMAL, UNCONSTRAINED), (solver, r.status, r.reason)
             out.append(r.torques)
         answers[solver] = np.array(out)
     ref = answers["daqp"]
@@ -243,7 +263,7 @@ def test_wrench_objective_keeps_direction_better_than_clipping(design):
         n += 1
         qp.reset()
         r = qp.solve_wrench(w, None, None, np.zeros(6), jacobians=jac)
-        assert r.status == "optimal" and "motor" in r.active and r.saturated.any()
+        assert r.status is OPTIMAL and "motor" in r.active and r.saturated.any()
         w_qp = actuation_wrench(jac, r.torques)
         w_clip = actuation_wrench(jac, np.clip(tau_u, -peak, peak))
 
@@ -273,7 +293,7 @@ def test_thermal_budget_peak_lasts_about_t_peak_then_continuous(design):
     tau = []
     prev = np.zeros(6)
     for k in range(int(4.0 / dt)):
-        r = qp.solve_torques(demand)
+        r = tick(qp, qp.solve_torques(demand))
         check_tick(design, r, prev, dt=dt, rate_step=qp.rate.step, budgets=(budget,))
         assert ("rate" if k < 4 else "motor") in r.active and r.saturated.all() and not r.fallback
         prev = r.torques
@@ -288,15 +308,15 @@ def test_thermal_budget_peak_lasts_about_t_peak_then_continuous(design):
     assert tau[-1] == pytest.approx(mot.continuous_torque, abs=1e-3)       # continuous after ~2 t_peak
     assert budget.e.max() >= 0.999 * budget.limit                          # the whole budget was usable
     for _ in range(5000):                                                  # continuous torque: indefinitely
-        r = qp.solve_torques(np.full(6, mot.continuous_torque))
-        assert r.status == "unconstrained"
+        r = tick(qp, qp.solve_torques(np.full(6, mot.continuous_torque)))
+        assert r.status is UNCONSTRAINED
         check_tick(design, r, prev, dt=dt, rate_step=qp.rate.step, budgets=(budget,))
         prev = r.torques
     for _ in range(1100):                                                  # 1.1 s at zero: 0.1 budget back
-        r = qp.solve_torques(np.zeros(6))
+        r = tick(qp, qp.solve_torques(np.zeros(6)))
         budget.add(r.currents, dt)
     for _ in range(10):
-        r = qp.solve_torques(demand)
+        r = tick(qp, qp.solve_torques(demand))
     assert np.all(r.torques == mot.peak_torque)
     qp.reset()
     assert qp.motor_thermal.energy.max() == 0.0 and np.all(qp.previous_torques == 0)
@@ -346,16 +366,16 @@ def test_fallback_respects_every_limit(design, seed, mode, objective, force_limi
     for _ in range(20):
         if objective == "torque":
             tau_u = rng.normal(size=6) * 5.0
-            r = qp.solve_torques(tau_u, jacobians=jac)
+            r = tick(qp, qp.solve_torques(tau_u, jacobians=jac))
         else:
             w = np.concatenate([rng.normal(size=3) * 80.0, rng.normal(size=3)])
-            r = qp.solve_wrench(w, jacobians=jac)
+            r = tick(qp, qp.solve_wrench(w, jacobians=jac))
             tau_u = demand_torques(*jac, w)
         check_tick(design, r, prev, dt=1e-3, jac=jac, force_limit=force_limit, rate_step=qp.rate.step,
                    budgets=budgets)
-        if r.status != "unconstrained":
-            assert r.fallback and r.status.startswith("fallback")
-        if r.status != "unconstrained" and not short_peak:
+        if r.status is not UNCONSTRAINED:
+            assert r.fallback and r.status is FALLBACK and r.reason
+        if r.status is not UNCONSTRAINED and not short_peak:
             # on the segment from the previous torques towards the demand, as far as a limit allows
             d = tau_u - prev
             s = float(d @ (r.torques - prev) / (d @ d))
@@ -369,10 +389,10 @@ def test_late_answers_fall_back(design):
     """Every answer is later than 1 ps; DAQP's own time limit is lifted so the
     late check, not the solver, refuses it."""
     qp = ctl.TorqueQP(design, time_budget=1e-12, solver_options=dict(time_limit=10.0))
-    r = qp.solve_torques(np.full(6, 0.3))
-    assert r.status == "unconstrained"
+    r = tick(qp, qp.solve_torques(np.full(6, 0.3)))
+    assert r.status is UNCONSTRAINED
     r = qp.solve_torques(np.full(6, 5.0))
-    assert r.fallback and r.status == "fallback: late"
+    assert r.fallback and r.status is FALLBACK and r.reason == "late"
     assert np.allclose(r.torques, 0.3 + qp.rate.step)
 
 
@@ -386,7 +406,7 @@ def test_rate_limit_yields_to_a_moved_hard_limit(design):
     _, _, jac_a = pose_jacobians(design, rng)
     w = np.array([0.0, 0.0, 60.0, 0.0, 0.0, 0.0])
     for _ in range(200):
-        r = qp.solve_wrench(w, jacobians=jac_a)
+        r = tick(qp, qp.solve_wrench(w, jacobians=jac_a))
     assert "force" in r.active and not r.rate_relaxed
     prev = r.torques
     n, h = qp.force.directions, qp.force.h
@@ -402,8 +422,8 @@ def test_voltage_limit_uses_theta_dot(design):
     qp = ctl.TorqueQP(design, bus_voltage=V_BUS, winding_resistance=R_WINDING)
     kt = design.motor.torque_constant
     for _ in range(5):
-        r = qp.solve_torques(np.full(6, 2.0), np.zeros(6))
-    assert r.status == "unconstrained"
+        r = tick(qp, qp.solve_torques(np.full(6, 2.0), np.zeros(6)))
+    assert r.status is UNCONSTRAINED
     theta_dot = np.array([0, 100, 200, 300, 400, -100.0])
     r = qp.solve_torques(np.full(6, 2.0), theta_dot)
     allowed = np.maximum(V_BUS - kt * np.abs(theta_dot), 0) / R_WINDING * kt
@@ -460,6 +480,7 @@ def test_result_owns_its_arrays(design):
     tau = np.full(6, 0.2)
     r = qp.solve_torques(tau)
     tau[:] = 9.0
+    qp.applied(r.torques)
     r.torques[:] = 9.0
     assert np.all(qp.previous_torques == 0.2)
 
@@ -478,4 +499,128 @@ def test_no_warnings_on_the_default_path(design):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         for k in range(50):
-            qp.solve_torques(np.full(6, 3.0 * (-1) ** (k // 10)))
+            tick(qp, qp.solve_torques(np.full(6, 3.0 * (-1) ** (k // 10))))
+
+
+# ------------------------------------------------ solving is pure; applied commits
+def test_a_solve_changes_no_state_and_applied_commits_the_tick(design):
+    """Hot motors (short budgets) under a demand the rate and the fold-back
+    limit: two solves in a row without applied give the same answer; the
+    previous torques and the i^2 t budgets move only on applied, by what was
+    applied (the budget integrated here independently)."""
+    dt, tp, fb = 1e-3, 0.02, 0.5
+    qp = ctl.TorqueQP(design, motor_peak_time=tp, drive_peak_time=tp, foldback=fb, time_budget=math.inf)
+    mot, kt = design.motor, design.motor.torque_constant
+    budget = Budget(mot.continuous_torque / kt, mot.peak_torque / kt, tp)
+    demand = np.full(6, 10.0)
+    for k in range(30):                      # up to the peak (5 rate steps), 10 ticks there, then the fold-back
+        r = qp.solve_torques(demand)
+        again = qp.solve_torques(demand)
+        assert np.array_equal(r.torques, again.torques) and r.status is again.status is OPTIMAL
+        energy, prev = qp.motor_thermal.energy.copy(), qp.previous_torques
+        assert np.array_equal(qp.motor_thermal.energy, energy) and np.array_equal(qp.previous_torques, prev)
+        qp.applied(r.torques)
+        budget.add(r.currents, dt)
+        np.testing.assert_allclose(qp.motor_thermal.energy, budget.e, rtol=1e-12, atol=1e-15)
+        assert np.array_equal(qp.previous_torques, r.torques)
+        if k >= 5:
+            assert budget.e.min() > 0                       # the budget is being used: the solve reads it
+    assert 1.0 < r.torques[0] < mot.peak_torque             # folding back: the state did reach the answer
+    # applying something else than the answer: that is what counts
+    qp.applied(np.zeros(6))
+    assert np.array_equal(qp.previous_torques, np.zeros(6))
+    r0 = qp.solve_torques(demand)
+    np.testing.assert_allclose(r0.torques, qp.rate.step, rtol=1e-12)      # one rate step from zero
+    with pytest.raises(urs6_pin.InvalidInput, match="torques"):
+        qp.applied(np.full(5, 0.1))
+    with pytest.raises(urs6_pin.InvalidInput, match="finite"):
+        qp.applied(np.full(6, np.nan))
+
+
+def test_the_readme_snippet_inspects_without_using_up_anything(design):
+    """The README's call, twice: the 15 N force limit binds before the first
+    rate step from zero, both times, and nothing was committed."""
+    qp = ctl.TorqueQP(design, solver="daqp", force_limit=15.0)
+    jac = urs6_pin.jacobians_diag(design, design.home)
+    a = qp.solve_torques(np.full(6, 4.0), np.zeros(6), jacobians=jac)
+    b = qp.solve_torques(np.full(6, 4.0), np.zeros(6), jacobians=jac)
+    assert a.active == ("force",) and np.array_equal(a.torques, b.torques)
+    F = actuation_wrench(jac, a.torques)[:3]
+    assert np.linalg.norm(F) <= 15.0 * (1 + 1e-9) and np.abs(a.torques).max() < qp.rate.step
+    assert np.all(qp.previous_torques == 0) and qp.motor_thermal.energy.max() == 0
+
+
+@pytest.mark.parametrize("objective", ["torque", "wrench"])
+@pytest.mark.parametrize("solver", ["daqp", "proxqp"])
+def test_build_is_the_qp_the_tick_solves(design, objective, solver):
+    """A binding tick (force limit and rate interval about applied torques):
+    the problem build_* returns, solved by qpsolvers.solve_problem, gives the
+    torques solve_* returns; its bounds hold the rate interval about the
+    previous torques (checked against them here) and it changes no state."""
+    rng = np.random.default_rng(21)
+    _, _, jac = pose_jacobians(design, rng)
+    qp = ctl.TorqueQP(design, force_limit=12.0, time_budget=math.inf)
+    prev = np.array([0.3, -0.2, 0.1, 0.25, -0.3, 0.05])
+    qp.applied(prev)
+    if objective == "torque":
+        demand = np.array([2.0, -1.5, 1.0, 2.0, -2.0, 0.5])
+        r = qp.solve_torques(demand, jacobians=jac)
+        problem = qp.build_torques(demand, jacobians=jac)
+    else:
+        demand = np.array([60.0, -20.0, 40.0, 0.2, -0.1, 0.3])
+        r = qp.solve_wrench(demand, jacobians=jac)
+        problem = qp.build_wrench(demand, jacobians=jac)
+    assert r.status is OPTIMAL and "force" in r.active
+    assert isinstance(problem, qpsolvers.Problem)
+    assert (problem.lb >= prev - qp.rate.step - 1e-15).all() and (problem.ub <= prev + qp.rate.step + 1e-15).all()
+    assert np.array_equal(problem.lb, np.maximum(-design.motor.peak_torque, prev - qp.rate.step))
+    assert problem.G.shape == (42, 6) and (problem.h > 0).all()
+    sol = qpsolvers.solve_problem(problem, solver=solver, **ctl.qp.solvers.QPSOLVERS_OPTIONS[solver])
+    assert sol.found
+    np.testing.assert_allclose(sol.x, r.torques, rtol=0, atol=1e-6)
+    F = actuation_wrench(jac, sol.x)[:3]
+    assert np.linalg.norm(F) <= 12.0 * (1 + 1e-6)
+    assert np.array_equal(qp.previous_torques, prev)
+
+
+# ------------------------------------------------ limits passed in
+class MotorZeroBox(Limit):
+    """A new limit as a small class: motor 0 within +-0.3 Nm."""
+    name = "motor 0 box"
+
+    def bounds(self, tick):
+        lb, ub = np.full(6, -np.inf), np.full(6, np.inf)
+        lb[0], ub[0] = -0.3, 0.3
+        return Bounds(lb, ub)
+
+
+def test_limits_can_be_passed_in(design):
+    """limits=default_limits(...) is the default; a set without the rate
+    limit jumps at once; a new Limit class is honoured and reported;
+    keywords and limits= together, a duplicate name, a limit built for
+    another dt or a non-Limit are errors naming the problem."""
+    rng = np.random.default_rng(4)
+    _, _, jac = pose_jacobians(design, rng)
+    demand = np.array([2.0, -1.0, 0.5, 1.5, -2.0, 0.7])
+    a = ctl.TorqueQP(design, force_limit=15.0, time_budget=math.inf)
+    b = ctl.TorqueQP(design, limits=default_limits(design, force_limit=15.0), time_budget=math.inf)
+    assert [type(x) for x in b.limits] == [ThermalLimit, ThermalLimit, ForceLimit, TorqueRateLimit]
+    for _ in range(5):
+        ra, rb = tick(a, a.solve_torques(demand, jacobians=jac)), tick(b, b.solve_torques(demand, jacobians=jac))
+        assert np.array_equal(ra.torques, rb.torques) and ra.active == rb.active
+    kt = design.motor.torque_constant
+    no_rate = ctl.TorqueQP(design, limits=[ThermalLimit("motor", 1.0, 2.5, 2.0, kt, 1e-3), MotorZeroBox()])
+    assert no_rate.rate is None and no_rate.force is None and no_rate.drive_thermal is None
+    r = no_rate.solve_torques(demand)                       # from zero, no rate limit: all at once
+    np.testing.assert_array_equal(r.torques, np.r_[0.3, demand[1:]])
+    assert r.active == ("motor 0 box",) and r.saturated[0] and not r.saturated[1:].any()
+    with pytest.raises(urs6_pin.InvalidInput, match="not both.*force_limit"):
+        ctl.TorqueQP(design, limits=default_limits(design), force_limit=10.0)
+    with pytest.raises(urs6_pin.InvalidInput, match="two limits are named 'motor'"):
+        ctl.TorqueQP(design, limits=default_limits(design)[:1] * 2)
+    with pytest.raises(urs6_pin.InvalidInput, match="'rate' limit was built for dt = 0.002 s.*dt = 0.001 s"):
+        ctl.TorqueQP(design, limits=[TorqueRateLimit(500.0, 2e-3)])
+    with pytest.raises(urs6_pin.InvalidInput, match="Limit objects"):
+        ctl.TorqueQP(design, limits=[(-1.0, 1.0)])
+    with pytest.raises(urs6_pin.InvalidInput, match="force limit needs the platform's jacobians"):
+        ctl.TorqueQP(design, limits=[ForceLimit(10.0)]).solve_torques(np.zeros(6))

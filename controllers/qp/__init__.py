@@ -2,15 +2,19 @@
 what the control law wants into what the motors may do.
 
     import controllers as ctl
-    qp = ctl.TorqueQP(design, solver="daqp")            # "osqp", "proxqp", "qpsolvers:<name>"
-    r = qp.solve_torques(tau_desired, theta_dot)        # r.torques, r.currents, r.saturated, r.fallback
+    qp = ctl.TorqueQP(design, solver="daqp")            # "osqp", "proxqp", "qpsolvers:<name>"; limits=[...]
+    r = qp.solve_torques(tau_desired, theta_dot)        # r.torques, r.currents, r.saturated, r.status
     r = qp.solve_wrench(wrench_desired, pose, theta, theta_dot)   # or jacobians=(K_diag, J)
+    qp.applied(r.torques)                               # the tick's torques were applied: budgets, rate memory
+    problem = qp.build_wrench(wrench_desired, jacobians=(K_diag, J))   # the QP itself: a qpsolvers.Problem
 
 Composed the way mink and pink are: objectives (:mod:`.objectives`) each
 return ``(H, c)``, limits (:mod:`.limits`) each return bounds or ``(G, h)``,
 one function stacks each kind, backends (:mod:`.solvers`) share one signature,
 and :class:`TorqueQP` (:mod:`.torque_qp`) runs the tick.  A new limit is a
-new small :class:`~.limits.Limit` class.
+new small :class:`~.limits.Limit` class, passed in with the others
+(``TorqueQP(design, limits=[...])``; :func:`~.limits.default_limits` builds the
+default set).
 
 Conventions
     Torques ``tau`` (6,) Nm, legs 0..5; currents ``i = tau / kt`` (A).  The
@@ -127,10 +131,14 @@ Fallback
     answer (<= 1e-6) is repaired the same way.
 
 State
-    Previous torques, the two i^2 t budgets (``qp.motor_thermal.energy``,
-    ``qp.drive_thermal.energy``, A^2 s) and the backend's warm start live in
-    the TorqueQP; ``reset()`` clears them.  Each call is one tick of ``dt``
-    (default 1e-3 s) whose torques are assumed applied.
+    The torques last applied, the two i^2 t budgets
+    (``qp.motor_thermal.energy``, ``qp.drive_thermal.energy``, A^2 s) and the
+    backend's warm start live in the TorqueQP; ``reset()`` clears them.
+    Solving reads that state and never changes it (bar the warm start):
+    ``qp.applied(torques)`` commits a tick, with the torques actually applied
+    for ``dt`` (default 1e-3 s); the controllers call it after commanding
+    them.  ``r.status`` is a :class:`~.torque_qp.TorqueQPStatus`
+    (UNCONSTRAINED, OPTIMAL, FALLBACK; ``r.reason`` says why it fell back).
 """
 from .feasibility import is_feasible, largest_step, scaled_saturation, violation
 from .limits import (
@@ -143,6 +151,7 @@ from .limits import (
                      VoltageLimit,
                      binding,
                      covering_angle,
+                     default_limits,
                      geodesic_directions,
                      stack_limits,
 )
@@ -157,12 +166,12 @@ from .solvers import (
                      QpsolversBackend,
                      make_backend,
 )
-from .torque_qp import TickData, TorqueQP, TorqueQPResult
+from .torque_qp import TickData, TorqueQP, TorqueQPResult, TorqueQPStatus
 
-__all__ = ["TorqueQP", "TorqueQPResult", "TickData",
+__all__ = ["TorqueQP", "TorqueQPResult", "TorqueQPStatus", "TickData",
            "Objective", "TorqueTracking", "WrenchTracking", "condition", "stack_objectives", "wrench_torques",
            "Limit", "Bounds", "Constraint", "ThermalLimit", "TorqueRateLimit", "VoltageLimit", "ForceLimit",
-           "stack_limits", "binding", "geodesic_directions", "covering_angle",
+           "default_limits", "stack_limits", "binding", "geodesic_directions", "covering_angle",
            "violation", "is_feasible", "largest_step", "scaled_saturation",
            "QPProblem", "BackendResult", "Backend", "DaqpBackend", "OsqpBackend", "ProxqpBackend",
            "QpsolversBackend", "make_backend"]

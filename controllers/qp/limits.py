@@ -6,7 +6,9 @@ A :class:`Limit` answers :meth:`Limit.bounds` (``lb <= tau <= ub``, a
 :class:`Constraint`) for the current tick, mink's ``compute_qp_inequalities``
 pattern; :func:`stack_limits` stacks a list of them.  Stateful limits (the
 i^2 t budgets) are advanced by their owner with the torques actually applied
-(:meth:`Limit.advance`) and cleared by :meth:`Limit.reset`.
+(:meth:`Limit.advance`, which ``TorqueQP.applied`` calls; computing bounds never
+changes a limit) and cleared by :meth:`Limit.reset`.  :func:`default_limits`
+builds the set a ``TorqueQP`` uses unless it is given one.
 
 ``relative`` limits (the torque rate) are expressed about the previous torques
 ``tick.previous`` and must contain ``tick.anchor``, the feasible point the
@@ -24,7 +26,11 @@ from scipy.spatial import ConvexHull
 from urs6_pin.exceptions import InvalidInput
 
 __all__ = ["Bounds", "Constraint", "Limit", "ThermalLimit", "TorqueRateLimit", "VoltageLimit", "ForceLimit",
-           "stack_limits", "binding", "geodesic_directions", "covering_angle"]
+           "default_limits", "stack_limits", "binding", "geodesic_directions", "covering_angle",
+           "DEFAULT_REVERSAL_TIME"]
+
+#: default torque rate: a full reversal -peak -> +peak takes this long (s)
+DEFAULT_REVERSAL_TIME = 0.010
 
 
 class Bounds(NamedTuple):
@@ -47,6 +53,12 @@ class Limit:
     name: str = "limit"
     #: True if the limit is relative to the previous torques (evaluated after the anchor)
     relative: bool = False
+    #: True if the limit reads ``tick.wrench_map`` (the owner then requires the jacobians)
+    needs_jacobians: bool = False
+    #: True if the limit reads ``tick.theta_dot`` (the owner then requires the motor rates)
+    needs_theta_dot: bool = False
+    #: the tick (s) the limit was built for, or None if it does not depend on one; its owner checks it
+    dt: float | None = None
 
     def bounds(self, tick) -> Bounds | None:
         """Per-motor torque bounds for this tick, or None."""
@@ -61,6 +73,10 @@ class Limit:
 
     def reset(self) -> None:
         """Forget any state (a cold start)."""
+
+    def relaxed(self, tick) -> bool:
+        """True if this (relative) limit was widened this tick to hold ``tick.anchor``."""
+        return False
 
 
 class ThermalLimit(Limit):
@@ -108,6 +124,7 @@ class ThermalLimit(Limit):
             raise InvalidInput(f"{name}: need peak_time * foldback >= dt ({tp} s * {f} < {dt} s): the i^2 t "
                                "budget could otherwise be overrun within one tick")
         self.name = name
+        self.dt = float(dt)
         self.continuous_torque, self.peak_torque, self.peak_time, self.foldback = tc, tpk, tp, f
         self.torque_constant = kt
         self.continuous_current, self.peak_current = tc / kt, tpk / kt
@@ -179,11 +196,15 @@ class TorqueRateLimit(Limit):
         if not rate > 0:
             raise InvalidInput(f"torque rate must be positive (math.inf for none), got {rate} Nm/s")
         self.rate = rate
+        self.dt = float(dt)
         self.step = rate * dt                               # Nm per tick
 
     def bounds(self, tick) -> Bounds:
         return Bounds(np.minimum(tick.previous - self.step, tick.anchor),
                       np.maximum(tick.previous + self.step, tick.anchor))
+
+    def relaxed(self, tick) -> bool:
+        return bool((np.abs(tick.anchor - tick.previous) > self.step).any())
 
 
 class VoltageLimit(Limit):
@@ -196,6 +217,7 @@ class VoltageLimit(Limit):
     inductance and the drive's own voltage drop."""
 
     name = "voltage"
+    needs_theta_dot = True
 
     def __init__(self, bus_voltage: float, winding_resistance: float, torque_constant: float):
         v, r, kt = float(bus_voltage), float(winding_resistance), float(torque_constant)
@@ -270,6 +292,7 @@ class ForceLimit(Limit):
     cos(alpha) = 0.934.  Needs ``tick.wrench_map`` (``J^T K^-1``, 6x6)."""
 
     name = "force"
+    needs_jacobians = True
 
     def __init__(self, force_max: float, directions=None):
         fm = float(force_max)
@@ -285,6 +308,44 @@ class ForceLimit(Limit):
 
     def inequalities(self, tick) -> Constraint:
         return Constraint(self.directions @ tick.wrench_map[:3], self.h)
+
+
+def default_limits(design, dt: float = 1e-3, *, motor_peak_time: float = 2.0, drive_peak_time: float = 2.0,
+                   foldback: float = 0.1, torque_rate: float | None = None, force_limit: float | None = None,
+                   force_directions=None, bus_voltage: float | None = None,
+                   winding_resistance: float | None = None) -> list[Limit]:
+    """The limits a ``TorqueQP`` uses unless given ``limits=``, in this order
+    (reasons and figures in :mod:`controllers.qp`):
+
+    1. ``ThermalLimit("motor")``: the motor's continuous and peak torque
+       (``design.motor``) with an i^2 t budget of ``motor_peak_time`` s and the
+       fold-back over the last ``foldback`` of it;
+    2. ``ThermalLimit("drive")``: the same for the drive's continuous and peak
+       current (``design.drive``), ``drive_peak_time`` s;
+    3. ``VoltageLimit``, only with both ``bus_voltage`` (V) and
+       ``winding_resistance`` (Ohm);
+    4. ``ForceLimit``, only with ``force_limit`` (N; over ``force_directions``,
+       default the 42-vertex icosphere);
+    5. ``TorqueRateLimit`` of ``torque_rate`` Nm/s (None: ``2 peak /
+       DEFAULT_REVERSAL_TIME``, 500 Nm/s for the shipped motor), unless
+       ``torque_rate`` is ``math.inf``.
+
+    ``dt`` (s) is the tick they are built for."""
+    mot, drv = design.motor, design.drive
+    kt = float(mot.torque_constant)
+    limits: list[Limit] = [
+        ThermalLimit("motor", mot.continuous_torque, mot.peak_torque, motor_peak_time, kt, dt, foldback),
+        ThermalLimit("drive", kt * drv.continuous_current, kt * drv.peak_current, drive_peak_time, kt, dt, foldback)]
+    if (bus_voltage is None) != (winding_resistance is None):
+        raise InvalidInput("the voltage limit needs both bus_voltage and winding_resistance (or neither)")
+    if bus_voltage is not None:
+        limits.append(VoltageLimit(bus_voltage, winding_resistance, kt))
+    if force_limit is not None:
+        limits.append(ForceLimit(force_limit, force_directions))
+    rate = 2.0 * mot.peak_torque / DEFAULT_REVERSAL_TIME if torque_rate is None else float(torque_rate)
+    if rate != math.inf:
+        limits.append(TorqueRateLimit(rate, dt))
+    return limits
 
 
 def stack_limits(limits, tick, parts: list | None = None):

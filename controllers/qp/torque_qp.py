@@ -1,15 +1,31 @@
 """One tick of the torque QP: what the control law wants -> what the motors may do.
 
-:class:`TorqueQP` owns the state of the layer (the previous torques, the
-i^2 t budgets, the backend's warm start) and runs one tick per call:
+:class:`TorqueQP` owns the state of the layer (the torques last applied,
+the i^2 t budgets, the backend's warm start).  Solving and committing are
+separate, as ruckig's ``update`` and ``pass_to_input`` are:
+
+* :meth:`TorqueQP.solve_torques` / :meth:`TorqueQP.solve_wrench` read the
+  state and never change it (only the backend's warm start moves): a solve
+  called to inspect an answer uses up nothing, and two solves in a row give
+  the same answer;
+* :meth:`TorqueQP.applied` is told the torques actually applied this tick
+  (normally the answer just solved; the controller calls it after
+  commanding them): they become the previous torques of the rate limit and
+  advance the i^2 t budgets by ``dt``;
+* :meth:`TorqueQP.build_torques` / :meth:`TorqueQP.build_wrench` return the
+  tick's QP as a ``qpsolvers.Problem`` without solving it (mink's
+  ``build_ik``).
+
+One solve, on the limits given (``limits=[...]``, default
+:func:`~controllers.qp.limits.default_limits`):
 
 1. the absolute limits (motor and drive i^2 t, drive voltage, collaborative
    force) give a box and inequalities;
 2. the *anchor*, a point known to satisfy every limit: the previous torques
    clipped to this tick's box, scaled towards zero if that breaks an
-   inequality (zero is always feasible, the set is convex); the torque-rate
-   interval ``tau_prev +- rate dt`` of each motor is widened just enough to
-   hold it (not at all, normally);
+   inequality (zero is always feasible, the set is convex); the relative
+   limits (the torque-rate interval ``tau_prev +- rate dt`` of each motor)
+   are widened just enough to hold it (not at all, normally);
 3. the closed-form unconstrained answer (the demand, or ``K J^-T w``); if it
    satisfies every limit it is returned unchanged (no QP);
 4. else the stacked QP (objective -> H, c; limits -> G, h and bounds) goes to
@@ -18,28 +34,38 @@ i^2 t budgets, the backend's warm start) and runs one tick per call:
    more is a failure);
 5. on failure, a late answer or a violation: the fallback, the largest step
    from the anchor towards the unconstrained answer that satisfies every
-   limit, and ``fallback=True``;
-6. the applied torques advance the i^2 t budgets.
+   limit (``status`` FALLBACK, ``reason`` says why).
 """
 from __future__ import annotations
 
+import enum
 import math
 import time
 
 import numpy as np
+import qpsolvers
 
 import urs6_pin
 from urs6_pin.exceptions import InvalidInput
 
 from .feasibility import is_feasible, scaled_saturation
-from .limits import ForceLimit, ThermalLimit, TorqueRateLimit, VoltageLimit, binding, stack_limits
+from .limits import (
+    DEFAULT_REVERSAL_TIME,
+    ForceLimit,
+    Limit,
+    ThermalLimit,
+    TorqueRateLimit,
+    VoltageLimit,
+    binding,
+    default_limits,
+    stack_limits,
+)
 from .objectives import TorqueTracking, WrenchTracking, condition, stack_objectives
 from .solvers import Backend, BackendResult, QPProblem, make_backend
 
-__all__ = ["TorqueQP", "TorqueQPResult", "TickData", "DEFAULT_REVERSAL_TIME", "ACCEPT_TOL", "ACTIVE_TOL"]
+__all__ = ["TorqueQP", "TorqueQPResult", "TorqueQPStatus", "TickData", "DEFAULT_REVERSAL_TIME", "ACCEPT_TOL",
+           "ACTIVE_TOL"]
 
-#: default torque rate: a full reversal -peak -> +peak takes this long (s)
-DEFAULT_REVERSAL_TIME = 0.010
 #: a backend answer exceeding a limit by more than this (Nm, or N for the force rows) is a failure
 ACCEPT_TOL = 1e-6
 #: the backend sees the inequalities ``G tau <= h`` tightened by this factor, so that its answers (exact to
@@ -47,6 +73,20 @@ ACCEPT_TOL = 1e-6
 _INNER = 1.0 - 1e-9
 #: a limit counts as binding (``active``, ``saturated``) within this distance (Nm, or N)
 ACTIVE_TOL = 1e-7
+#: the keywords that build the default limits (TorqueQP passes them to default_limits)
+_LIMIT_KEYWORDS = ("motor_peak_time", "drive_peak_time", "foldback", "torque_rate", "force_limit", "force_directions",
+                   "bus_voltage", "winding_resistance")
+
+
+class TorqueQPStatus(enum.Enum):
+    """How a tick's torques were found (``TorqueQPResult.status``)."""
+    #: no limit binds: the demand itself, in closed form, without a QP
+    UNCONSTRAINED = "unconstrained"
+    #: a limit binds: the backend's answer, checked against every limit
+    OPTIMAL = "optimal"
+    #: the backend failed, was late or answered beyond a limit (``TorqueQPResult.reason``): the scaled
+    #: saturation from the anchor, within every limit
+    FALLBACK = "fallback"
 
 
 class TickData:
@@ -54,8 +94,9 @@ class TickData:
     overwritten by :class:`TorqueQP`): the demand (``tau_desired`` Nm or
     ``wrench_desired`` [N, Nm]), ``K_diag`` (6,) and ``J`` (6, 6),
     ``wrench_map`` = ``J^T K^-1`` (w = wrench_map @ tau) or None,
-    ``theta_dot`` (6,) rad/s, ``previous`` (6,) Nm the torques of the last
-    tick, ``anchor`` (6,) Nm a point satisfying every limit, ``dt`` s."""
+    ``theta_dot`` (6,) rad/s, ``previous`` (6,) Nm the torques last
+    applied (:meth:`TorqueQP.applied`), ``anchor`` (6,) Nm a point satisfying
+    every limit, ``dt`` s."""
 
     __slots__ = ("tau_desired", "wrench_desired", "K_diag", "J", "wrench_map", "theta_dot", "previous", "anchor",
                  "dt")
@@ -73,24 +114,25 @@ class TorqueQPResult:
 
     ``torques`` (6,) Nm to apply; ``currents`` (6,) A (= torques / kt);
     ``saturated`` (6,) bool, motors sitting at a box limit (all False when
-    the demand passed unchanged); ``fallback`` (the scaled saturation was
-    used); ``active`` names of the binding limits (``"motor"``, ``"drive"``,
-    ``"voltage"``, ``"force"``, ``"rate"``; computed when first read);
-    ``status`` (``"unconstrained"``, ``"optimal"``, or ``"fallback: <why>"``);
-    ``rate_relaxed`` (an absolute limit moved past the previous torques by
-    more than one rate step, so a motor's rate interval was widened to reach
-    the anchor; the hard limit wins);
-    ``solve_time`` (s, the whole call); ``iterations`` of the backend (0
-    without a QP, -1 unknown)."""
+    the demand passed unchanged); ``status`` a :class:`TorqueQPStatus`;
+    ``reason`` why it fell back, for a person ("late", the backend's own
+    word, "solution exceeds a bound by 2e-05 Nm"...; "" unless FALLBACK);
+    ``fallback`` (``status is TorqueQPStatus.FALLBACK``); ``active`` names
+    of the binding limits (``"motor"``, ``"drive"``, ``"voltage"``,
+    ``"force"``, ``"rate"``; computed when first read); ``rate_relaxed`` (an
+    absolute limit moved past the previous torques by more than one rate
+    step, so a motor's rate interval was widened to reach the anchor; the
+    hard limit wins); ``solve_time`` (s, the whole call); ``iterations`` of
+    the backend (0 without a QP, -1 unknown)."""
 
-    __slots__ = ("torques", "currents", "saturated", "fallback", "status", "rate_relaxed", "solve_time",
+    __slots__ = ("torques", "currents", "saturated", "status", "reason", "fallback", "rate_relaxed", "solve_time",
                  "iterations", "_parts", "_active")
 
-    def __init__(self, torques, currents, saturated, fallback, status, rate_relaxed, solve_time, iterations,
-                 parts=None):
+    def __init__(self, torques, currents, saturated, status: TorqueQPStatus, reason: str, rate_relaxed, solve_time,
+                 iterations, parts=None):
         self.torques, self.currents, self.saturated = torques, currents, saturated
-        self.fallback, self.status, self.rate_relaxed = fallback, status, rate_relaxed
-        self.solve_time, self.iterations = solve_time, iterations
+        self.status, self.reason, self.fallback = status, reason, status is TorqueQPStatus.FALLBACK
+        self.rate_relaxed, self.solve_time, self.iterations = rate_relaxed, solve_time, iterations
         self._parts, self._active = parts, None if parts else ()
 
     @property
@@ -102,12 +144,14 @@ class TorqueQPResult:
         return self._active
 
     def __repr__(self) -> str:
-        return (f"TorqueQPResult(torques={np.array2string(self.torques, precision=4)}, status={self.status!r}, "
-                f"active={self.active}, fallback={self.fallback})")
+        why = f", reason={self.reason!r}" if self.reason else ""
+        return (f"TorqueQPResult(torques={np.array2string(self.torques, precision=4)}, status={self.status.name}"
+                f"{why}, active={self.active})")
 
 
 _NONE_SATURATED = np.zeros(6, dtype=bool)
 _NONE_SATURATED.flags.writeable = False
+_UNCONSTRAINED, _OPTIMAL, _FALLBACK = TorqueQPStatus.UNCONSTRAINED, TorqueQPStatus.OPTIMAL, TorqueQPStatus.FALLBACK
 
 
 def _vec6(x, what: str) -> np.ndarray:
@@ -119,13 +163,37 @@ def _vec6(x, what: str) -> np.ndarray:
     return v
 
 
+def _checked_limits(limits, dt: float) -> list:
+    """The limits as a list, each a :class:`Limit`, names unique, built for ``dt``."""
+    try:
+        out = list(limits)
+    except TypeError:
+        raise InvalidInput(f"limits must be a list of controllers.qp.Limit, got {type(limits).__name__}") from None
+    names = set()
+    for lim in out:
+        if not isinstance(lim, Limit):
+            raise InvalidInput(f"limits must be controllers.qp.Limit objects, got {type(lim).__name__}")
+        if lim.name in names:
+            raise InvalidInput(f"two limits are named {lim.name!r}: TorqueQPResult.active could not tell them apart")
+        names.add(lim.name)
+        if lim.dt is not None and not math.isclose(lim.dt, dt, rel_tol=1e-9):
+            raise InvalidInput(f"the {lim.name!r} limit was built for dt = {lim.dt:g} s but this TorqueQP ticks at "
+                               f"dt = {dt:g} s: build the limits with the TorqueQP's dt")
+    return out
+
+
 class TorqueQP:
     """The QP limit layer: six motor torques per tick within every limit.
 
     ``solver``: ``"daqp"`` (default), ``"osqp"``, ``"proxqp"``,
     ``"qpsolvers:<name>"`` or a :class:`~controllers.qp.solvers.Backend`;
-    ``solver_options`` go to the named backend.  Limits and their defaults
-    (see the package docstring for the reasons):
+    ``solver_options`` go to the named backend.
+
+    ``limits``: a list of :class:`~controllers.qp.limits.Limit` (each with
+    its own name; those built for a tick, the thermal and rate limits, for
+    this ``dt``), or None for :func:`~controllers.qp.limits.default_limits`
+    built from these keywords (giving both is an error; the reasons for the
+    defaults are in the package docstring):
 
     * ``motor_peak_time`` (2 s) and ``drive_peak_time`` (2 s): i^2 t budgets
       between the continuous and the peak current of the motor
@@ -138,45 +206,59 @@ class TorqueQP:
       of ``J^T K^-1 tau``, over ``force_directions`` (icosphere level or (k, 3)
       unit vectors; default the 42 directions, alpha 20.9 deg);
     * ``bus_voltage`` (V) and ``winding_resistance`` (Ohm), both or neither
-      (default off): ``R |i| + kt |theta_dot| <= V_bus``;
-    * ``time_budget`` (s; None: dt / 2; math.inf: none): a backend answer
-      later than this is discarded for the fallback (the budget is also
-      given to DAQP and OSQP as their time limit).
+      (default off): ``R |i| + kt |theta_dot| <= V_bus``.
 
-    ``torque_weights`` (6,) and ``wrench_weights`` (6,) weight the two
-    tracking objectives (defaults: ones; forces 1, moments 1/r^2 with r the
-    platform radius).  ``dt`` (1e-3 s) is the tick: every call is one tick
-    whose torques are assumed applied for dt.
+    ``time_budget`` (s; None: dt / 2; math.inf: none): a backend answer
+    later than this is discarded for the fallback (the budget is also given
+    to DAQP and OSQP as their time limit).  ``torque_weights`` (6,) and
+    ``wrench_weights`` (6,) weight the two tracking objectives (defaults:
+    ones; forces 1, moments 1/r^2 with r the platform radius).  ``dt`` (1e-3
+    s) is the tick: :meth:`applied` accounts for torques held for dt.
+
+    The limits are reachable as ``qp.limits`` (all, in order) and by kind:
+    ``qp.motor_thermal``, ``qp.drive_thermal``, ``qp.voltage``, ``qp.force``,
+    ``qp.rate`` (None when absent).
     """
 
-    def __init__(self, design, solver="daqp", *, dt: float = 1e-3, motor_peak_time: float = 2.0,
-                 drive_peak_time: float = 2.0, foldback: float = 0.1, torque_rate: float | None = None,
-                 force_limit: float | None = None, force_directions=None, bus_voltage: float | None = None,
-                 winding_resistance: float | None = None, time_budget: float | None = None,
-                 torque_weights=None, wrench_weights=None, solver_options: dict | None = None):
+    def __init__(self, design, solver="daqp", *, limits=None, dt: float = 1e-3,
+                 motor_peak_time: float | None = None, drive_peak_time: float | None = None,
+                 foldback: float | None = None, torque_rate: float | None = None, force_limit: float | None = None,
+                 force_directions=None, bus_voltage: float | None = None, winding_resistance: float | None = None,
+                 time_budget: float | None = None, torque_weights=None, wrench_weights=None,
+                 solver_options: dict | None = None):
         dt = float(dt)
         if not (dt > 0 and math.isfinite(dt)):
             raise InvalidInput(f"dt must be a positive number of seconds, got {dt}")
         self.design, self.dt = design, dt
-        mot, drv = design.motor, design.drive
-        kt = float(mot.torque_constant)
-        self.torque_constant = kt
-        self.motor_thermal = ThermalLimit("motor", mot.continuous_torque, mot.peak_torque, motor_peak_time,
-                                          kt, dt, foldback)
-        self.drive_thermal = ThermalLimit("drive", kt * drv.continuous_current, kt * drv.peak_current,
-                                          drive_peak_time, kt, dt, foldback)
-        self.limits: list = [self.motor_thermal, self.drive_thermal]
-        if (bus_voltage is None) != (winding_resistance is None):
-            raise InvalidInput("the voltage limit needs both bus_voltage and winding_resistance (or neither)")
-        self.voltage = None if bus_voltage is None else VoltageLimit(bus_voltage, winding_resistance, kt)
-        if self.voltage is not None:
-            self.limits.append(self.voltage)
-        self.force = None if force_limit is None else ForceLimit(force_limit, force_directions)
-        if self.force is not None:
-            self.limits.append(self.force)
-        rate = 2.0 * mot.peak_torque / DEFAULT_REVERSAL_TIME if torque_rate is None else float(torque_rate)
-        self.rate = None if rate == math.inf else TorqueRateLimit(rate, dt)
-        self.relative_limits: list = [] if self.rate is None else [self.rate]     # the only one: _solve relies on it
+        self.torque_constant = float(design.motor.torque_constant)
+        values = (motor_peak_time, drive_peak_time, foldback, torque_rate, force_limit, force_directions, bus_voltage,
+                  winding_resistance)
+        given = {k: v for k, v in zip(_LIMIT_KEYWORDS, values) if v is not None}
+        if limits is None:
+            limits = default_limits(design, dt, **given)
+        elif given:
+            raise InvalidInput(f"give the limits either as limits=[...] or by keywords, not both (got limits= and "
+                               f"{', '.join(sorted(given))})")
+        self.limits: list = _checked_limits(limits, dt)
+        self._absolute = [lim for lim in self.limits if not lim.relative]
+        self._relative = [lim for lim in self.limits if lim.relative]
+        # the common tick's test needs no anchor when the only relative limits are torque-rate intervals: a demand
+        # within a rate step of the previous torques is inside them whatever the anchor (None: no such shortcut)
+        if not self._relative:
+            self._quick_step = math.inf
+        elif all(isinstance(lim, TorqueRateLimit) for lim in self._relative):
+            self._quick_step = min(lim.step for lim in self._relative)
+        else:
+            self._quick_step = None
+        self._needing_jacobians = [lim.name for lim in self.limits if lim.needs_jacobians]
+        self._needing_theta_dot = [lim.name for lim in self.limits if lim.needs_theta_dot]
+
+        def first(kind, name=None):
+            return next((lim for lim in self.limits if isinstance(lim, kind) and name in (None, lim.name)), None)
+        self.motor_thermal = first(ThermalLimit, "motor")
+        self.drive_thermal = first(ThermalLimit, "drive")
+        self.voltage, self.force, self.rate = first(VoltageLimit), first(ForceLimit), first(TorqueRateLimit)
+
         self.time_budget = dt / 2 if time_budget is None else float(time_budget)
         if not self.time_budget > 0:
             raise InvalidInput(f"time_budget must be positive (math.inf for none), got {time_budget}")
@@ -196,32 +278,41 @@ class TorqueQP:
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
         """Cold start: previous torques zero, budgets full, no warm start."""
-        self._prev = np.zeros(6)
+        self._prev[:] = 0.0
         for lim in self.limits:
             lim.reset()
         self.backend.reset()
 
     @property
     def previous_torques(self) -> np.ndarray:
-        """The torques (6,) Nm returned by the last tick (zero after reset)."""
+        """The torques (6,) Nm last given to :meth:`applied` (zero after reset)."""
         return self._prev.copy()
+
+    def applied(self, torques) -> None:
+        """Commit one tick: ``torques`` (6,) Nm were applied (normally the
+        ``torques`` of this tick's solve, once the drives were commanded) and
+        are held for ``dt``.  They become the previous torques of the rate
+        limit, and every limit accounts for them (the i^2 t budgets advance).
+        The one call that changes the layer's state; call it once a tick."""
+        x = np.asarray(torques, dtype=float)
+        if x.shape != (6,):
+            raise InvalidInput(f"torques must have shape (6,), got {x.shape}")
+        if not math.isfinite(x @ x) and not np.isfinite(x).all():      # the cheap test first (it may overflow)
+            raise InvalidInput(f"torques must be finite, got {x}")
+        prev = self._prev
+        np.copyto(prev, x)                 # our own copy: the caller may write into its array
+        dt = self.dt
+        for lim in self.limits:
+            lim.advance(prev, dt)
 
     # ------------------------------------------------------------------ ticks
     def solve_torques(self, tau_desired, theta_dot=None, *, jacobians=None) -> TorqueQPResult:
         """Track desired joint torques ``tau_desired`` (6,) Nm within the limits.
         ``theta_dot`` (6,) rad/s is used by the voltage limit (required then);
         ``jacobians=(K_diag (6,), J (6, 6))`` at the current pose, required by
-        the force limit."""
+        the force limit.  Changes no state (see :meth:`applied`)."""
         t0 = time.perf_counter()
-        tick = self._tick
-        tick.tau_desired = _vec6(tau_desired, "tau_desired")
-        self._set_theta_dot(theta_dot)
-        if jacobians is not None:
-            self._set_jacobians(jacobians)
-        elif self.force is not None:
-            raise InvalidInput("the force limit needs the platform's jacobians: pass jacobians=(K_diag, J)")
-        else:
-            tick.K_diag = tick.J = tick.wrench_map = None
+        self._torque_tick(tau_desired, theta_dot, jacobians)
         return self._solve(self.torque_objective, t0)
 
     def solve_wrench(self, wrench_desired, pose=None, theta=None, theta_dot=None, *,
@@ -230,10 +321,44 @@ class TorqueQP:
         (base axes, acting on the platform) within the limits, in the weighted
         norm of ``w = J^T K^-1 tau``.  The jacobians come from ``pose`` and
         ``theta`` (``urs6_pin.jacobians``) unless given as
-        ``jacobians=(K_diag (6,), J (6, 6))``."""
+        ``jacobians=(K_diag (6,), J (6, 6))``.  Changes no state (see
+        :meth:`applied`)."""
         t0 = time.perf_counter()
+        self._wrench_tick(wrench_desired, pose, theta, theta_dot, jacobians)
+        return self._solve(self.wrench_objective, t0)
+
+    def build_torques(self, tau_desired, theta_dot=None, *, jacobians=None) -> qpsolvers.Problem:
+        """The QP :meth:`solve_torques` would hand its backend for these
+        arguments, not solved, as a ``qpsolvers.Problem`` (P, q the objective,
+        scaled to mean(diag P) = 1 and conditioned; G, h the inequalities
+        tightened by 1e-9 as the backend sees them; lb, ub the boxes of every
+        limit, the torque-rate interval about the previous torques included).
+        Built even when nothing binds (``solve_torques`` then returns the
+        demand without a QP: the problem's minimiser).  Changes no state."""
+        self._torque_tick(tau_desired, theta_dot, jacobians)
+        return self._build(self.torque_objective)
+
+    def build_wrench(self, wrench_desired, pose=None, theta=None, theta_dot=None, *,
+                     jacobians=None) -> qpsolvers.Problem:
+        """The QP of :meth:`solve_wrench`, as :meth:`build_torques` gives that of :meth:`solve_torques`."""
+        self._wrench_tick(wrench_desired, pose, theta, theta_dot, jacobians)
+        return self._build(self.wrench_objective)
+
+    # ------------------------------------------------------------------ one tick's data
+    def _torque_tick(self, tau_desired, theta_dot, jacobians) -> None:
         tick = self._tick
-        tick.wrench_desired = _vec6(wrench_desired, "wrench_desired")
+        tick.tau_desired = _vec6(tau_desired, "tau_desired")
+        self._set_theta_dot(theta_dot)
+        if jacobians is not None:
+            self._set_jacobians(jacobians)
+        elif self._needing_jacobians:
+            raise InvalidInput(f"the {' and '.join(self._needing_jacobians)} limit needs the platform's jacobians: "
+                               "pass jacobians=(K_diag, J)")
+        else:
+            tick.K_diag = tick.J = tick.wrench_map = None
+
+    def _wrench_tick(self, wrench_desired, pose, theta, theta_dot, jacobians) -> None:
+        self._tick.wrench_desired = _vec6(wrench_desired, "wrench_desired")
         self._set_theta_dot(theta_dot)
         if jacobians is None:
             if pose is None:
@@ -241,12 +366,11 @@ class TorqueQP:
             K, J = urs6_pin.jacobians(self.design, pose, theta)
             jacobians = (np.diag(K), J)
         self._set_jacobians(jacobians)
-        return self._solve(self.wrench_objective, t0)
 
     def _set_theta_dot(self, theta_dot):
         if theta_dot is None:
-            if self.voltage is not None:
-                raise InvalidInput("the voltage limit needs theta_dot (6,) rad/s")
+            if self._needing_theta_dot:
+                raise InvalidInput(f"the {' and '.join(self._needing_theta_dot)} limit needs theta_dot (6,) rad/s")
             self._tick.theta_dot = self._zero
         else:
             self._tick.theta_dot = _vec6(theta_dot, "theta_dot")
@@ -269,17 +393,24 @@ class TorqueQP:
         tick = self._tick
         tick.K_diag, tick.J, tick.wrench_map = Kd, J, M
 
-    def _solve(self, objective, t0) -> TorqueQPResult:
+    # ------------------------------------------------------------------ the solve (pure)
+    def _stack(self, objective, quick: bool):
+        """Steps 1-3 on this tick's data: ``(x_u, lb, ub, G, h, h_in, relaxed,
+        parts, passes)``; ``passes``: ``quick`` and the unconstrained answer
+        ``x_u`` satisfies every limit (then the anchor and the relative limits
+        are only computed if that needs them)."""
         tick = self._tick
         parts = []
-        lb, ub, G, h = stack_limits(self.limits, tick, parts)
+        lb, ub, G, h = stack_limits(self._absolute, tick, parts)
         prev = tick.previous = self._prev
         x_u = objective.unconstrained(tick)
+        h_in = None if h is None else h * _INNER
         # the common tick: the demand within every limit and within one rate step of the previous torques (the
         # rate interval is then not widened: the anchor, clip(prev), is within a step of prev since x_u is)
-        if (self.rate is None or np.abs(x_u - prev).max() <= self.rate.step) and is_feasible(x_u, lb, ub, G, h):
-            return self._finish(x_u, _NONE_SATURATED, False, "unconstrained", False, t0, 0, None)
-        h_in = None if h is None else h * _INNER
+        step = self._quick_step
+        if (quick and step is not None and (step == math.inf or np.abs(x_u - prev).max() <= step)
+                and is_feasible(x_u, lb, ub, G, h)):
+            return x_u, lb, ub, G, h, h_in, False, parts, True
         anchor = np.minimum(np.maximum(prev, lb), ub)
         if G is not None:
             ga = G @ anchor
@@ -288,57 +419,67 @@ class TorqueQP:
                 # feasible; the boxes hold all along the segment (they contain 0 and the clipped torques)
                 anchor = anchor * float((h_in / np.maximum(ga, h_in)).min())
         tick.anchor = anchor
-        relaxed = self.rate is not None and bool((np.abs(anchor - prev) > self.rate.step).any())
-        if self.relative_limits:
-            rlb, rub, _, _ = stack_limits(self.relative_limits, tick, parts)
+        relaxed = False
+        if self._relative:
+            relaxed = any(lim.relaxed(tick) for lim in self._relative)
+            rlb, rub, rG, rh = stack_limits(self._relative, tick, parts)
             np.maximum(lb, rlb, out=lb)
             np.minimum(ub, rub, out=ub)
-        if is_feasible(x_u, lb, ub, G, h):
-            return self._finish(x_u, _NONE_SATURATED, False, "unconstrained", relaxed, t0, 0, None)
+            if rG is not None:         # relative inequalities (none by default) hold the anchor by contract
+                G, h = (rG, rh) if G is None else (np.vstack([G, rG]), np.concatenate([h, rh]))
+                h_in = h * _INNER
+        return x_u, lb, ub, G, h, h_in, relaxed, parts, quick and is_feasible(x_u, lb, ub, G, h)
 
-        o = stack_objectives((objective,), tick)
-        if not objective.well_conditioned:
-            o = condition(o, x_u)
+    def _objective(self, objective, x_u):
+        o = stack_objectives((objective,), self._tick)
+        return o if objective.well_conditioned else condition(o, x_u)
+
+    def _build(self, objective) -> qpsolvers.Problem:
+        x_u, lb, ub, G, h, h_in, _, _, _ = self._stack(objective, False)
+        o = self._objective(objective, x_u)
+        return qpsolvers.Problem(o.H, o.c, G, h_in, None, None, lb, ub)
+
+    def _solve(self, objective, t0) -> TorqueQPResult:
+        x_u, lb, ub, G, h, h_in, relaxed, parts, passes = self._stack(objective, True)
+        if passes:
+            return self._result(x_u, _NONE_SATURATED, _UNCONSTRAINED, "", relaxed, t0, 0, None)
+        o = self._objective(objective, x_u)
         t1 = time.perf_counter()
         try:
             r = self.backend.solve(QPProblem(o.H, o.c, G, h_in, lb, ub))
         except Exception as e:     # whatever the backend does, the tick gets safe torques
             r = BackendResult(None, False, f"backend raised {type(e).__name__}: {e}")
         late = time.perf_counter() - t1 > self.time_budget
-        x, status = self._accept(r, late, lb, ub, G, h)
-        fallback = x is None
-        if fallback:
-            x = scaled_saturation(tick.anchor, x_u, lb, ub, G, h)
+        x, reason = self._accept(r, late, lb, ub, G, h)
+        status = _OPTIMAL
+        if x is None:
+            x, status = scaled_saturation(self._tick.anchor, x_u, lb, ub, G, h), _FALLBACK
         sat = (x >= ub - ACTIVE_TOL) | (x <= lb + ACTIVE_TOL)
-        return self._finish(x, sat, fallback, status, relaxed, t0, r.iterations, parts)
+        return self._result(x, sat, status, reason, relaxed, t0, r.iterations, parts)
 
     def _accept(self, r, late, lb, ub, G, h):
-        """``(x, "optimal")``: the backend's answer made exactly feasible, or
-        ``(None, "fallback: <why>")``."""
+        """``(x, "")``: the backend's answer made exactly feasible, or
+        ``(None, why)`` (the reason of the fallback, for a person)."""
         if not r.ok:
-            return None, f"fallback: {r.status}"
+            return None, r.status
         if late:
-            return None, "fallback: late"
+            return None, "late"
         x = r.x
         if not np.isfinite(x).all():
-            return None, "fallback: non-finite solution"
+            return None, "non-finite solution"
         excess = max(float((lb - x).max()), float((x - ub).max()))
         if excess > ACCEPT_TOL:
-            return None, f"fallback: solution exceeds a bound by {excess:.3g} Nm"
+            return None, f"solution exceeds a bound by {excess:.3g} Nm"
         if excess > 0:
             x = np.minimum(np.maximum(x, lb), ub)
         if G is not None:
             excess = float((G @ x - h).max())
             if excess > ACCEPT_TOL:
-                return None, f"fallback: solution exceeds an inequality by {excess:.3g}"
+                return None, f"solution exceeds an inequality by {excess:.3g}"
             if excess > 0:
                 x = scaled_saturation(self._tick.anchor, x, lb, ub, G, h)
-        return x, "optimal"
+        return x, ""
 
-    def _finish(self, x, saturated, fallback, status, relaxed, t0, iterations, parts) -> TorqueQPResult:
-        np.copyto(self._prev, x)          # our own copy: the caller may write into r.torques
-        dt = self.dt
-        for lim in self.limits:
-            lim.advance(x, dt)
-        return TorqueQPResult(x, x / self.torque_constant, saturated, fallback, status, relaxed,
+    def _result(self, x, saturated, status, reason, relaxed, t0, iterations, parts) -> TorqueQPResult:
+        return TorqueQPResult(x, x / self.torque_constant, saturated, status, reason, relaxed,
                               time.perf_counter() - t0, iterations, parts)

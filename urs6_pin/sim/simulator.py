@@ -32,7 +32,10 @@ torques of the last physics step (Nm).
 Environment: an ``external_wrench`` (the environment's wrench on the
 platform, e.g. a person pushing it) and contact models (objects with
 ``wrench(sim) -> (6,)``, see :mod:`urs6_pin.sim.contact`) add wrenches on the
-platform, all as ``[force, moment about P]`` in the base frame.
+platform, all as ``[force, moment about P]`` in the base frame.  The
+``external_wrench`` is checked when it is assigned (any sequence of 6 finite
+numbers, N and Nm; else InvalidInput naming it) and reads back as the
+simulator's own read-only array.
 
 Moving base: the base pose in the world follows ``base_motion`` (the passive
 arm moved by a person).  The simulation runs in the base frame with the
@@ -213,6 +216,20 @@ class Simulator(Robot):
         """Pose of the base in the world at the current time."""
         return self.base_motion.pose(self._t)
 
+    @property
+    def external_wrench(self) -> np.ndarray:
+        """The environment's wrench on the platform (6,), ``[force N, moment
+        about P Nm]``, base frame: the simulator's own read-only copy (assign
+        a new value to change it)."""
+        return self._external_wrench
+
+    @external_wrench.setter
+    def external_wrench(self, value) -> None:
+        w = np.array(as_float_array(value, "external_wrench", (6,),
+                                    "6 numbers [fx, fy, fz, mx, my, mz] (N, Nm; base frame, moment about P)"))
+        w.setflags(write=False)
+        self._external_wrench = w
+
     def constraint_residual(self) -> float:
         """Largest ball-joint gap, m: the distance between a link's tip and its
         ball centre (the drift of the closures; :meth:`ClosedLoopModel.closure_gap`)."""
@@ -255,9 +272,9 @@ class Simulator(Robot):
         self.model.gravity = gravity_motion(g)
 
     def _platform_wrench(self) -> np.ndarray:
-        w = self.external_wrench
-        if not self.environment and type(w) is np.ndarray and w.dtype == np.float64 and w.shape == (6,):
-            return w                               # not written: read only
+        w = self._external_wrench                  # float (6,), read-only (the property's setter)
+        if not self.environment:
+            return w
         w = np.array(w, dtype=float)
         for env in self.environment:
             w += env.wrench(self)
