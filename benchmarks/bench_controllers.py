@@ -56,7 +56,7 @@ def binding_share(controller, sim, n):
     k = 0
     for _ in range(n):
         controller.step(sim)
-        k += controller.qp_status != "unconstrained"
+        k += controller.qp_status is not ctl.qp.TorqueQPStatus.UNCONSTRAINED
         sim.advance()
     return k / n
 

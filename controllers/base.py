@@ -24,24 +24,79 @@ clipped to the motors' continuous torque and the drives' continuous current;
 where that is impossible (no pose was ever solved, or the hold itself fails)
 it is zero current.  It does not obey the QP's torque-rate limit: a fault is
 the one case where the torque may jump.
+
+The fault is a :class:`Fault` record that keeps the exception itself (type,
+message, traceback) with the tick's time; it is logged once, with its
+traceback, on this module's ``logging`` logger (``controllers.base``, level
+ERROR; the library adds no handlers: the application configures logging).
+
+One period: the controller's ``dt`` is the robot's.  Its limit layer,
+estimator and observer are checked against it when the controller is built,
+the robot at the first tick (a mismatch is an ``InvalidInput`` naming both
+figures: at construction it is raised, at the first tick it is the fault).
+
+State hand-over each tick, explicit: the law and the QP compute (the QP's
+solve changes nothing), the currents are commanded, then the owners of
+state are told the torques applied: ``qp.applied`` (rate memory, i^2 t
+budgets), ``estimator.applied`` (the rate observer's prediction),
+``observer.update``.
 """
 from __future__ import annotations
 
+import logging
 import math
 import time
+import traceback
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 
 import numpy as np
 
-from controllers.qp import TorqueQP
+from controllers.qp import TorqueQP, TorqueQPStatus
 from controllers.state import StateEstimator, TickState
 from urs6_pin.conventions import GRAVITY_DOWN
+from urs6_pin.exceptions import InvalidInput
+from urs6_pin.inputs import finite_number
 from urs6_pin.model.design import Design
 
-__all__ = ["Controller", "Demand", "SAFE_DAMPING"]
+__all__ = ["Controller", "Demand", "Fault", "SAFE_DAMPING", "PERIOD_RTOL"]
+
+logger = logging.getLogger(__name__)
 
 SAFE_DAMPING = 0.02     # Nm s/rad per motor: the joint damping of the safe action
+#: two periods (s) agree within this relative tolerance
+PERIOD_RTOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Fault:
+    """A tick that failed: ``exception`` the exception itself (its
+    ``__traceback__`` kept), ``t`` the robot's time of that tick (s; NaN if it
+    could not be read), ``traceback`` the formatted traceback (text).
+    ``kind`` is the exception's type and ``message`` its message;
+    ``str(fault)`` reads ``"<type name>: <message>"``."""
+    exception: BaseException
+    t: float
+    traceback: str
+
+    @property
+    def kind(self) -> type:
+        return type(self.exception)
+
+    @property
+    def message(self) -> str:
+        return str(self.exception)
+
+    def __str__(self) -> str:
+        return f"{type(self.exception).__name__}: {self.exception}"
+
+
+def _check_periods(dt: float, parts) -> None:
+    """InvalidInput naming every part whose period (s) is not ``dt``."""
+    bad = [f"{name} = {p:g} s" for name, p in parts if p is not None and not math.isclose(p, dt, rel_tol=PERIOD_RTOL)]
+    if bad:
+        raise InvalidInput(f"the control periods disagree: the controller's dt = {dt:g} s, but {', '.join(bad)}; "
+                           "build every part with the robot's period (dt=robot.dt)")
 
 
 @dataclass
@@ -61,25 +116,32 @@ class Demand:
 class Controller(ABC):
     """Base of the urs6 controllers (see the module docstring).
 
-    ``dt``: the control period (s, the robot's ``dt``); ``qp``: the limit
-    layer (default ``TorqueQP(design, solver, dt=dt)``, whose late answers
-    fall back only when ``realtime``: off real time a run is deterministic,
-    whatever the machine's load); ``estimator``: the
-    state estimator (default one with ``gravity``, a vector or a callable of
-    time);
-    ``observer``: an optional :class:`~controllers.observer.MomentumObserver`
-    updated every tick with the torques applied."""
+    ``dt``: the control period (s), the robot's ``dt`` (checked at the first
+    tick); ``qp``: the limit layer (default ``TorqueQP(design, solver,
+    dt=dt)``, whose late answers fall back only when ``realtime``: off real
+    time a run is deterministic, whatever the machine's load);
+    ``estimator``: the state estimator (default one with ``gravity``, a
+    vector or a callable of time); ``observer``: an optional
+    :class:`~controllers.observer.MomentumObserver` updated every tick with
+    the torques applied.  The periods of the ``qp``, ``estimator`` and
+    ``observer`` given must be ``dt`` (InvalidInput otherwise).
+    ``closed_loop``: the design's
+    :class:`~urs6_pin.dynamics.closed_loop.ClosedLoopModel` to share with the
+    default estimator's dynamics (e.g. the simulator's parse; built when
+    None)."""
 
     def __init__(self, design: Design, *, dt: float = 1e-3, qp: TorqueQP | None = None, solver: str = "daqp",
                  estimator: StateEstimator | None = None, gravity=GRAVITY_DOWN, observer=None,
-                 realtime: bool = False):
+                 realtime: bool = False, closed_loop=None):
         self.design = design
-        self.dt = float(dt)
+        self.dt = finite_number(dt, "dt", positive=True)
         # off real time (a simulation as fast as it goes) no answer is late: the run is then the same on any
         # machine and under any load; in real time a QP answer later than dt / 2 falls back (controllers.qp)
         self.qp = qp or TorqueQP(design, solver=solver, dt=self.dt, time_budget=None if realtime else math.inf)
-        self.estimator = estimator or StateEstimator(design, dt=self.dt, gravity=gravity)
+        self.estimator = estimator or StateEstimator(design, dt=self.dt, gravity=gravity, closed_loop=closed_loop)
         self.observer = observer
+        _check_periods(self.dt, [("qp.dt", self.qp.dt), ("estimator.dt", self.estimator.dt),
+                                 ("observer.dt", None if observer is None else observer.dt)])
         self._kt = design.motor.torque_constant
         self._tau_safe = min(design.motor.continuous_torque, design.drive.continuous_current * self._kt)
         self.reset()
@@ -91,16 +153,18 @@ class Controller(ABC):
         self.qp.reset()
         if self.observer is not None:
             self.observer.reset()
-        self.fault: str | None = None
+        self.fault: Fault | None = None
         self.faults = 0
         self.torques = np.zeros(6)
         self.currents = np.zeros(6)
         self.saturated = np.zeros(6, dtype=bool)
         self.fallback = False
-        self.qp_status = ""
+        self.qp_status: TorqueQPStatus | None = None     # of the last tick's QP; None before the first
+        self.qp_reason = ""                              # why it fell back ("" unless FALLBACK)
         self.tick_s = 0.0
-        self._last_good: TickState | None = None
         self._last_good_pose = None
+        self._period_checked = False                     # the robot's dt, at the first tick
+        self._hold_failed = False                        # the safe hold failed (logged once)
         self.reset_law()
 
     def reset_law(self) -> None:  # noqa: B027 - a hook: laws without state need not override it
@@ -138,6 +202,9 @@ class Controller(ABC):
         if self.fault is not None:
             return self._safe_action(robot)
         try:
+            if not self._period_checked:
+                _check_periods(self.dt, [("robot.dt", robot.dt)])
+                self._period_checked = True
             s = self.estimator.update(robot)
             self._last_good_pose = s.pose
             demand = self.control(s)
@@ -152,17 +219,29 @@ class Controller(ABC):
             if not np.isfinite(currents).all():
                 raise FloatingPointError("the limit layer returned non-finite currents")
             robot.command_currents(currents)
+            # the torques are applied from now to the next tick: the owners of state hear of them
+            tau = r.torques
+            self.qp.applied(tau)
+            self.estimator.applied(tau)
+            if self.observer is not None:
+                self.observer.update(s, tau)
         except Exception as e:                 # noqa: BLE001 - every failure of a tick is made safe
-            self.fault = f"{type(e).__name__}: {e}"
-            self.faults += 1
+            self._record_fault(e, robot)
             return self._safe_action(robot)
-        self.torques, self.currents, self.saturated, self.fallback = r.torques, currents, r.saturated, r.fallback
-        self.qp_status = r.status
-        self.estimator.applied(r.torques)
-        if self.observer is not None:
-            self.observer.update(s, r.torques)
+        self.torques, self.currents, self.saturated, self.fallback = tau, currents, r.saturated, r.fallback
+        self.qp_status, self.qp_reason = r.status, r.reason
         self.tick_s = time.perf_counter() - t0
         return currents
+
+    def _record_fault(self, e: Exception, robot) -> None:
+        try:
+            t = float(robot.time)
+        except Exception:                      # noqa: BLE001 - the time is for the record only
+            t = math.nan
+        self.fault = Fault(e, t, "".join(traceback.format_exception(e)))
+        self.faults += 1
+        logger.error("%s: the tick at t = %.4f s failed (%s); the safe action is in force until reset()",
+                     type(self).__name__, t, self.fault, exc_info=e)
 
     def _safe_action(self, robot) -> np.ndarray:
         """Gravity hold with damping at the last solved pose, or zero current."""
@@ -176,8 +255,12 @@ class Controller(ABC):
                 tau = np.clip(tau, -self._tau_safe, self._tau_safe)
                 if np.isfinite(tau).all():
                     currents = tau / self._kt
-        except Exception:                      # noqa: BLE001 - no hold possible: zero current
+        except Exception as e:                 # noqa: BLE001 - no hold possible: zero current
             currents = np.zeros(6)
+            if not self._hold_failed:
+                self._hold_failed = True
+                logger.error("%s: the damped gravity hold failed too (%s: %s); commanding zero current",
+                             type(self).__name__, type(e).__name__, e, exc_info=e)
         robot.command_currents(currents)
         self.torques, self.currents = currents * self._kt, currents
         self.saturated = np.zeros(6, dtype=bool)

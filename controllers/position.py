@@ -1,8 +1,9 @@
 """Position control (paper section 7.1, fig. 10): trajectory -> IKP -> joint
 PID with anti-windup + dynamic feedforward -> QP limits -> currents.
 
-Each tick the trajectory is sampled at ``robot.time``; one
-:class:`urs6_pin.dynamics.feedforward.Feedforward` pass at the desired motion gives the
+Each tick the trajectory is sampled at ``robot.time``; one pass of the
+estimator's :class:`urs6_pin.dynamics.feedforward.Feedforward` (the loop's one
+model, at the tick state's gravity) at the desired motion gives the
 desired motor angles, rates and the feedforward torques (inertia,
 Coriolis, gravity of the tick state's gravity vector, friction: the closed-loop
 dynamics, not the paper's constant average inertia).  The joint PID acts on
@@ -18,7 +19,6 @@ import numpy as np
 
 from controllers.base import Controller, Demand
 from controllers.state import TickState
-from urs6_pin.dynamics.feedforward import Feedforward
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.model.design import Design
 
@@ -57,11 +57,9 @@ class PositionController(Controller):
         self.trajectory = trajectory
         self.gains = gains
         self.use_feedforward = bool(feedforward)
-        self.desired = Feedforward(design)
         super().__init__(design, **kw)
 
     def reset_law(self) -> None:
-        self._gravity_set = None
         self.integral = np.zeros(6)
         self.desired_pose = None
         self.theta_desired = np.zeros(6)
@@ -69,9 +67,7 @@ class PositionController(Controller):
 
     def control(self, s: TickState) -> Demand:
         pose_d, twist_d, twist_dot_d = self.trajectory.sample(s.t)
-        ff = self.desired
-        if s.gravity is not self._gravity_set:        # a new gravity vector (the estimator makes one when it changes)
-            ff.gravity = self._gravity_set = s.gravity
+        ff = self.estimator.feedforward          # at this tick's gravity (StateEstimator.update)
         q, v, _ = ff.tree_state(pose_d, twist_d, twist_dot_d)
         motor_q, motor_v = ff.clm.motor_q, ff.clm.motor_v
         th_d, thd_d = q[motor_q].copy(), v[motor_v].copy()

@@ -124,12 +124,21 @@ class StateEstimator:
     (3,)`` (a base that moves: an accelerometer, or the passive arm's known
     pose); ``velocity_bandwidth`` rad/s of the rate observer; ``initial_pose``
     where the robot is at the first update (default home: the encoders are
-    zeroed there)."""
+    zeroed there); ``closed_loop`` the design's
+    :class:`~urs6_pin.dynamics.closed_loop.ClosedLoopModel` to share (built
+    when None).
+
+    ``feedforward``: the estimator's
+    :class:`~urs6_pin.dynamics.feedforward.Feedforward`, set to the tick's
+    gravity by :meth:`update`; the one of the control loop, which the law may
+    use between two updates too (the position controller's desired motion).
+    Its results are fresh arrays; its views (``tree_state``) last until its
+    next call."""
 
     def __init__(self, design: Design, *, dt: float | None = None, gravity=GRAVITY_DOWN,
                  velocity_bandwidth: float = 2 * math.pi * 30.0, initial_pose: pin.SE3 | None = None,
                  model_based: bool = True, disturbance_bandwidth: float = 2 * math.pi * 0.5,
-                 dynamics_period: int = 4):
+                 dynamics_period: int = 4, closed_loop=None):
         self.design = design
         self.dt = None if dt is None else finite_number(dt, "dt", positive=True)
         if callable(gravity):
@@ -146,7 +155,7 @@ class StateEstimator:
         self.dynamics_period = int(dynamics_period)
         self.dkp = FastDKP(design)
         self.reference_dkp = DKPSolver(design)
-        self.feedforward = Feedforward(design)
+        self.feedforward = Feedforward(design, closed_loop)
         self.state = TickState(_estimator=self)
         self._initial_pose = design.home if initial_pose is None else initial_pose
         self._res = 2.0 * math.pi / design.motor.encoder_counts
@@ -206,6 +215,8 @@ class StateEstimator:
         # owners of dynamics can tell a change by identity)
         g = self._gravity_constant
         s.gravity = g if g is not None else np.array(self._gravity_of(t), dtype=float)
+        if s.gravity is not self._gravity_set:   # the same array while gravity is constant
+            self.feedforward.gravity = self._gravity_set = s.gravity
         # warm DKP from the previous pose moved by the first-order change the measured angles imply, J dx = K
         # dtheta with the previous tick's K and J (the count flips included, which a prediction from the rates
         # cannot know): what is left for the Newton solve is second order, usually one step
@@ -241,10 +252,7 @@ class StateEstimator:
         """``(M, bias, g)`` for ``state`` (see :meth:`TickState.dynamics`),
         recomputed every ``dynamics_period`` ticks."""
         if self._cached_dynamics is None or self._dynamics_age >= self.dynamics_period:
-            ff = self.feedforward
-            if state.gravity is not self._gravity_set:   # the same array while gravity is constant
-                ff.gravity = self._gravity_set = state.gravity
-            self._cached_dynamics = ff.motor_dynamics(state.pose, state.twist)
+            self._cached_dynamics = self.feedforward.motor_dynamics(state.pose, state.twist)
             self._M_inv = None                 # inverted when the rate observer first needs it
             self._dynamics_age = 0
         return self._cached_dynamics

@@ -150,3 +150,37 @@ def test_the_closure_gap_is_the_largest_tip_to_ball_distance(clm, design):
     bad = q.copy()
     bad[0] = np.nan
     assert clm.closure_gap(bad) == np.inf
+
+
+def test_a_shared_parse_and_own_scratch(design, rng):
+    """with_own_data shares the parsed model (nothing parsed again) and owns
+    its scratch: two simulators on one ClosedLoopModel with different
+    Baumgarte gains move as each would alone, bit for bit; a model of another
+    Design object is refused with a message naming the cause."""
+    from urs6_pin.dynamics import Feedforward, shared_closed_loop
+    from urs6_pin.sim import Simulator
+    clm = ClosedLoopModel(design)
+    own = clm.with_own_data()
+    assert own.model is clm.model and own.data is not clm.data
+    assert own.constraint_models is not clm.constraint_models and own.joint_frames is clm.joint_frames
+    gains = [(400.0, 40.0), (50.0, 5.0)]
+    shared = [Simulator(design, closed_loop=clm, baumgarte=g) for g in gains]
+    alone = [Simulator(design, baumgarte=g) for g in gains]
+    for sim in shared + alone:
+        sim.reset(design.home, twist=[0.05, 0.0, 0.02, 0.3, -0.2, 0.4])
+    for _ in range(100):
+        for a, b in zip(shared, alone):
+            a.command_currents(np.full(6, 0.5))
+            b.command_currents(np.full(6, 0.5))
+            a.advance()
+            b.advance()
+    for a, b in zip(shared, alone):
+        assert np.array_equal(a.q, b.q) and np.array_equal(a.v, b.v)
+    assert not np.array_equal(shared[0].q, shared[1].q)        # the gains differ, and each kept its own
+    assert shared_closed_loop(design, clm) is clm
+    other = u.Design.default()                                 # the same file, another Design object
+    for build in (lambda: Feedforward(other, clm), lambda: Simulator(other, closed_loop=clm)):
+        with pytest.raises(u.InvalidInput, match="another Design object"):
+            build()
+    with pytest.raises(u.InvalidInput, match="ClosedLoopModel"):
+        shared_closed_loop(design, "not a model")

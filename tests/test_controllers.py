@@ -3,6 +3,7 @@ predict: position tracking, the RCC's steady deflection and damping ratio
 about a movable centre, the momentum observer against the simulator's true
 wrench, a peg-in-hole trial, and failures injected into running ticks.
 No timing is asserted here (benchmarks/bench_controllers.py measures it)."""
+import logging
 import math
 
 import numpy as np
@@ -233,11 +234,16 @@ class _Boom:
         raise self.exc
 
 
-@pytest.mark.parametrize("failure", ["dkp", "singular", "qp", "nan_target", "encoder"])
-def test_a_failing_tick_commands_the_safe_action_and_run_stops(design, failure, monkeypatch):
+FAILURES = {"dkp": u.NoConvergence, "singular": u.SingularConfiguration, "qp": RuntimeError,
+            "nan_target": u.InvalidInput, "encoder": OSError}
+
+
+@pytest.mark.parametrize("failure", list(FAILURES))
+def test_a_failing_tick_commands_the_safe_action_and_run_stops(design, failure, monkeypatch, caplog):
     """A failure injected into a running RCC tick: the currents that follow
     are the damped gravity hold at the last solved pose (computed here
-    independently), never the last torque; the fault is logged and run ends."""
+    independently), never the last torque; the fault keeps the exception
+    (type, message, traceback) and is logged once with it; run ends."""
     sim = Simulator(design)
     rcc = ctl.RCCController(design, target=design.home)
     sim.external_wrench = np.array([4.0, -2.0, 3.0, 0.0, 0.0, 0.0])     # the RCC pushes back: not a gravity hold
@@ -260,15 +266,29 @@ def test_a_failing_tick_commands_the_safe_action_and_run_stops(design, failure, 
     elif failure == "encoder":
         monkeypatch.setattr(sim, "read_encoders", _Boom(OSError("injected: encoder bus timeout")))
     before = rcc.torques.copy()
-    log = ctl.run(sim, rcc, 0.5)
+    t_fault = sim.time
+    with caplog.at_level(logging.ERROR, logger="controllers.base"):
+        log = ctl.run(sim, rcc, 0.5)
     assert log.fault is not None and len(log) == 1 and rcc.faults == 1
+    fault = rcc.fault
+    assert isinstance(fault.exception, FAILURES[failure]) and fault.kind is type(fault.exception)
+    assert str(fault) == f"{type(fault.exception).__name__}: {fault.exception}" and fault.t == t_fault
+    assert fault.traceback.startswith("Traceback") and "in step" in fault.traceback
+    assert fault.exception.__traceback__ is not None
+    if failure != "nan_target":
+        assert "injected" in fault.message
+    records = [r for r in caplog.records if r.name == "controllers.base"]
+    assert len(records) == 1 and records[0].levelno == logging.ERROR
+    assert records[0].exc_info[1] is fault.exception and str(fault) in records[0].getMessage()
     last_pose = rcc.state.pose                          # the last pose the estimator solved (this tick's or before)
     want = _gravity_hold(design, last_pose, rcc.state.theta_dot)
     assert np.allclose(sim.currents, want, atol=1e-12)
     assert not np.allclose(sim.currents * design.motor.torque_constant, before, atol=1e-3)
-    # and it keeps holding: a further step repeats the safe action
-    rcc.step(sim)
+    # and it keeps holding: a further step repeats the safe action (logged once only)
+    with caplog.at_level(logging.ERROR, logger="controllers.base"):
+        rcc.step(sim)
     assert np.allclose(sim.currents, _gravity_hold(design, last_pose, rcc.state.theta_dot), atol=1e-12)
+    assert len([r for r in caplog.records if r.name == "controllers.base"]) == 1 and rcc.fault is fault
 
 
 def test_without_any_solved_pose_the_safe_action_is_zero_current(design, monkeypatch):
@@ -301,3 +321,49 @@ def test_the_tick_state_follows_the_true_motion(design):
     assert worst_angle <= 0.5 * res + 1e-12
     assert worst_rate < 0.1                                # rad/s, against motor rates of about 1.5 rad/s
     assert worst_pos < 4e-4                               # m: the DKP of quantised angles (1.5 mrad a count)
+
+
+# ------------------------------------------------------------------ one period
+def test_the_periods_must_agree(design):
+    """The controller's dt against its QP, estimator and observer when built
+    (InvalidInput naming each that disagrees), and against the robot at the
+    first tick (the fault, with zero current: no pose was solved)."""
+    with pytest.raises(u.InvalidInput, match=r"dt = 0.001 s, but qp.dt = 0.002 s, observer.dt = 0.0005 s"):
+        ctl.RCCController(design, target=design.home, qp=ctl.TorqueQP(design, dt=2e-3),
+                          observer=ctl.MomentumObserver(design, dt=5e-4))
+    with pytest.raises(u.InvalidInput, match=r"estimator.dt = 0.002 s"):
+        ctl.PositionController(design, ctl.trajectory.Dwell(design.home, 1.0),
+                               estimator=ctl.StateEstimator(design, dt=2e-3))
+    slow = ctl.RCCController(design, target=design.home, dt=2e-3, observer=ctl.MomentumObserver(design, dt=2e-3))
+    assert slow.qp.dt == slow.estimator.dt == 2e-3            # the defaults take the controller's
+    sim = Simulator(design)                                   # 1 ms
+    sim.command_currents(np.full(6, 1.0))
+    log = ctl.run(sim, slow, 0.1)
+    assert len(log) == 1 and slow.fault.kind is u.InvalidInput
+    assert "robot.dt = 0.001 s" in slow.fault.message and "dt = 0.002 s" in slow.fault.message
+    assert np.array_equal(sim.currents, np.zeros(6))
+    ok = ctl.run(Simulator(design, dt=2e-3), ctl.RCCController(design, target=design.home, dt=2e-3), 0.1)
+    assert ok.fault is None and len(ok) == 50
+
+
+# ------------------------------------------------------------------ shared models
+def test_one_parse_and_one_feedforward_for_a_controlled_simulator(design, monkeypatch):
+    """The simulator and a position controller share one ClosedLoopModel: the
+    URDF is parsed once; the controller's law and estimator share one
+    Feedforward; the run is the same, bit for bit, as with models of their own."""
+    from urs6_pin.dynamics import ClosedLoopModel
+    from urs6_pin.dynamics import feedforward as ff_module
+    traj = ctl.trajectory.lead_in(design.home, ctl.trajectory.Circle(centre=design.home, radius=0.01, speed=0.05))
+    alone = ctl.run(Simulator(design), ctl.PositionController(design, traj), 0.3)
+    parses, feedforwards = [], []
+    real_parse, real_init = pin.buildModelFromXML, ff_module.Feedforward.__init__
+    monkeypatch.setattr(pin, "buildModelFromXML", lambda *a: parses.append(1) or real_parse(*a))
+    monkeypatch.setattr(ff_module.Feedforward, "__init__",
+                        lambda self, *a, **k: feedforwards.append(1) or real_init(self, *a, **k))
+    clm = ClosedLoopModel(design)
+    sim = Simulator(design, closed_loop=clm)
+    pc = ctl.PositionController(design, traj, closed_loop=clm)
+    assert len(parses) == 1 and len(feedforwards) == 1 and pc.estimator.feedforward.clm is clm
+    shared = ctl.run(sim, pc, 0.3)
+    assert shared.fault is None and np.array_equal(shared.true_pose, alone.true_pose)
+    assert np.array_equal(shared.currents, alone.currents)

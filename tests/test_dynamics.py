@@ -162,3 +162,40 @@ def test_the_compiled_friction_law_is_the_same_law(design, rng):
     thd = np.concatenate([rng.normal(size=50) * 2.0, [0.0, 1e-4, -1e-4, 0.05, -0.05]])
     compiled = [motor_friction_compiled(m.viscous_friction, m.coulomb_friction, x) for x in thd]
     assert np.abs(np.array(compiled) - motor_friction(m, thd)).max() < 1e-15
+
+
+def test_owners_sharing_one_parse_keep_their_own_gravity(design, target, rng):
+    """Two Feedforwards, a MotorDynamics and a simulator on one
+    ClosedLoopModel, each with another gravity (one of them changed midway):
+    each gives what the same owner on its own model gives, bit for bit, and
+    the gravity torques match the centre-of-mass route (the argument's
+    gravity, no model touched); the shared model keeps zero gravity."""
+    from urs6_pin.dynamics import ClosedLoopModel, Feedforward
+    from urs6_pin.sim import Simulator
+    down, side, tilted = (0.0, 0.0, -9.80665), (0.0, -9.80665, 0.0), (3.0, -4.0, -8.0)
+    clm = ClosedLoopModel(design)
+    ff_down, ff_side = Feedforward(design, clm, gravity=down), Feedforward(design, clm, gravity=side)
+    md = MotorDynamics(design, clm, gravity=side)
+    sim = Simulator(design, closed_loop=clm, world_gravity=tilted)
+    alone = {g: Feedforward(design, gravity=g) for g in (down, side)}
+    alone_sim = Simulator(design, world_gravity=tilted)
+    poses = target.sample_poses(design, 6, rng)
+    for k, pose in enumerate(poses):
+        if k == 3:
+            ff_down.gravity = tilted                     # one owner changes its gravity: nobody else's moves
+            alone[down].gravity = tilted
+        a = ff_down.torques(pose, None, None, friction=False)
+        b = ff_side.torques(pose, None, None, friction=False)
+        assert np.array_equal(a, alone[down].torques(pose, None, None, friction=False))
+        assert np.array_equal(b, alone[side].torques(pose, None, None, friction=False))
+        q = clm.q_from_pose(pose)
+        np.testing.assert_allclose(b, md.gravity_torques(q), rtol=0, atol=1e-10)
+        np.testing.assert_allclose(a, md.gravity_torques(q, gravity=down if k < 3 else tilted), rtol=0, atol=1e-10)
+        sim.command_currents(np.full(6, 0.2))
+        alone_sim.command_currents(np.full(6, 0.2))
+        sim.advance(0.01)
+        alone_sim.advance(0.01)
+        assert np.array_equal(sim.q, alone_sim.q)
+    assert np.array_equal(clm.model.gravity.linear, np.zeros(3))
+    assert np.array_equal(sim.gravity, tilted) and np.array_equal(md.gravity, side)
+    assert np.array_equal(ff_side.gravity, side) and np.array_equal(ff_down.gravity, tilted)
