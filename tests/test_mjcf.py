@@ -1,22 +1,52 @@
-"""The generated MJCF twin as text: checked-in file, determinism, and the same
-tree as the URDF (no MuJoCo needed; tests/test_mujoco_twin.py compiles it)."""
+"""The generated MJCF twin as text: the checked-in file, where it puts the
+bodies, and the same tree as the URDF (no MuJoCo needed;
+tests/test_mujoco_twin.py compiles it)."""
 import xml.etree.ElementTree as ET
 
 import numpy as np
+import pinocchio as pin
+from description_compare import xml_differences
 
 from urs6_pin.description.mjcf import mjcf_string
 from urs6_pin.description.urdf import urdf_string
 from urs6_pin.model.design import ROBOT_DESCRIPTION
 
 MJCF = ROBOT_DESCRIPTION / "urs6.xml"
+RESOLUTION = 1e-12          # the files' numbers: 12 significant digits, at most 1e-12 (m, rad)
 
 
 def test_checked_in_file_equals_the_generator_output(design):
-    assert MJCF.read_text() == mjcf_string(design), "run `urs6 urdf` to regenerate robot_description/"
+    """As data (tests/description_compare.py: names and words exactly,
+    numbers to 1e-11 + 1e-9 |x|); a changed mass is reported."""
+    text = MJCF.read_text()
+    assert xml_differences(text, mjcf_string(design)) == [], "run `urs6 urdf` to regenerate robot_description/"
+    mass = ET.fromstring(text).find("./worldbody/body/inertial").get("mass")
+    diff = xml_differences(text, text.replace(f'mass="{mass}"', f'mass="{float(mass) * (1 + 1e-6)!r}"', 1))
+    assert len(diff) == 1 and "platform" in diff[0] and "@mass" in diff[0], diff
 
 
-def test_deterministic(design):
-    assert mjcf_string(design) == mjcf_string(design)
+def test_the_file_puts_the_motors_at_a_and_the_platform_at_home(design):
+    """Read back from the checked-in file (to its 1e-12): each yoke body at
+    A_i with its hinge axis z along u_i, the platform body at the home pose,
+    each ball site at C_i in the platform frame, the yoke's mass the design's."""
+    root = ET.fromstring(MJCF.read_text())
+
+    def pose(body):
+        w, x, y, z = _floats(body.get("quat"))
+        return pin.SE3(pin.Quaternion(w, x, y, z).normalized().toRotationMatrix(), _floats(body.get("pos")))
+
+    bodies = {b.get("name"): b for b in root.iter("body")}
+    home = pose(bodies["platform"])
+    assert np.abs(home.homogeneous - design.home.homogeneous).max() < RESOLUTION
+    sites = {s.get("name"): _floats(s.get("pos")) for s in bodies["platform"].findall("site")}
+    for i in range(6):
+        yoke = bodies[f"leg{i + 1}_yoke"]
+        M = pose(yoke)
+        assert np.abs(M.translation - design.a[i]).max() < RESOLUTION
+        assert np.abs(M.rotation[:, 2] - design.u[i]).max() < RESOLUTION
+        assert _floats(yoke.find("joint").get("axis")).tolist() == [0, 0, 1]
+        assert float(yoke.find("inertial").get("mass")) == design.yoke.mass
+        assert np.abs(sites[f"leg{i + 1}_ball"] - design.c_platform[i]).max() < RESOLUTION
 
 
 def _floats(s):

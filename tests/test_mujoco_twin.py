@@ -26,7 +26,8 @@ N_EQ_ROWS = 18          # 6 connect constraints x 3 rows: more rows means a join
 
 
 def make_twin(design, clm, **options):
-    m = mujoco.MjModel.from_xml_string(mjcf_string(design, **options))
+    # exact: the numbers of the design to the last bit, as ClosedLoopModel's (the file rounds to 12 digits)
+    m = mujoco.MjModel.from_xml_string(mjcf_string(design, exact=True, **options))
     return SimpleNamespace(m=m, d=mujoco.MjData(m), map=StateMap(clm, m))
 
 
@@ -190,7 +191,7 @@ def test_mujoco_reads_the_urdf_itself_with_the_same_parts_at_its_zero(design, pi
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
     assert sorted(m.jnt_type.tolist()) == [0] + [3] * 18                  # free + hinges
-    assert np.abs(d.xpos[m.body("platform").id] - design.home.translation).max() < 1e-15
+    assert np.abs(d.xpos[m.body("platform").id] - design.home.translation).max() < 1e-12   # the file's 12 digits
     pm = pin_side.model
     gm = urdf_geometry_model(design, pm)
     pd, gd = pm.createData(), gm.createData()
@@ -212,7 +213,7 @@ def test_connects_tie_the_named_sites_so_a_wrong_site_reads_as_a_residual(design
     that leg's connect a 1 mm residual at qpos0 (with an anchor computed
     from qpos0 it would read 0) and leaves the others at 0."""
     import xml.etree.ElementTree as ET
-    text = mjcf_string(design)
+    text = mjcf_string(design, exact=True)
     for c in ET.fromstring(text).iter("connect"):
         assert c.get("site1").endswith("_tip") and c.get("site2").endswith("_ball") and c.get("anchor") is None
     m = mujoco.MjModel.from_xml_string(text)

@@ -1,19 +1,164 @@
-"""The generated URDF and loop-closure file."""
+"""The generated URDF and loop-closure file, and the number rule they are written by."""
+import math
+import re
+import xml.etree.ElementTree as ET
+
 import numpy as np
 import pinocchio as pin
 import pytest
 import yaml
+from description_compare import xml_differences, yaml_differences
 
+from urs6_pin.description.formatting import format_number, format_numbers, quaternion_wxyz, rpy
+from urs6_pin.description.mjcf import mjcf_string
 from urs6_pin.description.urdf import closures_string, leg_names, urdf_string
-from urs6_pin.model.design import ROBOT_DESCRIPTION
+from urs6_pin.exceptions import InvalidInput
+from urs6_pin.model.design import ROBOT_DESCRIPTION, default_design_path, design_from_dict
 
 URDF = ROBOT_DESCRIPTION / "urs6.urdf"
 CLOSURES = ROBOT_DESCRIPTION / "urs6_closures.yaml"
+RESOLUTION = 1e-12          # the files' numbers: 12 significant digits, at most 1e-12 (m, rad)
 
 
+# ------------------------------------------------------------- the checked-in files
 def test_checked_in_files_equal_the_generator_output(design):
-    assert URDF.read_text() == urdf_string(design), "run `urs6 urdf` to regenerate robot_description/"
-    assert CLOSURES.read_text() == closures_string(design)
+    """As data: same elements, names and words, numbers to 1e-11 + 1e-9 |x|
+    (tests/description_compare.py), so that a last-bit difference between
+    machines never fails it.  Run `urs6 urdf` to regenerate robot_description/."""
+    assert xml_differences(URDF.read_text(), urdf_string(design)) == [], "run `urs6 urdf`"
+    assert yaml_differences(CLOSURES.read_text(), closures_string(design)) == [], "run `urs6 urdf`"
+
+
+def _bump_first(text: str, attribute: str, delta: float) -> str:
+    """``text`` with the first number of the first ``attribute="..."`` changed by ``delta``."""
+    m = re.search(rf'{attribute}="([^\s"]+)', text)
+    return text[:m.start(1)] + repr(float(m.group(1)) + delta) + text[m.end(1):]
+
+
+def _moved(word: str) -> str:
+    """A number word times 1 + 1e-12 (a word that is not a number as it is)."""
+    try:
+        return repr(float(word) * (1 + 1e-12))
+    except ValueError:
+        return word
+
+
+def test_the_file_comparison_reports_a_changed_number_name_or_element():
+    """The comparison of the golden test can fail: one number changed by
+    1e-6 (an origin, m) or by 1e-4 relative (a moment of inertia), one joint
+    renamed, one element or attribute removed, each is reported where it is;
+    every number moved by 1e-12 relative (a last-bit difference, magnified)
+    is not."""
+    text = URDF.read_text()
+    assert xml_differences(text, text) == []
+    moved = re.sub(r'="([^"]*)"', lambda m: '="' + " ".join(_moved(w) for w in m.group(1).split()) + '"', text)
+    assert moved != text and xml_differences(text, moved) == []
+    diff = xml_differences(text, _bump_first(text, "xyz", 1e-6))
+    assert len(diff) == 1 and "@xyz" in diff[0], diff
+    ixx = float(re.search(r'ixx="(\S+)"', text).group(1))
+    assert xml_differences(text, _bump_first(text, "ixx", 1e-4 * ixx)), "a 1e-4 relative change of an inertia"
+    diff = xml_differences(text, text.replace('name="leg3_elbow"', 'name="leg3_knee"'))
+    assert diff and "leg3_elbow" in diff[0] and "@name" in diff[0], diff
+    start = text.index("<collision ")
+    removed = text[:start] + text[text.index("</collision>", start) + len("</collision>"):]
+    assert xml_differences(text, removed)
+    assert xml_differences(text, text.replace(' effort="0"', "", 1))
+    assert xml_differences(text, text.replace("do not edit", "edit", 1)), "the header comment is compared"
+    cl = CLOSURES.read_text()
+    assert yaml_differences(cl, cl) == []
+    assert yaml_differences(cl, cl.replace("leg2_tip", "leg2_toe"))
+    assert yaml_differences(cl, cl.replace("3d", "6d", 1))
+
+
+# ------------------------------------------------------------- machine independence
+def _scaled(x, factor):
+    """The design file's data with every float multiplied by ``factor(x)``."""
+    if isinstance(x, float):
+        return x * factor()
+    if isinstance(x, list):
+        return [_scaled(v, factor) for v in x]
+    if isinstance(x, dict):
+        return {k: _scaled(v, factor) for k, v in x.items()}
+    return x
+
+
+@pytest.mark.parametrize("how", ["all +4e-16", "all -4e-16", "each +-4 ulps"])
+def test_the_generated_text_does_not_depend_on_the_last_bits(how):
+    """Every float of the design perturbed by a few ulps (all by the same
+    relative 4e-16, or each by a random -4..4 ulps, as another machine's
+    arithmetic would): the URDF, closures and MJCF texts are the same bytes."""
+    path = default_design_path()
+    data = yaml.safe_load(path.read_text())
+    rng = np.random.default_rng(17)
+    factor = {"all +4e-16": lambda: 1 + 4e-16, "all -4e-16": lambda: 1 - 4e-16,
+              "each +-4 ulps": lambda: 1 + int(rng.integers(-4, 5)) * 2.0 ** -52}[how]
+    base, moved = design_from_dict(data, source=str(path)), design_from_dict(_scaled(data, factor), source=str(path))
+    assert not np.array_equal(base.b0, moved.b0)                       # the perturbation reached the design
+    assert urdf_string(moved) == urdf_string(base)
+    assert closures_string(moved) == closures_string(base)
+    assert mjcf_string(moved) == mjcf_string(base)
+
+
+_NUMBER = re.compile(r"^-?(\d+)(?:\.(\d+))?(?:e(-?\d+))?$")
+
+
+def test_every_number_of_the_files_is_written_by_the_rule():
+    """In the checked-in URDF and MJCF: no ``-0``, nothing between 0 and
+    1e-12 in magnitude (except the solver tolerance, a setting), at most 13
+    significant digits (12 of a group's largest, 13 for angles above 1 rad
+    at 1e-12), no trailing zero."""
+    for path in (URDF, ROBOT_DESCRIPTION / "urs6.xml"):
+        words = [w for e in ET.fromstring(path.read_text()).iter() for v in e.attrib.values() for w in v.split()]
+        numbers = [w for w in words if _NUMBER.match(w)]
+        assert len(numbers) > 500
+        for w in numbers:
+            whole, frac, _ = _NUMBER.match(w).groups()
+            digits = (whole + (frac or "")).lstrip("0")
+            assert w not in ("-0", "0.0", "-0.0") and len(digits) <= 13, (path.name, w)
+            assert not (frac or "").endswith("0"), (path.name, w)
+            assert float(w) == 0 or abs(float(w)) >= RESOLUTION, (path.name, w)
+
+
+# ------------------------------------------------------------- the number rule
+def test_format_number_rounds_snaps_and_refuses_what_no_file_can_hold():
+    assert format_number(0.1 + 0.2) == "0.3"
+    assert format_number(20.0) == "20"
+    assert format_number(1 / 3) == "0.333333333333"
+    assert format_number(math.pi) == "3.14159265359"                    # 1e-12 rad: 12 decimals
+    assert format_number(1e-5) == "0.00001" and format_number(2.5e-7) == "2.5e-7"
+    assert [format_number(x) for x in (0.0, -0.0, 7e-16, -2.8e-17, -9.9e-13)] == ["0"] * 5
+    assert format_number(1e-12) == "1e-12" and format_number(1e-14, zero_below=0.0) == "1e-14"
+    assert format_numbers([1.0, -2.8e-17, 7.1e-16]) == format_numbers([1.0, 0.0, 7.08e-16]) == "1 0 0"
+    # a vector's small component keeps the absolute 1e-12 of its largest
+    assert format_numbers([0.2, 0.0025955466273750, -0.1]) == "0.2 0.002595546627 -0.1"
+    assert format_number(0.1, exact=True) == "0.1" and format_number(0.1 + 0.2, exact=True) == "0.30000000000000004"
+    for bad in (math.nan, math.inf):
+        with pytest.raises(InvalidInput, match="finite"):
+            format_number(bad)
+
+
+def test_rpy_and_quaternion_reproduce_the_rotation_with_one_text_at_the_branch_cuts(rng):
+    """rpy: pinocchio's rpyToMatrix of it is the rotation (2e-15; 2e-12 at
+    the pitch +-pi/2 singularity, where yaw is 0); +-pi is written +pi, so
+    rotations that differ by noise across a branch cut print the same;
+    the quaternion's sign is canonical (a half-turn, w = 0, included)."""
+    for _ in range(300):
+        R = pin.exp3(rng.normal(size=3))
+        assert np.abs(pin.rpy.rpyToMatrix(*rpy(R)) - R).max() < 2e-15
+        q = quaternion_wxyz(R)
+        assert q[0] >= 0 and np.abs(pin.Quaternion(q[0], *q[1:]).toRotationMatrix() - R).max() < 2e-15
+    for pitch in (np.pi / 2, -np.pi / 2):
+        for noise in (1e-16, -1e-16, 0.0):
+            R = pin.rpy.rpyToMatrix(0.3, pitch + noise, -1.1)
+            r = rpy(R)
+            assert r[2] == 0 and np.abs(pin.rpy.rpyToMatrix(*r) - R).max() < 2e-12
+            assert format_numbers(r) == format_numbers(rpy(pin.rpy.rpyToMatrix(0.3, pitch, -1.1)))
+    half = pin.rpy.rpyToMatrix(np.pi, 0.0, 0.0)                           # roll pi: R21 = +-noise
+    for e in (1e-17, -1e-17):
+        R = half.copy()
+        R[2, 1], R[1, 2] = e, -e
+        assert format_numbers(rpy(R)) == "3.14159265359 0 0"
+        assert format_numbers(quaternion_wxyz(pin.exp3(np.array([0.0, 0.0, np.pi])) + e)) == "0 0 0 1"
 
 
 def test_pinocchio_loads_the_tree_and_its_zero_is_the_assembled_home(design):
@@ -25,7 +170,7 @@ def test_pinocchio_loads_the_tree_and_its_zero_is_the_assembled_home(design):
     q = pin.neutral(model)
     pin.framesForwardKinematics(model, data, q)
     platform = data.oMf[model.getFrameId("platform")]
-    assert np.abs(platform.homogeneous - design.home.homogeneous).max() < 1e-15
+    assert np.abs(platform.homogeneous - design.home.homogeneous).max() < RESOLUTION
     cl = yaml.safe_load(CLOSURES.read_text())
     assert cl["type"] == ["3d"] * 6 and len(cl["closed_loop"]) == 6
     for tip, ball in cl["closed_loop"]:
@@ -118,8 +263,9 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
                 pshape, psize = _pin_shape(obj)
                 if kind == "collision" and el.name in capsules:
                     shape = "capsule"              # the extension, which yourdfpy does not read
-                assert (pshape, np.allclose(psize, size, rtol=0, atol=1e-15)) == (shape, True), el.name
-                assert np.abs(obj.placement.homogeneous - el.origin).max() < 1e-14, el.name
+                # the file's numbers (yourdfpy) against the exact text Pinocchio builds from: 1e-12
+                assert (pshape, np.allclose(psize, size, rtol=0, atol=RESOLUTION)) == (shape, True), el.name
+                assert np.abs(obj.placement.homogeneous - el.origin).max() < RESOLUTION, el.name
                 if kind == "visual":
                     assert np.allclose(obj.meshColor, el.material.color.rgba, atol=0)
                     part = parts[el.name.rsplit("_", 1)[0] if el.name not in parts else el.name]
@@ -128,7 +274,7 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
         assert seen == gm.ngeoms
     assert {o.name for o in urdf_geometry_model(design, model).geometryObjects} == set(parts)
     T = robot.get_transform(frame_to="platform", frame_from="base")
-    assert np.abs(T - design.home.homogeneous).max() < 1e-15
+    assert np.abs(T - design.home.homogeneous).max() < RESOLUTION
 
 
 def test_capsules_are_drawn_as_a_cylinder_and_two_end_spheres(design):
@@ -150,6 +296,6 @@ def test_capsules_are_drawn_as_a_cylinder_and_two_end_spheres(design):
             assert vis.geometryObjects[sph].geometry.radius == p.size[0]
             if "proximal" in p.name:
                 i = int(p.name[3]) - 1
-                assert np.abs(vd.oMg[sph].translation - ends[k][i]).max() < 1e-14
+                assert np.abs(vd.oMg[sph].translation - ends[k][i]).max() < RESOLUTION
         cyl = vis.geometryObjects[vis.getGeometryId(f"{p.name}_cylinder")]
         assert _pin_shape(cyl) == ("cylinder", p.size)

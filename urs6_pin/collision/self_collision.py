@@ -70,7 +70,7 @@ PLATFORM_JOINT = "platform_free"
 
 def _tree_model(design: Design) -> pin.Model:
     """The tree model of the design's URDF (the one :mod:`urs6_pin.dynamics.closed_loop` uses)."""
-    return pin.buildModelFromXML(urdf_string(design))
+    return pin.buildModelFromXML(urdf_string(design, exact=True))
 
 
 # ------------------------------------------------------------ robot geometry

@@ -1,6 +1,13 @@
 """Robot descriptions generated from the design: the parts as simple shapes, the URDF (six legs
 as a tree, the six ball joints as loop closures) and the MuJoCo twin (MJCF).
 """
+from .formatting import (
+    SIGNIFICANT_DIGITS,
+    ZERO_BELOW,
+    format_group,
+    format_number,
+    format_numbers,
+)
 from .mjcf import (
     DEFAULT_EQ_SOLIMP,
     DEFAULT_EQ_SOLREF,
@@ -37,4 +44,4 @@ from .urdf import (
     write_robot_description,
 )
 
-__all__ = ['mjcf_string', 'write_mjcf', 'StateMap', 'MJCF_NAME', 'DEFAULT_TIMESTEP', 'DEFAULT_EQ_SOLREF', 'DEFAULT_EQ_SOLIMP', 'equality_names', 'Part', 'robot_parts', 'urdf_geometry_model', 'MATERIALS', 'BRACKET_WIDTH', 'BRACKET_THICKNESS', 'lowest_motor_point', 'platform_top', 'frame_with_z', 'segment_placement', 'urdf_string', 'closures_dict', 'write_robot_description', 'leg_names', 'leg_joint_geometry', 'LegJointGeometry', 'elbow_joint_limits', 'slender_inertia', 'visual_elements', 'URDF_NAME', 'CLOSURES_NAME']
+__all__ = ['format_number', 'format_numbers', 'format_group', 'SIGNIFICANT_DIGITS', 'ZERO_BELOW', 'mjcf_string', 'write_mjcf', 'StateMap', 'MJCF_NAME', 'DEFAULT_TIMESTEP', 'DEFAULT_EQ_SOLREF', 'DEFAULT_EQ_SOLIMP', 'equality_names', 'Part', 'robot_parts', 'urdf_geometry_model', 'MATERIALS', 'BRACKET_WIDTH', 'BRACKET_THICKNESS', 'lowest_motor_point', 'platform_top', 'frame_with_z', 'segment_placement', 'urdf_string', 'closures_dict', 'write_robot_description', 'leg_names', 'leg_joint_geometry', 'LegJointGeometry', 'elbow_joint_limits', 'slender_inertia', 'visual_elements', 'URDF_NAME', 'CLOSURES_NAME']

@@ -50,6 +50,10 @@ State maps (:class:`StateMap`), looked up by joint name, verified for MuJoCo
   ``qvel_lin = R v_lin``, ``qvel_ang = v_ang``, and for accelerations
   ``qacc_lin = R (a_lin + omega x v_lin)``, ``qacc_ang = a_ang``.
 
+Numbers are written by the rule of :mod:`urs6_pin.description.formatting`
+(the same bytes on every machine; ``exact=True`` for a twin compiled in memory
+that matches the Pinocchio model to the last bit).
+
 This module does not import ``mujoco``: generating the text needs nothing, and
 the :class:`StateMap` only reads a compiled ``mujoco.MjModel`` it is given.
 """
@@ -61,6 +65,7 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.conventions import N_LEGS, STANDARD_GRAVITY
+from urs6_pin.description.formatting import EXACT_FORMAT, FILE_FORMAT, NumberFormat
 from urs6_pin.description.parts import MATERIALS, Part, robot_parts
 from urs6_pin.description.urdf import elbow_joint_limits, leg_joint_geometry, leg_names, slender_inertia
 from urs6_pin.model.design import Design
@@ -79,49 +84,33 @@ def equality_names(i: int) -> str:
     return f"leg{i + 1}_ball_joint"
 
 
-def _g(x: float) -> str:
-    """Shortest text that reads back as the same double (Python's repr)."""
-    x = float(x)
-    if abs(x) < 1e-300:
-        return "0"
-    r = repr(x)
-    return r[:-2] if r.endswith(".0") else r
-
-
-def _fmt(x) -> str:
-    return " ".join(_g(v) for v in np.ravel(x))
-
-
-def _quat_wxyz(R: np.ndarray) -> str:
-    """MJCF quaternion "w x y z" of a rotation matrix, canonical sign w >= 0."""
-    x, y, z, w = pin.Quaternion(np.asarray(R, dtype=float)).normalized().coeffs()
-    if w < 0:
-        x, y, z, w = -x, -y, -z, -w
-    return _fmt([w, x, y, z])
-
-
-def _inertial(mass: float, com: np.ndarray, I: np.ndarray, indent: str) -> str:
+def _inertial(f: NumberFormat, mass: float, com: np.ndarray, I: np.ndarray, indent: str) -> str:
     # MuJoCo's fullinertia order is ixx iyy izz ixy ixz iyz (body frame, about the com)
     full = [I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]
-    return f'{indent}<inertial pos="{_fmt(com)}" mass="{_g(mass)}" fullinertia="{_fmt(full)}"/>\n'
+    return f'{indent}<inertial pos="{f.numbers(com)}" mass="{f.number(mass)}" fullinertia="{f.numbers(full)}"/>\n'
 
 
-def _geom(p: Part, indent: str) -> str:
+def _geom(f: NumberFormat, p: Part, indent: str) -> str:
     """The MJCF geom of a part (in its body's frame = the URDF link frame)."""
     if p.kind in ("capsule", "cylinder"):
-        size = _fmt([p.size[0], 0.5 * p.size[1]])                   # radius, half-length
+        size = f.numbers([p.size[0], 0.5 * p.size[1]])              # radius, half-length
     elif p.kind == "box":
-        size = _fmt(0.5 * np.asarray(p.size))                       # half-sides
+        size = f.numbers(0.5 * np.asarray(p.size))                  # half-sides
     else:                                                           # pragma: no cover
         raise ValueError(f"unknown shape kind {p.kind!r}")
-    return (f'{indent}<geom name="{p.name}" type="{p.kind}" size="{size}" pos="{_fmt(p.placement.translation)}" '
-            f'quat="{_quat_wxyz(p.placement.rotation)}" rgba="{_fmt(MATERIALS[p.material])}"/>\n')
+    return (f'{indent}<geom name="{p.name}" type="{p.kind}" size="{size}" '
+            f'pos="{f.numbers(p.placement.translation)}" quat="{f.quaternion_wxyz(p.placement.rotation)}" '
+            f'rgba="{f.numbers(MATERIALS[p.material])}"/>\n')
 
 
 def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timestep: float = DEFAULT_TIMESTEP,
                 integrator: str = "RK4", eq_solref=DEFAULT_EQ_SOLREF, eq_solimp=DEFAULT_EQ_SOLIMP,
-                friction: bool = False, limits: bool = True, tolerance: float = 1e-12) -> str:
-    """The MJCF text of a design (deterministic: same arguments, same bytes).
+                friction: bool = False, limits: bool = True, tolerance: float = 1e-12, exact: bool = False) -> str:
+    """The MJCF text of a design: with the default options, the file ``urs6
+    urdf`` writes, the same bytes on every machine (numbers by the rule of
+    :mod:`urs6_pin.description.formatting`: 12 significant digits, 0 below
+    1e-12; the options ``timestep``, ``tolerance``, ``eq_solref`` and
+    ``eq_solimp`` are written as given, never set to 0).
 
     ``gravity`` (3,) m/s^2 in the base frame (= MuJoCo world frame);
     ``timestep`` s; ``integrator`` one of MuJoCo's (``RK4``, ``implicitfast``,
@@ -130,22 +119,27 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
     Nm s/rad) and Coulomb friction (``frictionloss``, Nm; MuJoCo's soft dry
     friction constraint, not a sign() law) on the motor joints; ``limits``
     writes the joint ranges (MuJoCo enforces them as limit constraints,
-    Pinocchio's dynamics does not); ``tolerance`` the Newton solver's."""
+    Pinocchio's dynamics does not); ``tolerance`` the Newton solver's;
+    ``exact``: every number as the double it is (``repr``), for a twin
+    compiled in memory that matches the design (and
+    ``urdf_string(design, exact=True)``) to the last bit rather than to 1e-12."""
+    f = EXACT_FORMAT if exact else FILE_FORMAT
+    n, ns = f.number, f.numbers
     g = np.asarray(gravity, dtype=float)
     by_link: dict[str, list[Part]] = {}
     for p in robot_parts(design):
         by_link.setdefault(p.link, []).append(p)
 
     def geoms(link: str, indent: str) -> str:
-        return "".join(_geom(p, indent) for p in by_link.get(link, []))
+        return "".join(_geom(f, p, indent) for p in by_link.get(link, []))
 
     out = [f'<!-- Generated from {Path(design.source).name} by urs6_pin.description.mjcf; do not edit: run `urs6 urdf`.\n'
            '     MuJoCo twin of urs6.urdf: same tree, joint names, frames, inertias and parts; the six ball joints\n'
            '     are connect equalities between named sites; SI units (m, kg, s, rad, N, Nm). -->\n'
            '<mujoco model="urs6">\n'
            '  <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>\n'
-           f'  <option timestep="{_g(timestep)}" gravity="{_fmt(g)}" integrator="{integrator}" solver="Newton"\n'
-           f'          jacobian="dense" tolerance="{_g(tolerance)}" iterations="100" ls_iterations="50">\n'
+           f'  <option timestep="{n(timestep, 0.0)}" gravity="{ns(g)}" integrator="{integrator}" solver="Newton"\n'
+           f'          jacobian="dense" tolerance="{n(tolerance, 0.0)}" iterations="100" ls_iterations="50">\n'
            '    <flag contact="disable"/>\n'
            '  </option>\n'
            '  <default>\n'
@@ -155,51 +149,52 @@ def mjcf_string(design: Design, *, gravity=(0.0, 0.0, -STANDARD_GRAVITY), timest
            '  <worldbody>\n' + geoms("base", "    ")]
     # platform: body frame = platform frame (origin P), at the home pose so that qpos0 = home
     home = design.home
-    out.append(f'    <body name="platform" pos="{_fmt(home.translation)}" quat="{_quat_wxyz(home.rotation)}">\n'
+    out.append(f'    <body name="platform" pos="{ns(home.translation)}" quat="{f.quaternion_wxyz(home.rotation)}">\n'
                '      <freejoint name="platform_free"/>\n'
-               + _inertial(design.platform_mass, design.platform_com, design.platform_inertia, "      ")
+               + _inertial(f, design.platform_mass, design.platform_com, design.platform_inertia, "      ")
                + geoms("platform", "      "))
     for i in range(N_LEGS):
-        n = leg_names(i)
-        out.append(f'      <site name="{n["ball"]}" pos="{_fmt(design.c_platform[i])}"/>\n')
+        nm = leg_names(i)
+        out.append(f'      <site name="{nm["ball"]}" pos="{ns(design.c_platform[i])}"/>\n')
     out.append('    </body>\n')
     arm = design.motor.rotor_inertia
-    fr = (f' damping="{_g(design.motor.viscous_friction)}" frictionloss="{_g(design.motor.coulomb_friction)}"'
+    fr = (f' damping="{n(design.motor.viscous_friction)}" frictionloss="{n(design.motor.coulomb_friction)}"'
           if friction else '')
     for i in range(N_LEGS):
-        n = leg_names(i)
+        nm = leg_names(i)
         F, r_loc, nr, d_loc, nd, e = leg_joint_geometry(design, i)
         lo, hi = design.limits.theta[i]
         slo, shi = design.limits.spin
         elo, ehi = elbow_joint_limits(design, i)
-        rng = (lambda a, b: f' range="{_g(a)} {_g(b)}"') if limits else (lambda a, b: '')
+        rng = (lambda a, b: f' range="{n(a)} {n(b)}"') if limits else (lambda a, b: '')
         pr, di = design.proximal, design.distal
         out.append(
             f'    <!-- leg {i + 1} -->\n'
-            f'    <body name="{n["yoke"]}" pos="{_fmt(design.a[i])}" quat="{_quat_wxyz(F)}">\n'
-            f'      <joint name="{n["motor"]}" type="hinge" axis="0 0 1"{rng(lo, hi)} armature="{_g(arm)}"{fr}/>\n'
-            + _inertial(design.yoke.mass, np.zeros(3), design.yoke.transverse * np.eye(3), "      ")
-            + f'      <body name="{n["proximal"]}">\n'
-            f'        <joint name="{n["spin"]}" type="hinge" axis="{_fmt(nr)}"{rng(slo, shi)}/>\n'
-            + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr), "        ")
-            + geoms(n["proximal"], "        ") +
-            f'        <body name="{n["distal"]}" pos="{_fmt(r_loc)}">\n'
-            f'          <joint name="{n["elbow"]}" type="hinge" axis="{_fmt(e)}"{rng(elo, ehi)}/>\n'
-            + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd), "          ")
-            + geoms(n["distal"], "          ")
-            + f'          <site name="{n["tip"]}" pos="{_fmt(d_loc)}"/>\n'
+            f'    <body name="{nm["yoke"]}" pos="{ns(design.a[i])}" quat="{f.quaternion_wxyz(F)}">\n'
+            f'      <joint name="{nm["motor"]}" type="hinge" axis="0 0 1"{rng(lo, hi)} armature="{n(arm)}"{fr}/>\n'
+            + _inertial(f, design.yoke.mass, np.zeros(3), design.yoke.transverse * np.eye(3), "      ")
+            + geoms(nm["yoke"], "      ")
+            + f'      <body name="{nm["proximal"]}">\n'
+            f'        <joint name="{nm["spin"]}" type="hinge" axis="{ns(nr)}"{rng(slo, shi)}/>\n'
+            + _inertial(f, pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr), "        ")
+            + geoms(nm["proximal"], "        ") +
+            f'        <body name="{nm["distal"]}" pos="{ns(r_loc)}">\n'
+            f'          <joint name="{nm["elbow"]}" type="hinge" axis="{ns(e)}"{rng(elo, ehi)}/>\n'
+            + _inertial(f, di.mass, di.com_fraction * d_loc, slender_inertia(di, nd), "          ")
+            + geoms(nm["distal"], "          ")
+            + f'          <site name="{nm["tip"]}" pos="{ns(d_loc)}"/>\n'
             '        </body>\n      </body>\n    </body>\n')
     out.append('  </worldbody>\n  <equality>\n')
-    sref, simp = _fmt(eq_solref), _fmt(eq_solimp)
+    sref, simp = ns(eq_solref, 0.0), ns(eq_solimp, 0.0)          # settings: as given
     for i in range(N_LEGS):
-        n = leg_names(i)
-        out.append(f'    <connect name="{equality_names(i)}" site1="{n["tip"]}" site2="{n["ball"]}" '
+        nm = leg_names(i)
+        out.append(f'    <connect name="{equality_names(i)}" site1="{nm["tip"]}" site2="{nm["ball"]}" '
                    f'solref="{sref}" solimp="{simp}"/>\n')
     out.append('  </equality>\n  <actuator>\n')
     tp = design.motor.peak_torque
     for i in range(N_LEGS):
-        n = leg_names(i)
-        out.append(f'    <motor name="{n["motor"]}" joint="{n["motor"]}" gear="1" ctrlrange="{_g(-tp)} {_g(tp)}"/>\n')
+        nm = leg_names(i)
+        out.append(f'    <motor name="{nm["motor"]}" joint="{nm["motor"]}" gear="1" ctrlrange="{n(-tp)} {n(tp)}"/>\n')
     out.append('  </actuator>\n</mujoco>\n')
     return "".join(out)
 

@@ -180,7 +180,7 @@ def urdf_geometry_model(design: Design, model: pin.Model, visual: bool = False) 
         names.setdefault(p.link, []).extend(ns)
         order.extend(ns)
     kind = pin.GeometryType.VISUAL if visual else pin.GeometryType.COLLISION
-    gm = pin.buildGeomFromUrdfString(model, urdf_string(design), kind)
+    gm = pin.buildGeomFromUrdfString(model, urdf_string(design, exact=True), kind)
     expected = {f"{link}_{k}": n for link, ns in names.items() for k, n in enumerate(ns)}
     for k in range(gm.ngeoms):
         obj = gm.geometryObjects[k]

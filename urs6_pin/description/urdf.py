@@ -32,6 +32,13 @@ point closures between those frame pairs, written to ``urs6_closures.yaml`` in
 the "extended URDF" convention of Pinocchio's parallel-robot tooling (Gepetto's
 ``example-parallel-robots``): ``closed_loop`` (frame pairs), ``type`` ('3d') and
 ``name_mot`` (actuated joints).
+
+Numbers are written by the rule of :mod:`urs6_pin.description.formatting`
+(0 below 1e-12, else rounded to 12 significant digits of each group's
+largest, at most 1e-12 m, rad), so the files are the same bytes on every
+machine; the closures file holds names only.  ``urdf_string(design,
+exact=True)`` is the text with every double as it is, for the models built in
+memory (:mod:`urs6_pin.dynamics.closed_loop`, :mod:`urs6_pin.collision`).
 """
 from __future__ import annotations
 
@@ -43,6 +50,7 @@ import numpy as np
 import yaml
 
 from urs6_pin.conventions import N_LEGS
+from urs6_pin.description.formatting import EXACT_FORMAT, FILE_FORMAT, NumberFormat
 from urs6_pin.description.parts import MATERIALS, Part, robot_parts
 from urs6_pin.model.design import Design, LinkInertia
 
@@ -60,15 +68,6 @@ def leg_names(i: int) -> dict:
     n = f"leg{i + 1}"
     return dict(motor=f"{n}_motor", spin=f"{n}_spin", elbow=f"{n}_elbow", yoke=f"{n}_yoke",
                 proximal=f"{n}_proximal", distal=f"{n}_distal", tip=f"{n}_tip", ball=f"{n}_ball")
-
-
-def _fmt(x) -> str:
-    return " ".join(f"{float(v):.17g}" if abs(v) > 1e-300 else "0" for v in np.ravel(x))
-
-
-def _rpy(R: np.ndarray) -> np.ndarray:
-    import pinocchio as pin
-    return pin.rpy.matrixToRpy(R)
 
 
 def _leg_frame(u: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -113,10 +112,10 @@ def slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
     return link.transverse * (np.eye(3) - np.outer(n, n)) + link.axial * np.outer(n, n)
 
 
-def _inertial(mass: float, com: np.ndarray, I: np.ndarray) -> str:
-    return (f'    <inertial>\n      <origin xyz="{_fmt(com)}" rpy="0 0 0"/>\n      <mass value="{mass:.17g}"/>\n'
-            f'      <inertia ixx="{I[0, 0]:.17g}" ixy="{I[0, 1]:.17g}" ixz="{I[0, 2]:.17g}" '
-            f'iyy="{I[1, 1]:.17g}" iyz="{I[1, 2]:.17g}" izz="{I[2, 2]:.17g}"/>\n    </inertial>\n')
+def _inertial(f: NumberFormat, mass: float, com: np.ndarray, I: np.ndarray) -> str:
+    xx, xy, xz, yy, yz, zz = f.group([I[0, 0], I[0, 1], I[0, 2], I[1, 1], I[1, 2], I[2, 2]])    # one tensor
+    return (f'    <inertial>\n      <origin xyz="{f.numbers(com)}" rpy="0 0 0"/>\n      <mass value="{f.number(mass)}"/>\n'
+            f'      <inertia ixx="{xx}" ixy="{xy}" ixz="{xz}" iyy="{yy}" iyz="{yz}" izz="{zz}"/>\n    </inertial>\n')
 
 
 def elbow_joint_limits(design: Design, i: int) -> tuple[float, float]:
@@ -132,22 +131,22 @@ def elbow_joint_limits(design: Design, i: int) -> tuple[float, float]:
     return math.pi - hi - phi0, math.pi - lo - phi0
 
 
-def _origin(M) -> str:
-    return f'<origin xyz="{_fmt(M.translation)}" rpy="{_fmt(_rpy(M.rotation))}"/>'
+def _origin(f: NumberFormat, M) -> str:
+    return f'<origin xyz="{f.numbers(M.translation)}" rpy="{f.rpy(M.rotation)}"/>'
 
 
-def _geometry(kind: str, size) -> str:
+def _geometry(f: NumberFormat, kind: str, size) -> str:
     if kind in ("cylinder", "capsule"):
-        return f'<cylinder radius="{size[0]:.17g}" length="{size[1]:.17g}"/>'
+        return f'<cylinder radius="{f.number(size[0])}" length="{f.number(size[1])}"/>'
     if kind == "box":
-        return f'<box size="{_fmt(size)}"/>'
+        return f'<box size="{f.numbers(size)}"/>'
     if kind == "sphere":
-        return f'<sphere radius="{size[0]:.17g}"/>'
+        return f'<sphere radius="{f.number(size[0])}"/>'
     raise ValueError(f"unknown shape kind {kind!r}")          # pragma: no cover
 
 
-def _material(name: str) -> str:
-    return f'<material name="{name}"><color rgba="{_fmt(MATERIALS[name])}"/></material>'
+def _material(f: NumberFormat, name: str) -> str:
+    return f'<material name="{name}"><color rgba="{f.numbers(MATERIALS[name])}"/></material>'
 
 
 def visual_elements(part: Part) -> list[tuple[str, str, tuple, object]]:
@@ -162,15 +161,16 @@ def visual_elements(part: Part) -> list[tuple[str, str, tuple, object]]:
     return [(f"{part.name}_cylinder", "cylinder", part.size, part.placement)] + ends
 
 
-def _link_shapes(parts: list[Part]) -> str:
+def _link_shapes(f: NumberFormat, parts: list[Part]) -> str:
     out = []
     for p in parts:
         for name, kind, size, M in visual_elements(p):
-            out.append(f'    <visual name="{name}">\n      {_origin(M)}\n      <geometry>{_geometry(kind, size)}</geometry>\n'
-                       f'      {_material(p.material)}\n    </visual>\n')
+            out.append(f'    <visual name="{name}">\n      {_origin(f, M)}\n'
+                       f'      <geometry>{_geometry(f, kind, size)}</geometry>\n'
+                       f'      {_material(f, p.material)}\n    </visual>\n')
     for p in parts:
-        out.append(f'    <collision name="{p.name}">\n      {_origin(p.placement)}\n'
-                   f'      <geometry>{_geometry(p.kind, p.size)}</geometry>\n    </collision>\n')
+        out.append(f'    <collision name="{p.name}">\n      {_origin(f, p.placement)}\n'
+                   f'      <geometry>{_geometry(f, p.kind, p.size)}</geometry>\n    </collision>\n')
     caps = [p.name for p in parts if p.kind == "capsule"]
     if caps:
         out.append("    <collision_checking>" + "".join(f'<capsule name="{c}"/>' for c in caps)
@@ -178,56 +178,65 @@ def _link_shapes(parts: list[Part]) -> str:
     return "".join(out)
 
 
-def urdf_string(design: Design) -> str:
-    """The URDF text of a design (deterministic: same design, same bytes)."""
+def urdf_string(design: Design, *, exact: bool = False) -> str:
+    """The URDF text of a design: the file ``urs6 urdf`` writes, the same
+    bytes on every machine (numbers by the rule of
+    :mod:`urs6_pin.description.formatting`: 12 significant digits, 0 below
+    1e-12).  ``exact``: every number as the double it is (``repr``) instead,
+    for a model built in memory (:class:`~urs6_pin.dynamics.closed_loop.ClosedLoopModel`),
+    which then matches the design to the last bit rather than to 1e-12."""
+    f = EXACT_FORMAT if exact else FILE_FORMAT
+    n, ns = f.number, f.numbers
     out = [f'<?xml version="1.0"?>\n<!-- Generated from {Path(design.source).name} by urs6_pin.description.urdf; '
            f'do not edit: run `urs6 urdf` -->\n<robot name="urs6">\n']
     by_link: dict[str, list[Part]] = {}
     for p in robot_parts(design):
         by_link.setdefault(p.link, []).append(p)
-    out.append('  <link name="base">\n' + _link_shapes(by_link.pop("base", [])) + '  </link>\n')
+    out.append('  <link name="base">\n' + _link_shapes(f, by_link.pop("base", [])) + '  </link>\n')
     out.append('  <joint name="platform_free" type="floating">\n    <parent link="base"/>\n'
-               f'    <child link="platform"/>\n    {_origin(design.home)}\n  </joint>\n')
-    out.append('  <link name="platform">\n' + _inertial(design.platform_mass, design.platform_com,
+               f'    <child link="platform"/>\n    {_origin(f, design.home)}\n  </joint>\n')
+    out.append('  <link name="platform">\n' + _inertial(f, design.platform_mass, design.platform_com,
                                                        design.platform_inertia)
-               + _link_shapes(by_link.pop("platform", [])) + '  </link>\n')
+               + _link_shapes(f, by_link.pop("platform", [])) + '  </link>\n')
     effort = design.motor.peak_torque
+    vmax = n(MAX_JOINT_VELOCITY)
     for i in range(N_LEGS):
-        n = leg_names(i)
+        nm = leg_names(i)
         a = design.a[i]
         F, r_loc, nr, d_loc, nd, e = leg_joint_geometry(design, i)
         lo, hi = design.limits.theta[i]
         slo, shi = design.limits.spin
         elo, ehi = elbow_joint_limits(design, i)
         out.append(f'  <!-- leg {i + 1} -->\n')
-        out.append(f'  <joint name="{n["motor"]}" type="revolute">\n    <parent link="base"/>\n'
-                   f'    <child link="{n["yoke"]}"/>\n    <origin xyz="{_fmt(a)}" rpy="{_fmt(_rpy(F))}"/>\n'
-                   f'    <axis xyz="0 0 1"/>\n    <limit lower="{lo:.17g}" upper="{hi:.17g}" '
-                   f'effort="{effort:.17g}" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        out.append(f'  <joint name="{nm["motor"]}" type="revolute">\n    <parent link="base"/>\n'
+                   f'    <child link="{nm["yoke"]}"/>\n    <origin xyz="{ns(a)}" rpy="{f.rpy(F)}"/>\n'
+                   f'    <axis xyz="0 0 1"/>\n    <limit lower="{n(lo)}" upper="{n(hi)}" '
+                   f'effort="{n(effort)}" velocity="{vmax}"/>\n  </joint>\n')
         Iy = design.yoke.transverse * np.eye(3)
-        out.append(f'  <link name="{n["yoke"]}">\n' + _inertial(design.yoke.mass, np.zeros(3), Iy) + '  </link>\n')
-        out.append(f'  <joint name="{n["spin"]}" type="revolute">\n    <parent link="{n["yoke"]}"/>\n'
-                   f'    <child link="{n["proximal"]}"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n'
-                   f'    <axis xyz="{_fmt(nr)}"/>\n    <limit lower="{slo:.17g}" upper="{shi:.17g}" '
-                   f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        out.append(f'  <link name="{nm["yoke"]}">\n' + _inertial(f, design.yoke.mass, np.zeros(3), Iy)
+                   + _link_shapes(f, by_link.pop(nm["yoke"], [])) + '  </link>\n')
+        out.append(f'  <joint name="{nm["spin"]}" type="revolute">\n    <parent link="{nm["yoke"]}"/>\n'
+                   f'    <child link="{nm["proximal"]}"/>\n    <origin xyz="0 0 0" rpy="0 0 0"/>\n'
+                   f'    <axis xyz="{ns(nr)}"/>\n    <limit lower="{n(slo)}" upper="{n(shi)}" '
+                   f'effort="0" velocity="{vmax}"/>\n  </joint>\n')
         pr = design.proximal
-        out.append(f'  <link name="{n["proximal"]}">\n'
-                   + _inertial(pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr))
-                   + _link_shapes(by_link.pop(n["proximal"], [])) + '  </link>\n')
-        out.append(f'  <joint name="{n["elbow"]}" type="revolute">\n    <parent link="{n["proximal"]}"/>\n'
-                   f'    <child link="{n["distal"]}"/>\n    <origin xyz="{_fmt(r_loc)}" rpy="0 0 0"/>\n'
-                   f'    <axis xyz="{_fmt(e)}"/>\n    <limit lower="{elo:.17g}" upper="{ehi:.17g}" '
-                   f'effort="0" velocity="{MAX_JOINT_VELOCITY}"/>\n  </joint>\n')
+        out.append(f'  <link name="{nm["proximal"]}">\n'
+                   + _inertial(f, pr.mass, pr.com_fraction * r_loc, slender_inertia(pr, nr))
+                   + _link_shapes(f, by_link.pop(nm["proximal"], [])) + '  </link>\n')
+        out.append(f'  <joint name="{nm["elbow"]}" type="revolute">\n    <parent link="{nm["proximal"]}"/>\n'
+                   f'    <child link="{nm["distal"]}"/>\n    <origin xyz="{ns(r_loc)}" rpy="0 0 0"/>\n'
+                   f'    <axis xyz="{ns(e)}"/>\n    <limit lower="{n(elo)}" upper="{n(ehi)}" '
+                   f'effort="0" velocity="{vmax}"/>\n  </joint>\n')
         di = design.distal
-        out.append(f'  <link name="{n["distal"]}">\n'
-                   + _inertial(di.mass, di.com_fraction * d_loc, slender_inertia(di, nd))
-                   + _link_shapes(by_link.pop(n["distal"], [])) + '  </link>\n')
-        out.append(f'  <joint name="{n["tip"]}_fixed" type="fixed">\n    <parent link="{n["distal"]}"/>\n'
-                   f'    <child link="{n["tip"]}"/>\n    <origin xyz="{_fmt(d_loc)}" rpy="0 0 0"/>\n  </joint>\n'
-                   f'  <link name="{n["tip"]}"/>\n')
-        out.append(f'  <joint name="{n["ball"]}_fixed" type="fixed">\n    <parent link="platform"/>\n'
-                   f'    <child link="{n["ball"]}"/>\n    <origin xyz="{_fmt(design.c_platform[i])}" rpy="0 0 0"/>\n'
-                   f'  </joint>\n  <link name="{n["ball"]}"/>\n')
+        out.append(f'  <link name="{nm["distal"]}">\n'
+                   + _inertial(f, di.mass, di.com_fraction * d_loc, slender_inertia(di, nd))
+                   + _link_shapes(f, by_link.pop(nm["distal"], [])) + '  </link>\n')
+        out.append(f'  <joint name="{nm["tip"]}_fixed" type="fixed">\n    <parent link="{nm["distal"]}"/>\n'
+                   f'    <child link="{nm["tip"]}"/>\n    <origin xyz="{ns(d_loc)}" rpy="0 0 0"/>\n  </joint>\n'
+                   f'  <link name="{nm["tip"]}"/>\n')
+        out.append(f'  <joint name="{nm["ball"]}_fixed" type="fixed">\n    <parent link="platform"/>\n'
+                   f'    <child link="{nm["ball"]}"/>\n    <origin xyz="{ns(design.c_platform[i])}" rpy="0 0 0"/>\n'
+                   f'  </joint>\n  <link name="{nm["ball"]}"/>\n')
     if by_link:                                                          # pragma: no cover
         raise ValueError(f"parts on links the URDF does not have: {sorted(by_link)}")
     out.append('</robot>\n')
@@ -243,6 +252,7 @@ def closures_dict(design: Design) -> dict:
 
 
 def closures_string(design: Design) -> str:
+    """The text of ``urs6_closures.yaml``: :func:`closures_dict` (names only, no numbers) under a header."""
     head = ("# Loop closures of urs6.urdf (the six spherical joints at C_i), generated by urs6_pin.description.urdf.\n"
             "# closed_loop: frame pairs that coincide; type: 3d = point contact (ball joint);\n"
             "# name_mot: actuated joints.\n")

@@ -122,7 +122,7 @@ class ClosedLoopModel:
 
     def __init__(self, design: Design):
         self.design = design
-        self.model = pin.buildModelFromXML(urdf_string(design))
+        self.model = pin.buildModelFromXML(urdf_string(design, exact=True))
         m = self.model
         names = [leg_names(i) for i in range(N_LEGS)]
 
