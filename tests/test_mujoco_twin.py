@@ -154,7 +154,8 @@ def test_geoms_are_the_parts_pinocchio_builds_from_the_urdf(design, twin, pin_si
     size, world placement (1e-15) and colour (urs6_pin.description.parts.MATERIALS)."""
     import coal
 
-    from urs6_pin.description.parts import MATERIALS, robot_parts, urdf_geometry_model
+    from urs6_pin.description.parts import MATERIALS, robot_parts
+    from urs6_pin.description.urdf import urdf_geometry_model
     m, d = twin.m, mujoco.MjData(twin.m)
     mujoco.mj_forward(m, d)
     pm = pin_side.model
@@ -185,7 +186,7 @@ def test_mujoco_reads_the_urdf_itself_with_the_same_parts_at_its_zero(design, pi
     where Pinocchio puts the parts at q = 0, the platform at home."""
     import coal
 
-    from urs6_pin.description.parts import urdf_geometry_model
+    from urs6_pin.description.urdf import urdf_geometry_model
     from urs6_pin.model.design import ROBOT_DESCRIPTION
     m = mujoco.MjModel.from_xml_path(str(ROBOT_DESCRIPTION / "urs6.urdf"))
     d = mujoco.MjData(m)

@@ -246,7 +246,8 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
     yourdfpy's zero configuration the platform is at home (q = 0 is home for
     other tools too)."""
     yourdfpy = pytest.importorskip("yourdfpy")
-    from urs6_pin.description.parts import MATERIALS, robot_parts, urdf_geometry_model
+    from urs6_pin.description.parts import MATERIALS, robot_parts
+    from urs6_pin.description.urdf import urdf_geometry_model
     robot = yourdfpy.URDF.load(str(URDF), load_meshes=False, build_scene_graph=True)
     model, collision, visual = pin.buildModelsFromUrdf(str(URDF))
     parts = {p.name: p for p in robot_parts(design)}
@@ -280,7 +281,8 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
 def test_capsules_are_drawn_as_a_cylinder_and_two_end_spheres(design):
     """The visual of a capsule part: its cylinder and spheres of its radius at
     both ends of the segment (A_i, B_i for a proximal link), in the link frame."""
-    from urs6_pin.description.parts import robot_parts, urdf_geometry_model
+    from urs6_pin.description.parts import robot_parts
+    from urs6_pin.description.urdf import urdf_geometry_model
     model = pin.buildModelFromUrdf(str(URDF))
     vis = urdf_geometry_model(design, model, visual=True)
     data = model.createData()
@@ -299,3 +301,15 @@ def test_capsules_are_drawn_as_a_cylinder_and_two_end_spheres(design):
                 assert np.abs(vd.oMg[sph].translation - ends[k][i]).max() < RESOLUTION
         cyl = vis.geometryObjects[vis.getGeometryId(f"{p.name}_cylinder")]
         assert _pin_shape(cyl) == ("cylinder", p.size)
+
+
+def test_the_description_modules_import_one_way():
+    """formatting < leg_frames < parts < urdf < mjcf: no module imports one
+    above it (parts used to import urdf inside its functions, a cycle)."""
+    grimp = pytest.importorskip("grimp")
+    graph = grimp.build_graph("urs6_pin")
+    order = ["formatting", "leg_frames", "parts", "urdf", "mjcf"]
+    for k, low in enumerate(order):
+        for high in order[k + 1:]:
+            chain = graph.find_shortest_chain(f"urs6_pin.description.{low}", f"urs6_pin.description.{high}")
+            assert chain is None, f"{low} imports {high}: {chain}"

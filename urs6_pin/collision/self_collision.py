@@ -56,8 +56,9 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.conventions import N_LEGS
-from urs6_pin.description.parts import lowest_motor_point, urdf_geometry_model
-from urs6_pin.description.urdf import leg_names, urdf_string
+from urs6_pin.description.leg_frames import leg_names
+from urs6_pin.description.parts import lowest_motor_point
+from urs6_pin.description.urdf import urdf_geometry_model, urdf_string
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.model.design import Design
 from urs6_pin.model.kinematics import as_pose
@@ -76,7 +77,7 @@ def _tree_model(design: Design) -> pin.Model:
 # ------------------------------------------------------------ robot geometry
 def robot_geometry_model(design: Design, model: pin.Model | None = None) -> pin.GeometryModel:
     """The robot's collision shapes: the ``<collision>`` elements of the
-    design's URDF as Pinocchio builds them (:func:`urs6_pin.description.parts.urdf_geometry_model`;
+    design's URDF as Pinocchio builds them (:func:`urs6_pin.description.urdf.urdf_geometry_model`;
     the shapes of the module docstring), attached to the joints of
     ``model``, the tree model of :func:`urs6_pin.description.urdf.urdf_string` (built
     here when None), with the collision pairs of :func:`collision_pairs`.

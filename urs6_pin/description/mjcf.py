@@ -7,7 +7,7 @@ rigid-body system::
     worldbody
       platform  (freejoint platform_free; body frame = platform frame P, placed at
                  the home pose, so qpos0 is home; sites legN_ball at C_i)
-      legN_yoke     (at A_i, axes F_i of urdf.leg_joint_geometry; hinge legN_motor about z)
+      legN_yoke     (at A_i, axes F_i of leg_frames.leg_joint_geometry; hinge legN_motor about z)
         legN_proximal (hinge legN_spin about A_i B_i)
           legN_distal   (at B_i; hinge legN_elbow about the home leg-plane normal;
                          site legN_tip at the distal tip)
@@ -66,8 +66,9 @@ import pinocchio as pin
 
 from urs6_pin.conventions import N_LEGS, STANDARD_GRAVITY
 from urs6_pin.description.formatting import EXACT_FORMAT, FILE_FORMAT, NumberFormat
+from urs6_pin.description.leg_frames import leg_joint_geometry, leg_names
 from urs6_pin.description.parts import MATERIALS, Part, robot_parts
-from urs6_pin.description.urdf import elbow_joint_limits, leg_joint_geometry, leg_names, slender_inertia
+from urs6_pin.description.urdf import elbow_joint_limits, slender_inertia
 from urs6_pin.model.design import Design
 
 __all__ = ["mjcf_string", "write_mjcf", "StateMap", "MJCF_NAME", "DEFAULT_TIMESTEP", "DEFAULT_EQ_SOLREF",

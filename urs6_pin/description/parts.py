@@ -40,9 +40,10 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.conventions import N_LEGS
+from urs6_pin.description.leg_frames import leg_joint_geometry, leg_names
 from urs6_pin.model.design import Design
 
-__all__ = ["Part", "robot_parts", "urdf_geometry_model", "MATERIALS", "BRACKET_WIDTH", "BRACKET_THICKNESS", "lowest_motor_point",
+__all__ = ["Part", "robot_parts", "MATERIALS", "BRACKET_WIDTH", "BRACKET_THICKNESS", "lowest_motor_point",
            "platform_top", "frame_with_z", "segment_placement"]
 
 BRACKET_WIDTH = 0.02          # m
@@ -133,7 +134,6 @@ def robot_parts(design: Design) -> list[Part]:
     """Every part of the robot, in a fixed order: per leg the proximal and
     distal links, then the motors, the base plate, the platform, the tool
     and the marker bracket and plate."""
-    from urs6_pin.description.urdf import leg_joint_geometry, leg_names  # here: urdf imports this module
     s = design.shapes
     parts = []
     geo = [leg_joint_geometry(design, i) for i in range(N_LEGS)]
@@ -157,39 +157,3 @@ def robot_parts(design: Design) -> list[Part]:
                       pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.5 * s.tool_length])), "tool"))
     parts.extend(_marker_parts(design))
     return parts
-
-
-def urdf_geometry_model(design: Design, model: pin.Model, visual: bool = False) -> pin.GeometryModel:
-    """The URDF's ``<collision>`` (or, with ``visual``, ``<visual>``) elements
-    as Pinocchio builds them (``pin.buildGeomFromUrdfString`` on
-    :func:`urs6_pin.description.urdf.urdf_string`), each object named after its element
-    (Pinocchio names them ``<link>_<k>``), in the order of :func:`robot_parts`.  ``model``: the tree model of that
-    URDF (its links' frames carry the shapes).  Placements in the frames of
-    the parent joints, m.  Raises :class:`~urs6_pin.exceptions.InvalidInput`
-    if the model lacks the URDF's links."""
-    from urs6_pin.description.urdf import urdf_string, visual_elements
-    from urs6_pin.exceptions import InvalidInput
-    parts = robot_parts(design)
-    missing = sorted({p.link for p in parts if not model.existFrame(p.link)})
-    if missing:
-        raise InvalidInput(f"model has no frame {missing[0]!r}: pass the tree model of urs6_pin.description.urdf")
-    names: dict[str, list[str]] = {}
-    order = []
-    for p in parts:
-        ns = [e[0] for e in visual_elements(p)] if visual else [p.name]
-        names.setdefault(p.link, []).extend(ns)
-        order.extend(ns)
-    kind = pin.GeometryType.VISUAL if visual else pin.GeometryType.COLLISION
-    gm = pin.buildGeomFromUrdfString(model, urdf_string(design, exact=True), kind)
-    expected = {f"{link}_{k}": n for link, ns in names.items() for k, n in enumerate(ns)}
-    for k in range(gm.ngeoms):
-        obj = gm.geometryObjects[k]
-        if obj.name not in expected:                                       # pragma: no cover
-            raise InvalidInput(f"unexpected geometry {obj.name!r} in the URDF")
-        obj.name = expected.pop(obj.name)
-    if expected:                                                           # pragma: no cover
-        raise InvalidInput(f"Pinocchio did not build {sorted(expected.values())}")
-    out = pin.GeometryModel()                      # in the order of robot_parts (Pinocchio's is the tree's)
-    for name in order:
-        out.addGeometryObject(gm.geometryObjects[gm.getGeometryId(name)])
-    return out

@@ -44,66 +44,24 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
+import pinocchio as pin
 import yaml
 
 from urs6_pin.conventions import N_LEGS
 from urs6_pin.description.formatting import EXACT_FORMAT, FILE_FORMAT, NumberFormat
+from urs6_pin.description.leg_frames import leg_joint_geometry, leg_names
 from urs6_pin.description.parts import MATERIALS, Part, robot_parts
+from urs6_pin.exceptions import InvalidInput
 from urs6_pin.model.design import Design, LinkInertia
 
-__all__ = ["urdf_string", "closures_dict", "write_robot_description", "leg_names", "leg_joint_geometry",
-           "LegJointGeometry", "elbow_joint_limits", "slender_inertia", "visual_elements", "URDF_NAME",
-           "CLOSURES_NAME"]
+__all__ = ["urdf_string", "closures_dict", "closures_string", "write_robot_description", "urdf_geometry_model",
+           "elbow_joint_limits", "slender_inertia", "visual_elements", "URDF_NAME", "CLOSURES_NAME"]
 
 URDF_NAME = "urs6.urdf"
 CLOSURES_NAME = "urs6_closures.yaml"
 MAX_JOINT_VELOCITY = 20.0   # rad/s, a URDF attribute only: the robot is slow by design
-
-
-def leg_names(i: int) -> dict:
-    """Joint and frame names of leg i (0-based)."""
-    n = f"leg{i + 1}"
-    return dict(motor=f"{n}_motor", spin=f"{n}_spin", elbow=f"{n}_elbow", yoke=f"{n}_yoke",
-                proximal=f"{n}_proximal", distal=f"{n}_distal", tip=f"{n}_tip", ball=f"{n}_ball")
-
-
-def _leg_frame(u: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """Rotation whose z is u and x the crank direction r projected normal to u."""
-    x = r - u * (u @ r)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(u, x), u])
-
-
-class LegJointGeometry(NamedTuple):
-    """Joint frames of one leg as the URDF has them (all joint angles zero at
-    home).  ``motor_frame`` (3, 3): rotation of the motor joint frame at A_i
-    in the base frame (z = u_i); in that frame: ``crank`` = B_i - A_i at
-    home, ``spin_axis`` its unit vector (the U joint's second axis),
-    ``distal`` = C_i - B_i at home, ``distal_axis`` its unit vector, and
-    ``elbow_axis`` = spin_axis x distal_axis normalised (the elbow's axis)."""
-    motor_frame: np.ndarray
-    crank: np.ndarray
-    spin_axis: np.ndarray
-    distal: np.ndarray
-    distal_axis: np.ndarray
-    elbow_axis: np.ndarray
-
-
-def leg_joint_geometry(design: Design, i: int) -> LegJointGeometry:
-    """The :class:`LegJointGeometry` of leg i (0-based)."""
-    c_home = design.home.act(design.c_platform[i])
-    r = design.b0[i] - design.a[i]
-    F = _leg_frame(design.u[i], r)
-    r_loc = F.T @ r
-    nr = r_loc / np.linalg.norm(r_loc)
-    d_loc = F.T @ (c_home - design.b0[i])
-    nd = d_loc / np.linalg.norm(d_loc)
-    e = np.cross(nr, nd)
-    e /= np.linalg.norm(e)
-    return LegJointGeometry(F, r_loc, nr, d_loc, nd, e)
 
 
 def slender_inertia(link: LinkInertia, n: np.ndarray) -> np.ndarray:
@@ -152,7 +110,6 @@ def _material(f: NumberFormat, name: str) -> str:
 def visual_elements(part: Part) -> list[tuple[str, str, tuple, object]]:
     """The URDF visual shapes of a part: ``(name, kind, size, placement in
     the link frame)``; a capsule is its cylinder and two end spheres."""
-    import pinocchio as pin
     if part.kind != "capsule":
         return [(part.name, part.kind, part.size, part.placement)]
     r, length = part.size
@@ -241,6 +198,40 @@ def urdf_string(design: Design, *, exact: bool = False) -> str:
         raise ValueError(f"parts on links the URDF does not have: {sorted(by_link)}")
     out.append('</robot>\n')
     return "".join(out)
+
+
+def urdf_geometry_model(design: Design, model: pin.Model, visual: bool = False) -> pin.GeometryModel:
+    """The URDF's ``<collision>`` (or, with ``visual``, ``<visual>``) elements
+    as Pinocchio builds them (``pin.buildGeomFromUrdfString`` on
+    :func:`urdf_string`, ``exact``), each object named after its element
+    (Pinocchio names them ``<link>_<k>``), in the order of :func:`robot_parts`.  ``model``: the tree model of that
+    URDF (its links' frames carry the shapes).  Placements in the frames of
+    the parent joints, m.  Raises :class:`~urs6_pin.exceptions.InvalidInput`
+    if the model lacks the URDF's links."""
+    parts = robot_parts(design)
+    missing = sorted({p.link for p in parts if not model.existFrame(p.link)})
+    if missing:
+        raise InvalidInput(f"model has no frame {missing[0]!r}: pass the tree model of urs6_pin.description.urdf")
+    names: dict[str, list[str]] = {}
+    order = []
+    for p in parts:
+        ns = [e[0] for e in visual_elements(p)] if visual else [p.name]
+        names.setdefault(p.link, []).extend(ns)
+        order.extend(ns)
+    kind = pin.GeometryType.VISUAL if visual else pin.GeometryType.COLLISION
+    gm = pin.buildGeomFromUrdfString(model, urdf_string(design, exact=True), kind)
+    expected = {f"{link}_{k}": n for link, ns in names.items() for k, n in enumerate(ns)}
+    for k in range(gm.ngeoms):
+        obj = gm.geometryObjects[k]
+        if obj.name not in expected:                                       # pragma: no cover
+            raise InvalidInput(f"unexpected geometry {obj.name!r} in the URDF")
+        obj.name = expected.pop(obj.name)
+    if expected:                                                           # pragma: no cover
+        raise InvalidInput(f"Pinocchio did not build {sorted(expected.values())}")
+    out = pin.GeometryModel()                      # in the order of robot_parts (Pinocchio's is the tree's)
+    for name in order:
+        out.addGeometryObject(gm.geometryObjects[gm.getGeometryId(name)])
+    return out
 
 
 def closures_dict(design: Design) -> dict:

@@ -69,7 +69,7 @@ from meshcat.commands import SetAnimation  # noqa: E402
 from meshcat.servers.tree import SceneTree, find_node, walk  # noqa: E402
 
 from urs6_pin.collision.self_collision import robot_geometry_model
-from urs6_pin.description.parts import urdf_geometry_model
+from urs6_pin.description.urdf import urdf_geometry_model
 from urs6_pin.dynamics.closed_loop import ClosedLoopModel, shared_closed_loop
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.inputs import as_pose
