@@ -7,7 +7,8 @@ By default an example serves the live meshcat view on 127.0.0.1 (the URL is
 printed), plays its run there, and waits for Enter before it stops the
 server (when stdin is not a terminal it stops at once).  ``--no-viewer``
 serves nothing: the run is written as ``<out>/<name>.html`` (a replay that
-plays in any browser, no server), beside the example's PNG plots.
+plays in any browser, no server), beside the example's PNG plots.  The
+replays are :func:`urs6_pin.viz.viewer.record_run`'s.
 ``--quick`` shortens the runs (the test suite runs every example so).
 """
 from __future__ import annotations
@@ -18,7 +19,6 @@ from pathlib import Path
 
 import matplotlib
 import numpy as np
-import pinocchio as pin
 
 from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer
 
@@ -46,19 +46,6 @@ def open_view(args, design) -> RobotViewer:
     if view.url:
         print(f"meshcat view: {view.url}")
     return view
-
-
-def record(view: RobotViewer, log, fps: float = 30.0, arrows=None, frames=None) -> ReplayRecorder:
-    """A replay of a controllers.RunLog: the robot at its true poses (the
-    simulator's), plus ``arrows(k) -> {name: (origin, vector)}`` and
-    ``frames(k) -> {name: pose}`` at the recorded rows ``k``."""
-    rec = ReplayRecorder(view, fps=fps)
-    step = max(1, int(round(1.0 / (fps * (log.t[1] - log.t[0]))))) if len(log.t) > 1 else 1
-    poses = log.true_pose if log.true_pose is not None else log.pose
-    for k in range(0, len(log.t), step):
-        rec.frame(float(log.t[k]), pose=pin.SE3(poses[k]), arrows=arrows(k) if arrows else None,
-                  frames=frames(k) if frames else None)
-    return rec
 
 
 def finish(args, view: RobotViewer, rec: ReplayRecorder, figures: dict) -> None:

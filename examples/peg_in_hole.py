@@ -17,8 +17,9 @@ from tqdm import tqdm
 
 import urs6_pin as u
 from controllers.scenarios import peg_in_hole as ph
+from urs6_pin.viz.viewer import record_run
 
-from example_io import finish, open_view, parse_args, record
+from example_io import finish, open_view, parse_args
 
 args = parse_args(__doc__, "peg_in_hole", **{"--trials": dict(type=int, default=0, help="random hole offsets"),
                                              "--coc": dict(action="store_true", help="centre above vs below")})
@@ -68,6 +69,6 @@ view = open_view(args, d)
 view.show_block(one.block)
 log = one.log
 view.show_arrow("contact", log.true_pose[0][:3, 3], log.extra["contact_force"][0], scale=0.005)
-rec = record(view, log, arrows=lambda k: {"contact": (ph.peg_tip(d, pin.SE3(log.true_pose[k])),
-                                                      log.extra["contact_force"][k])})
+rec = record_run(view, log.t, log.true_pose, arrows=lambda k: {"contact": (ph.peg_tip(d, pin.SE3(log.true_pose[k])),
+                                                                          log.extra["contact_force"][k])})
 finish(args, view, rec, {})

@@ -12,8 +12,9 @@ import pinocchio as pin
 import controllers as ctl
 import urs6_pin as u
 from urs6_pin.sim import Simulator
+from urs6_pin.viz.viewer import record_run
 
-from example_io import finish, open_view, parse_args, path_points, record
+from example_io import finish, open_view, parse_args, path_points
 
 args = parse_args(__doc__, "position_control")
 d = u.Design.default()
@@ -47,5 +48,5 @@ view = open_view(args, d)
 log = logs["circle", True]
 view.show_path("desired", path_points(log.desired_pose))
 view.show_frame("desired", pin.SE3(log.desired_pose[0]))
-rec = record(view, log, frames=lambda k: {"desired": pin.SE3(log.desired_pose[k])})
+rec = record_run(view, log.t, log.true_pose, frames=lambda k: {"desired": pin.SE3(log.desired_pose[k])})
 finish(args, view, rec, figures)

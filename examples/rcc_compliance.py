@@ -26,8 +26,9 @@ import urs6_pin as u
 from controllers.rcc import compliance_errors, linearised_mode
 from controllers.scenarios.free_return import free_return_mode
 from urs6_pin.sim import Simulator
+from urs6_pin.viz.viewer import record_run
 
-from example_io import finish, open_view, parse_args, record
+from example_io import finish, open_view, parse_args
 
 args = parse_args(__doc__, "rcc_compliance",
                   **{"--stability": dict(action="store_true", help="measure the damping stability limits")})
@@ -136,5 +137,6 @@ view = open_view(args, d)
 log = logs["above"]
 centre = ctl.Compliance.along_tool(0.15).centre
 view.show_frame("centre of compliance", pin.SE3(log.true_pose[0]) * centre, scale=0.05)
-rec = record(view, log, frames=lambda k: {"centre of compliance": pin.SE3(log.true_pose[k]) * centre})
+rec = record_run(view, log.t, log.true_pose,
+                 frames=lambda k: {"centre of compliance": pin.SE3(log.true_pose[k]) * centre})
 finish(args, view, rec, {"rcc_return": fig})

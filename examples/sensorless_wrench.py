@@ -15,8 +15,9 @@ import numpy as np
 import controllers as ctl
 import urs6_pin as u
 from urs6_pin.sim import Simulator
+from urs6_pin.viz.viewer import record_run
 
-from example_io import finish, open_view, parse_args, record
+from example_io import finish, open_view, parse_args
 
 args = parse_args(__doc__, "sensorless_wrench")
 d = u.Design.default()
@@ -88,7 +89,7 @@ view = open_view(args, d)
 log = ctl.run(Simulator(d), ctl.RCCController(d, target=d.home), 0.01)      # the pose, for the replay's start
 view.show_arrow("estimated", d.home.translation, est[0, :3], color=0x1F77B4, scale=0.02)
 view.show_arrow("true", d.home.translation, true[0, :3], color=0xD62728, scale=0.02)
-rec = record(view, log)
+rec = record_run(view, log.t, log.true_pose)
 rec.frame(0.0, pose=d.home)
 for k in range(0, len(t), 33):
     rec.frame(float(t[k]), pose=d.home, arrows={"estimated": (d.home.translation, est[k, :3]),

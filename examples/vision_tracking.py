@@ -27,6 +27,7 @@ import pinocchio as pin
 import urs6_pin as u
 from controllers.scenarios import vision_scene as vs
 from controllers.vision_guided import SPHERE_RADIUS
+from urs6_pin.viz.viewer import record_run
 
 from example_io import finish, open_view, parse_args
 
@@ -93,12 +94,13 @@ fig.tight_layout()
 
 # the replay: the last run, in the base frame, with the controller's target
 view = open_view(args, d)
-from urs6_pin.viz.viewer import ReplayRecorder  # noqa: E402
-
 name, r = list(runs.items())[-1]
-rec = ReplayRecorder(view, fps=30)
-step = int(round(1.0 / (30 * 1e-3)))
-for k in range(0, len(r.t), step):
+
+
+def target_frame(k):
     target = r.target[k] if np.isfinite(r.target[k]).all() else r.position[k]
-    rec.frame(float(r.t[k]), pose=pin.SE3(r.pose[k]), frames={"target": pin.SE3(d.home.rotation, target)})
+    return {"target": pin.SE3(d.home.rotation, target)}
+
+
+rec = record_run(view, r.t, r.pose, frames=target_frame)
 finish(args, view, rec, {"vision_tracking": fig})

@@ -17,7 +17,7 @@ import umsgpack
 import urs6_pin as u
 from urs6_pin.sim.contact import HoleBlock
 from urs6_pin.viz.browser import find_chromium
-from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer
+from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer, record_run
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -156,6 +156,31 @@ def test_a_replay_holds_the_run_key_frame_by_key_frame(design, view, tmp_path):
         ReplayRecorder(view).html()
     view.delete("target")
     view.delete("f")
+
+
+def test_a_run_s_arrays_replay_one_row_per_key_frame(design, view):
+    """record_run on a 1 kHz run (1001 rows as 4x4 arrays) at 10 fps keys rows 0, 100, ..., 1000: the tool
+    where the run's pose at those times puts it, the frames callback asked for exactly those rows."""
+    ts = np.arange(1001) / 1000
+    poses = np.array([motion(design, t).homogeneous for t in ts])
+    asked = []
+
+    def frames(k):
+        asked.append(k)
+        return {"target": pin.SE3(poses[k])}
+
+    rec = record_run(view, ts, poses, fps=10, frames=frames)
+    assert asked == list(range(0, 1001, 100)) and rec.duration == pytest.approx(1.0)
+    clips = {path.lower(): clip for path, clip in rec.animation().clips.items()}
+    track = clips["/meshcat/urs6/visuals/tool"].tracks["position"]
+    keys = dict(zip(track.frames, track.values, strict=True))
+    assert sorted(keys) == list(range(11))
+    for k, value in keys.items():
+        truth = motion(design, k / 10).act(np.array([0, 0, design.shapes.tool_length / 2]))
+        assert np.abs(np.array(value) - truth).max() < 1e-12
+    with pytest.raises(u.InvalidInput, match="1001 times for 3 poses"):
+        record_run(view, ts, poses[:3])
+    view.delete("target")
 
 
 # ---------------------------------------------------------------- the server

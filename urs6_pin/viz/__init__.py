@@ -3,6 +3,6 @@ screenshots.
 """
 from .browser import CHROMIUM_NAMES, find_chromium, screenshot
 from .meshcat_server import LOCALHOST, MeshcatServer, start_server
-from .viewer import DEFAULT_CAMERA, MESHCAT_JS, ReplayRecorder, RobotViewer
+from .viewer import DEFAULT_CAMERA, MESHCAT_JS, ReplayRecorder, RobotViewer, record_run
 
-__all__ = ['find_chromium', 'screenshot', 'CHROMIUM_NAMES', 'MeshcatServer', 'start_server', 'LOCALHOST', 'RobotViewer', 'ReplayRecorder', 'DEFAULT_CAMERA', 'MESHCAT_JS']
+__all__ = ['find_chromium', 'screenshot', 'CHROMIUM_NAMES', 'MeshcatServer', 'start_server', 'LOCALHOST', 'RobotViewer', 'ReplayRecorder', 'record_run', 'DEFAULT_CAMERA', 'MESHCAT_JS']

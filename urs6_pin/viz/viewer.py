@@ -18,6 +18,7 @@ API (the examples call exactly this)::
     view.set_camera(position, target, fov=None)     # the pages' view (base frame)
     view.close()                                    # stops the server process; also a context manager
     rec = ReplayRecorder(view, fps=30)              # rec.frame(t, q=..., pose=..., arrows={...}, frames={...})
+    rec = record_run(view, log.t, log.true_pose, frames=lambda k: {...})   # or a whole run's arrays at once
     rec.save_html(path)                             # self-contained HTML that plays the run (no server)
 
 Frames and units: every position and pose in the base frame, m (the base at
@@ -76,7 +77,7 @@ from urs6_pin.inputs import as_pose
 from urs6_pin.model.design import Design
 from urs6_pin.viz.meshcat_server import start_server
 
-__all__ = ["RobotViewer", "ReplayRecorder", "DEFAULT_CAMERA", "MESHCAT_JS"]
+__all__ = ["RobotViewer", "ReplayRecorder", "record_run", "DEFAULT_CAMERA", "MESHCAT_JS"]
 
 MESHCAT_JS = Path(meshcat.__file__).parent / "viewer" / "dist" / "main.min.js"
 ROOT = "urs6"                        # the robot's node under /meshcat
@@ -636,3 +637,32 @@ class ReplayRecorder:
         path = Path(path)
         path.write_text(self.html(play, repetitions))
         return path
+
+
+def record_run(view: RobotViewer, times, poses, *, fps: float = 30.0, arrows=None, frames=None) -> ReplayRecorder:
+    """The replay of a run recorded at a fixed period, from its arrays: the robot at the platform ``poses``
+    ((N, 4, 4) or N ``pin.SE3``, base frame) at ``times`` ((N,) s), one row in every ``round(1 / (fps dt))``
+    from the first (``dt = times[1] - times[0]``), with ``arrows(k) -> {name: (origin (3,), vector (3,))}``
+    and ``frames(k) -> {name: pose}`` at those rows ``k`` (draw each once in ``view`` first to choose its
+    colour and scale).  Returns the :class:`ReplayRecorder` (key frames at ``fps``): the caller may add
+    frames, then saves it (``save_html``) or plays it in the live view (``play``).  The examples and the demo
+    (:func:`controllers.scenarios.demo.write_replay`) make their replays with it.
+
+    Decision: plain arrays, not a :class:`controllers.runner.RunLog`: ``urs6_pin`` may not import
+    ``controllers`` (the layers in ``pyproject.toml``), and runs that are not RunLogs (the vision scene's
+    tracking runs) replay the same way; a caller passes ``log.t`` and ``log.true_pose`` (``log.pose`` on
+    hardware)."""
+    t = np.asarray(times, dtype=float).ravel()
+    if len(poses) != len(t):
+        raise InvalidInput(f"{len(t)} times for {len(poses)} poses")
+    rec = ReplayRecorder(view, fps=fps)
+    step = 1
+    if len(t) > 1:
+        dt = float(t[1] - t[0])
+        if not (math.isfinite(dt) and dt > 0):
+            raise InvalidInput(f"times must increase, got t[0] = {t[0]!r}, t[1] = {t[1]!r}")
+        step = max(1, int(round(1.0 / (rec.fps * dt))))
+    for k in range(0, len(t), step):
+        rec.frame(float(t[k]), pose=as_pose(poses[k], f"poses[{k}]"), arrows=arrows(k) if arrows else None,
+                  frames=frames(k) if frames else None)
+    return rec
