@@ -6,18 +6,19 @@ a duration (simulated time: as fast as the machine goes) and returns a
 controller reports a fault (the safe action is then in force: see
 controllers.base).  :func:`run_paced` paces the same loop at the control
 period on absolute deadlines (``t_k = t_0 + k dt``: no drift) and counts the
-deadlines it missed.
+deadlines it missed.  Both write the rows with a :class:`RunRecorder`, which a
+scenario with its own loop (:mod:`controllers.scenarios.demo`) uses too.
 """
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
 from urs6_pin.inputs import finite_number
 
-__all__ = ["RunLog", "run", "run_paced"]
+__all__ = ["RunLog", "RunRecorder", "run", "run_paced"]
 
 
 @dataclass
@@ -55,16 +56,31 @@ class RunLog:
     def __len__(self) -> int:
         return len(self.t)
 
+    def rows(self, sel) -> RunLog:
+        """The log of the rows ``sel`` picks (a boolean mask (N,) or row indices), the extra arrays too."""
+        picked = {f.name: (None if getattr(self, f.name) is None else getattr(self, f.name)[sel])
+                  for f in fields(self) if f.name not in ("extra", "fault")}
+        return RunLog(**picked, extra={k: v[sel] for k, v in self.extra.items()}, fault=self.fault)
+
     def position_error(self) -> np.ndarray:
         """|p_true - p_desired| (N,), m (simulator runs)."""
         ref = self.true_pose if self.true_pose is not None else self.pose
         return np.linalg.norm(ref[:, :3, 3] - self.desired_pose[:, :3, 3], axis=1)
 
 
-class _Recorder:
-    """Preallocated rows of a RunLog."""
+class RunRecorder:
+    """The rows of a :class:`RunLog`, preallocated, one a tick: what :func:`run`, :func:`run_paced` and the
+    scenarios (:mod:`controllers.scenarios.demo`) record.
 
-    def __init__(self, n: int, sim: bool, extra_keys):
+    ``n``: the most rows the run can have; ``robot``: a simulator (its true pose, true wrench and end stops
+    are recorded) or hardware (those arrays are None); ``extra_keys``: the names of the log's ``extra``
+    arrays.  :meth:`record` writes the row of one tick, after the controller's step; :meth:`log` returns
+    the rows written."""
+
+    def __init__(self, n: int, robot, extra_keys=()):
+        self.n = n
+        self.sim = _is_sim(robot)
+        sim = self.sim
         nan44 = np.full((n, 4, 4), np.nan)
         self.a = dict(t=np.zeros(n), pose=nan44.copy(), true_pose=nan44.copy() if sim else None,
                       desired_pose=nan44.copy(), theta=np.zeros((n, 6)), theta_dot=np.zeros((n, 6)),
@@ -72,10 +88,13 @@ class _Recorder:
                       fallback=np.zeros(n, bool), wrench_estimate=np.full((n, 6), np.nan),
                       true_wrench=np.zeros((n, 6)) if sim else None, at_stop=np.zeros((n, 6), bool) if sim else None,
                       tick_s=np.zeros(n))
-        self.extra = {k: [] for k in extra_keys}
+        self.extra: dict[str, np.ndarray | None] = dict.fromkeys(extra_keys)    # allocated at the first row
         self.k = 0
 
-    def record(self, robot, c, sim: bool) -> None:
+    def record(self, robot, c, extra: dict | None = None) -> None:
+        """Row ``k`` (then ``k + 1``): controller ``c``'s tick on ``robot``.  ``extra``: this tick's values of
+        the extra arrays (default ``c.record_extra()``; a missing name records NaN).  Each extra array takes
+        the shape of its first value and its kind: bool values make a bool array, any other a float one."""
         a, k, s = self.a, self.k, c.state
         a["t"][k] = s.t
         a["pose"][k] = s.pose.homogeneous
@@ -85,19 +104,28 @@ class _Recorder:
         a["torques"][k], a["currents"][k], a["saturated"][k] = c.torques, c.currents, c.saturated
         a["fallback"][k], a["tick_s"][k] = c.fallback, c.tick_s
         a["wrench_estimate"][k] = c.wrench_estimate
-        if sim:
+        if self.sim:
             a["true_pose"][k] = robot.platform_pose.homogeneous
             a["true_wrench"][k] = robot.external_wrench + sum((e.wrench(robot) for e in robot.environment),
                                                               np.zeros(6))
             a["at_stop"][k] = robot.at_stop
-        for key, lst in self.extra.items():
-            lst.append(np.array(c.record_extra().get(key, np.nan), dtype=float))
+        if self.extra:
+            values = c.record_extra() if extra is None else extra
+            for key, arr in self.extra.items():
+                v = np.asarray(values.get(key, np.nan))
+                if arr is None:
+                    boolean = v.dtype == bool
+                    arr = self.extra[key] = np.full((self.n, *v.shape), False if boolean else np.nan,
+                                                    dtype=bool if boolean else float)
+                arr[k] = v
         self.k += 1
 
-    def log(self, fault) -> RunLog:
+    def log(self, fault=None) -> RunLog:
+        """The rows recorded, as a :class:`RunLog` (views of the preallocated arrays, not copies); ``fault``: the
+        fault that ended the run, or None."""
         n = self.k
         a = {key: (None if v is None else v[:n]) for key, v in self.a.items()}
-        extra = {key: np.array(v) for key, v in self.extra.items()}
+        extra = {key: (np.zeros(0) if v is None else v[:n]) for key, v in self.extra.items()}
         return RunLog(**a, extra=extra, fault=fault)
 
 
@@ -110,15 +138,14 @@ def run(robot, controller, duration: float, *, progress: bool = False) -> RunLog
     tick each ``robot.dt``; stops after a tick that reported a fault."""
     duration = finite_number(duration, "duration", nonnegative=True)
     n = int(round(duration / robot.dt))
-    sim = _is_sim(robot)
-    rec = _Recorder(n, sim, controller.record_extra().keys())
+    rec = RunRecorder(n, robot, controller.record_extra().keys())
     it = range(n)
     if progress:
         from tqdm import tqdm
         it = tqdm(it, desc=type(controller).__name__, unit="tick")
     for _ in it:
         controller.step(robot)
-        rec.record(robot, controller, sim)
+        rec.record(robot, controller)
         if controller.fault is not None:
             break
         robot.advance()
@@ -133,8 +160,7 @@ def run_paced(robot, controller, duration: float, *, clock=time.perf_counter, sl
     duration = finite_number(duration, "duration", nonnegative=True)
     dt = robot.dt
     n = int(round(duration / dt))
-    sim = _is_sim(robot)
-    rec = _Recorder(n, sim, controller.record_extra().keys())
+    rec = RunRecorder(n, robot, controller.record_extra().keys())
     missed = 0
     t0 = clock()
     for k in range(n):
@@ -145,7 +171,7 @@ def run_paced(robot, controller, duration: float, *, clock=time.perf_counter, sl
         elif now > deadline + dt:
             missed += 1
         controller.step(robot)
-        rec.record(robot, controller, sim)
+        rec.record(robot, controller)
         if controller.fault is not None:
             break
         robot.advance()

@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -55,7 +55,7 @@ import pinocchio as pin
 from controllers import trajectory as tr
 from controllers.observer import MomentumObserver
 from controllers.rcc import Compliance, RCCController
-from controllers.runner import RunLog
+from controllers.runner import RunLog, RunRecorder
 from controllers.scenarios.peg_in_hole import SEARCH_DAMPING, SEARCH_STIFFNESS, PegInHoleTrial, figure_14, peg_tip
 from controllers.scenarios.vision_scene import OperatorMotion, VisionScene, base_gravity, block_contact, default_scene
 from controllers.state import StateEstimator
@@ -67,7 +67,7 @@ from urs6_pin.sim.contact import HoleBlock
 from urs6_pin.sim.vision_process import SimulatedVision
 
 __all__ = ["DemoSettings", "DemoResult", "run_demo", "OPERATOR_WAYPOINTS", "summary_lines", "write_plots",
-           "write_replay", "draw_scene", "operator_end_pose", "block_gap", "PHASES", "PHASE_TITLES"]
+           "write_replay", "draw_scene", "operator_end_pose", "block_gap", "PHASES", "PHASE_TITLES", "LOG_EXTRAS"]
 
 PHASES = ("operator", "approach", "insertion")
 PHASE_TITLES = {"operator": "operator brings the base near the task", "approach": "vision-guided approach",
@@ -77,6 +77,14 @@ OPERATOR_WAYPOINTS = ((0.0, (-0.06, 0.04, -0.11), math.radians(-12.0)),
                       (1.3, (-0.025, 0.015, -0.045), math.radians(-3.0)),
                       (2.4, (-0.015, 0.01, -0.015), math.radians(3.0)))
 REPLAY_FPS = 30.0
+#: the demo's own arrays in its run log's ``extra`` (one row a tick): ``phase`` (index in :data:`PHASES`),
+#: ``error`` (3,) m the true marker position minus its target (camera frame), ``vision_target`` (3,) m the
+#: vision-guided controller's clamped target of P (base frame; NaN before its first packet),
+#: ``measured_error`` m the marker error vision measured last, ``qp_saturated`` (the limit layer held a motor
+#: at its torque or current limit), ``qp_rate`` (at the torque-rate limit only), ``drive_saturated`` (bool),
+#: ``impedance_wrench`` (6,) the RCC's (zero before the insertion), ``tip`` (3,) m the peg tip (base frame)
+LOG_EXTRAS = ("phase", "error", "vision_target", "measured_error", "qp_saturated", "qp_rate", "drive_saturated",
+              "impedance_wrench", "tip")
 
 
 @dataclass(frozen=True)
@@ -115,9 +123,11 @@ class DemoResult:
     ``peak_torque`` (Nm), ``peak_current`` (A); ticks with a limit hit: ``qp_saturation`` (the limit layer held a
     motor at its torque or current limit), ``qp_rate`` (at the torque-rate limit only), ``drive_saturation`` (the
     drive clipped a current), ``stop_ticks`` (a motor touched an end stop); ``fault``; ``link`` (the receiver's
-    counters), ``worker`` (vision worker times); ``peak_contact_force`` (N); ``log``: arrays (``t``, ``phase``,
-    ``error`` (N, 3), ``position``, ``desired`` (N, 3), ``torques``, ``currents`` (N, 6), ...); ``replay``: the
-    frames kept for the replay; ``wall_s`` the run's wall time."""
+    counters), ``worker`` (vision worker times); ``peak_contact_force`` (N); ``log``: the run's
+    :class:`~controllers.runner.RunLog` (one row a tick: the controller's and the simulator's poses, torques,
+    currents, the contact as ``true_wrench``..., and the demo's own arrays :data:`LOG_EXTRAS` in ``extra``);
+    ``insertion_log``: its insertion phase, with the extras :func:`controllers.scenarios.peg_in_hole.figure_14`
+    reads; ``wall_s`` the run's wall time."""
     success: bool
     message: str
     phases: dict
@@ -136,10 +146,9 @@ class DemoResult:
     link: dict
     worker: dict
     peak_contact_force: float
-    log: dict
+    log: RunLog
     settings: DemoSettings
     scene: VisionScene
-    replay: list = field(default_factory=list)
     insertion_log: RunLog | None = None
     wall_s: float = 0.0
     vision_pid: int | None = None
@@ -154,23 +163,6 @@ class _Shifted:
 
     def sample(self, t: float):
         return self.trajectory.sample(t - self.t0)
-
-
-class _Log:
-    """Preallocated rows, one a tick."""
-
-    def __init__(self, n: int):
-        self.n, self.k = n, 0
-        z3, z6 = (lambda: np.full((n, 3), np.nan)), (lambda: np.zeros((n, 6)))
-        self.a = dict(t=np.zeros(n), phase=np.zeros(n, np.int8), error=z3(), position=z3(), dkp=z3(), desired=z3(),
-                      vision_target=z3(), torques=z6(), currents=z6(), qp_saturated=np.zeros(n, bool),
-                      qp_rate=np.zeros(n, bool),
-                      drive_saturated=np.zeros(n, bool), at_stop=np.zeros(n, bool), measured_error=np.full(n, np.nan),
-                      impedance=z6(), wrench_estimate=np.full((n, 6), np.nan), contact=z6(), tip=z3(),
-                      pose=np.full((n, 4, 4), np.nan), tick_s=np.zeros(n))
-
-    def arrays(self) -> dict:
-        return {k: v[:self.k] for k, v in self.a.items()}
 
 
 def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phase=None, on_frame=None) -> DemoResult:
@@ -189,13 +181,11 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
     sim = Simulator(design, dt=1e-3, substeps=s.substeps, world_gravity=scene.world_gravity, base_motion=base,
                     environment=[contact], seed=int(rng.integers(1 << 31)))
     total = operator.end_time + s.approach_timeout + s.insertion_timeout + s.dwell + 0.1
-    log = _Log(int(round(total / sim.dt)))
-    a = log.a
+    rec = RunRecorder(int(round(total / sim.dt)), sim, LOG_EXTRAS)
     block = scene.block
     home_R = design.home.rotation
     z_tool = home_R[:, 2]
     phases: dict = {}
-    replay: list = []
     every = int(round(1.0 / (REPLAY_FPS * sim.dt)))
     result_fields = dict(insertion_time=math.nan, marker_error=math.nan, measured_marker_error=math.nan)
     message = ""
@@ -217,8 +207,9 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
         last_used = 0
         start = pushed = None
         t_in = math.nan
+        error = None                    # the marker error of the last tick
         k = 0
-        while k < log.n:
+        while k < rec.n:
             t = sim.time
             # ---- the sequencer: phase changes on what the robot knows
             if phase == "operator" and t >= operator.end_time:
@@ -230,7 +221,7 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
                     last_used = vgc.packets_used
                 at_rest = float(np.linalg.norm(vgc.generator.velocity)) < s.settle_speed
                 if len(seen) >= s.settle_packets and max(seen[-s.settle_packets:]) < s.settle_error and at_rest:
-                    result_fields["marker_error"] = float(np.linalg.norm(a["error"][k - 1]))
+                    result_fields["marker_error"] = float(np.linalg.norm(error))
                     result_fields["measured_marker_error"] = float(seen[-1])
                     phase = _next(phases, "insertion", t, on_phase)
                     start = pin.SE3(home_R, vgc.generator.position.copy())
@@ -266,24 +257,23 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
                 if sample is not None and sample.visible:
                     vgc.measured_error = float(np.linalg.norm(sample.pose.translation
                                                               - scene.marker_target.translation))
-            _record(log, k, t, PHASES.index(phase), sim, ctl, vgc, rcc, scene, design, contact)
-            if k % every == 0:
-                replay.append((t, sim.platform_pose, sim.base_pose, ctl.desired_pose_now))
-                if on_frame:
-                    d_now = ctl.desired_pose_now
-                    on_frame(t, sim.platform_pose, {"target": sim.platform_pose if d_now is None else d_now})
+            error = scene.marker_error(sim.base_pose, sim.platform_pose)
+            rec.record(sim, ctl, _log_row(PHASES.index(phase), error, sim, ctl, vgc, rcc, design))
+            if on_frame and k % every == 0:
+                d_now = ctl.desired_pose_now
+                on_frame(t, sim.platform_pose, {"target": sim.platform_pose if d_now is None else d_now})
             k += 1
             if ctl.fault is not None:
                 message = f"controller fault: {ctl.fault}"
                 break
             sim.advance()
-        log.k = k
         link = vision.receiver.counters.as_dict()
     t_end = float(sim.time)
     phases[phase][1] = t_end
     if on_phase:
         on_phase("done", t_end)
-    arrays = log.arrays()
+    log = rec.log(ctl.fault)
+    x = log.extra
     worker = vision.worker_stats.summary() if vision.worker_stats else {}
     # the truth: the tip in the hole's frame
     tip_k = block.pose.actInv((sim.base_pose * sim.platform_pose).act(np.array([0.0, 0.0, design.shapes.tool_length])))
@@ -292,17 +282,17 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
     if not success and not message:
         message = (f"the peg is not in the hole at the end (tip {depth * 1e3:.1f} mm deep, "
                    f"{radial * 1e3:.1f} mm off the axis)")
-    ins = arrays["phase"] == PHASES.index("insertion")
+    ins = x["phase"] == PHASES.index("insertion")
     res = DemoResult(success=success, message=message, phases={k_: tuple(v) for k_, v in phases.items()},
                      tip_depth=depth, tip_radial=radial,
-                     peak_torque=float(np.abs(arrays["torques"]).max(initial=0.0)),
-                     peak_current=float(np.abs(arrays["currents"]).max(initial=0.0)),
-                     qp_saturation=int(arrays["qp_saturated"].sum()), qp_rate=int(arrays["qp_rate"].sum()),
-                     drive_saturation=int(arrays["drive_saturated"].sum()),
-                     stop_ticks=int(arrays["at_stop"].sum()), fault=ctl.fault, link=link, worker=worker,
-                     peak_contact_force=float(np.linalg.norm(arrays["contact"][:, :3], axis=1).max(initial=0.0)),
-                     log=arrays, settings=s, scene=scene, replay=replay,
-                     insertion_log=_insertion_runlog(arrays, ins) if ins.any() else None,
+                     peak_torque=float(np.abs(log.torques).max(initial=0.0)),
+                     peak_current=float(np.abs(log.currents).max(initial=0.0)),
+                     qp_saturation=int(x["qp_saturated"].sum()), qp_rate=int(x["qp_rate"].sum()),
+                     drive_saturation=int(x["drive_saturated"].sum()),
+                     stop_ticks=int(log.at_stop.any(axis=1).sum()), fault=ctl.fault, link=link, worker=worker,
+                     peak_contact_force=float(np.linalg.norm(log.true_wrench[:, :3], axis=1).max(initial=0.0)),
+                     log=log, settings=s, scene=scene,
+                     insertion_log=_insertion_log(log, ins) if ins.any() else None,
                      wall_s=time.perf_counter() - wall0, vision_pid=vision_pid, **result_fields)
     return res
 
@@ -324,43 +314,24 @@ def _next(phases: dict, name: str, t: float, on_phase) -> str:
     return name
 
 
-def _record(log: _Log, k: int, t: float, phase: int, sim, ctl, vgc, rcc, scene, design, contact) -> None:
-    a = log.a
-    T_WB, T_BP = sim.base_pose, sim.platform_pose
-    s = ctl.state
-    a["t"][k], a["phase"][k] = t, phase
-    a["error"][k] = scene.marker_error(T_WB, T_BP)
-    a["position"][k], a["dkp"][k] = T_BP.translation, s.pose.translation
-    a["pose"][k] = s.pose.homogeneous
-    d = ctl.desired_pose_now
-    if d is not None:
-        a["desired"][k] = d.translation
-    if vgc.target is not None:
-        a["vision_target"][k] = vgc.target
-    a["measured_error"][k] = vgc.measured_error
-    a["torques"][k], a["currents"][k] = ctl.torques, ctl.currents
+def _log_row(phase: int, error, sim, ctl, vgc, rcc, design) -> dict:
+    """This tick's values of :data:`LOG_EXTRAS`."""
     sat = ctl.saturated
     at_box = sat & (np.abs(ctl.torques) >= 0.99 * design.motor.continuous_torque)   # below it only the rate binds
-    a["qp_saturated"][k], a["qp_rate"][k] = bool(np.any(at_box)), bool(np.any(sat & ~at_box))
-    a["drive_saturated"][k], a["at_stop"][k] = bool(np.any(sim.saturated)), bool(np.any(sim.at_stop))
-    a["tick_s"][k] = ctl.tick_s
-    if ctl is rcc:
-        a["impedance"][k] = rcc.impedance_wrench
-        a["wrench_estimate"][k] = rcc.wrench_estimate
-    a["contact"][k] = contact.wrench(sim)
-    a["tip"][k] = peg_tip(design, T_BP)
+    nan3 = np.full(3, np.nan)
+    return {"phase": float(phase), "error": error, "vision_target": nan3 if vgc.target is None else vgc.target,
+            "measured_error": vgc.measured_error, "qp_saturated": bool(np.any(at_box)),
+            "qp_rate": bool(np.any(sat & ~at_box)), "drive_saturated": bool(np.any(sim.saturated)),
+            "impedance_wrench": rcc.impedance_wrench if ctl is rcc else np.zeros(6),
+            "tip": peg_tip(design, sim.platform_pose)}
 
 
-def _insertion_runlog(arrays: dict, sel: np.ndarray) -> RunLog:
-    """The insertion phase as a :class:`RunLog` with the extras :func:`controllers.scenarios.peg_in_hole.figure_14` reads."""
-    n = int(sel.sum())
-    f = {k: v[sel] for k, v in arrays.items()}
-    return RunLog(t=f["t"], pose=f["pose"], true_pose=None, desired_pose=np.full((n, 4, 4), np.nan),
-                  theta=np.zeros((n, 6)), theta_dot=np.zeros((n, 6)), torques=f["torques"], currents=f["currents"],
-                  saturated=np.zeros((n, 6), bool), fallback=np.zeros(n, bool), wrench_estimate=f["wrench_estimate"],
-                  true_wrench=f["contact"], at_stop=None, tick_s=f["tick_s"],
-                  extra={"target": f["desired"], "impedance_wrench": f["impedance"],
-                         "contact_force": f["contact"][:, :3]})
+def _insertion_log(log: RunLog, sel: np.ndarray) -> RunLog:
+    """The insertion phase of the run log, with the extras :func:`controllers.scenarios.peg_in_hole.figure_14`
+    reads: ``target`` (the RCC's target position, base frame) and ``contact_force`` (the simulator's)."""
+    part = log.rows(sel)
+    part.extra.update(target=part.desired_pose[:, :3, 3], contact_force=part.true_wrench[:, :3])
+    return part
 
 
 # ------------------------------------------------------------------ reporting
@@ -409,8 +380,9 @@ def write_plots(r: DemoResult, out) -> list:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     out = Path(out)
-    L = r.log
-    t = L["t"]
+    L = r.log.extra
+    t = r.log.t
+    position, desired = r.log.true_pose[:, :3, 3], r.log.desired_pose[:, :3, 3]
     paths = []
     spans = [(name, *r.phases[name]) for name in PHASES if name in r.phases]
 
@@ -443,8 +415,8 @@ def write_plots(r: DemoResult, out) -> list:
     fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
     home = r.scene.design.home.translation
     for j, name in enumerate("XYZ"):
-        ax[j].plot(t, 1e3 * (L["position"][:, j] - home[j]), label="platform (true)")
-        ax[j].plot(t, 1e3 * (L["desired"][:, j] - home[j]), "--", label="commanded (generator / RCC target)")
+        ax[j].plot(t, 1e3 * (position[:, j] - home[j]), label="platform (true)")
+        ax[j].plot(t, 1e3 * (desired[:, j] - home[j]), "--", label="commanded (generator / RCC target)")
         ax[j].plot(t, 1e3 * (L["vision_target"][:, j] - home[j]), ":", label="vision target (clamped)")
         ax[j].set_ylabel(f"P_{name} - home (mm)")
         shade(ax[j])
@@ -486,19 +458,22 @@ def draw_scene(view, scene: VisionScene) -> None:
 
 
 def write_replay(r: DemoResult, design: Design, path, view=None):
-    """The HTML replay of the run (:class:`urs6_pin.viz.viewer.ReplayRecorder`), base frame: the robot and its
-    commanded pose (frame "target"), the hole block and the camera where they are once the operator has
-    stopped (:func:`draw_scene`).  ``view``: a viewer to record with (the live one), else a server-less one.
-    Returns the path written."""
-    from urs6_pin.viz.viewer import ReplayRecorder, RobotViewer
+    """The HTML replay of the run (:func:`urs6_pin.viz.viewer.record_run` on its log, at
+    :data:`REPLAY_FPS`), base frame: the robot at its true poses and its commanded pose (frame "target"), the
+    hole block and the camera where they are once the operator has stopped (:func:`draw_scene`).  ``view``: a
+    viewer to record with (the live one), else a server-less one.  Returns the path written."""
+    from urs6_pin.viz.viewer import RobotViewer, record_run
     own = view is None
     view = RobotViewer(design, server=False) if own else view
+    log = r.log
+
+    def target(k):
+        d = log.desired_pose[k]
+        return {"target": pin.SE3(d if np.isfinite(d).all() else log.true_pose[k])}
+
     try:
         draw_scene(view, r.scene)
-        rec = ReplayRecorder(view, fps=REPLAY_FPS)
-        for t, pose, _base, desired in r.replay:
-            rec.frame(t, pose=pose, frames={"target": desired if desired is not None else pose})
-        return rec.save_html(path)
+        return record_run(view, log.t, log.true_pose, fps=REPLAY_FPS, frames=target).save_html(path)
     finally:
         if own:
             view.close()
