@@ -211,12 +211,13 @@ class Trajectory(ABC):
 
     Subclasses set ``duration`` (s), ``start`` and ``end`` (``pin.SE3`` or 4x4,
     ``end`` None when unbounded; kept as the trajectory's own copies, read
-    back as new ones) and implement ``_inside(t)`` for ``0 < t < duration``.
+    back as new ones; each set once, in the constructor) and implement
+    ``_inside(t)`` for ``0 < t < duration``.
     """
 
     duration: float
-    start = PoseField()
-    end = PoseField(optional=True)
+    start = PoseField(once=True)
+    end = PoseField(optional=True, once=True)
 
     def sample(self, t: float):
         """``(pose pin.SE3, twist (6,), twist_dot (6,))`` at time ``t`` (s); base frame, linear first."""
@@ -252,7 +253,7 @@ class MinimumJerk(Trajectory):
     duration that violates a limit raises :class:`InvalidInput`.
     """
 
-    goal = PoseField()
+    goal = PoseField(once=True)
 
     def __init__(self, start, goal, duration: float | None = None, *, max_speed: float = MAX_SPEED,
                  max_angular_speed: float = MAX_ANGULAR_SPEED, max_acceleration: float = MAX_ACCELERATION,
@@ -334,7 +335,7 @@ class Circle(Trajectory):
     turns >= speed ramp_time``) raise :class:`InvalidInput`.
     """
 
-    centre = PoseField()
+    centre = PoseField(once=True)
 
     def __init__(self, centre, radius: float, speed: float, *, turns: float | None = None,
                  start_angle: float = 0.0, clockwise: bool = False, ramp_time: float | None = None,
@@ -419,7 +420,7 @@ class Spiral(Trajectory):
     b) >= speed ramp_time``) raises :class:`InvalidInput`.
     """
 
-    centre = PoseField()
+    centre = PoseField(once=True)
 
     def __init__(self, centre, pitch: float, speed: float, max_radius: float, *, start_angle: float = 0.0,
                  clockwise: bool = False, ramp_time: float | None = None, max_speed: float = MAX_SPEED,

@@ -90,6 +90,15 @@ def test_pose_field_keeps_its_own_copy_and_hands_out_copies():
     with pytest.raises(InvalidInput, match="pose must be"):
         h.pose = None
 
+    class Once:
+        pose = PoseField(once=True)
+
+    o = Once()
+    o.pose = M0
+    with pytest.raises(AttributeError, match="set once"):
+        o.pose = pin.SE3.Identity()
+    assert o.pose == M0
+
 
 # ------------------------------------------------------------------ the one validator
 def test_the_orthonormality_tolerance_at_both_sides():

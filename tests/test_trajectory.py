@@ -195,8 +195,9 @@ def samples_of(traj):
 def test_a_trajectory_keeps_its_own_poses_and_hands_out_copies(name):
     """Changing (in place) the poses a trajectory was built from, the samples
     it returned and the poses its attributes hand out (start, end, goal,
-    centre, stations) does not change its samples: each is compared with
-    those of a twin built from untouched copies of the same poses."""
+    centre, stations) does not change its samples, and those attributes
+    cannot be reassigned: each is compared with those of a twin built from
+    untouched copies of the same poses."""
     poses = [HOME.copy(), GOAL.copy(), TILTED.copy()]
     traj = FROM_POSES[name](*poses)
     twin = FROM_POSES[name](HOME.copy(), GOAL.copy(), TILTED.copy())
@@ -214,6 +215,11 @@ def test_a_trajectory_keeps_its_own_poses_and_hands_out_copies(name):
     assert handed_out
     for M in handed_out:
         M.setRandom()
+    assert samples_of(traj) == expected
+    for a in POSE_ATTRIBUTES:                               # nor can they be reassigned
+        if hasattr(traj, a):
+            with pytest.raises(AttributeError, match="set once"):
+                setattr(traj, a, HOME)
     assert samples_of(traj) == expected
     for a in POSE_ATTRIBUTES:
         if getattr(twin, a, None) is not None:

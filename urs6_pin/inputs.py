@@ -175,10 +175,15 @@ class PoseField:
         class Tool:
             tip: pin.SE3 = PoseField(pin.SE3.Identity())   # PoseField() for a required field
 
-    ``label``: how messages name the attribute (default its name)."""
+    ``label``: how messages name the attribute (default its name); ``once``:
+    the attribute can be set only once (a value object's pose, from which it
+    derives the rest when it is made), a second assignment raises
+    AttributeError."""
 
-    def __init__(self, default=_NO_DEFAULT, *, optional: bool = False, label: str | None = None):
+    def __init__(self, default=_NO_DEFAULT, *, optional: bool = False, label: str | None = None,
+                 once: bool = False):
         self.optional = bool(optional)
+        self.once = bool(once)
         self.label = label
         if default is not _NO_DEFAULT and not (default is None and optional):
             default = as_pose(default, "default")
@@ -201,6 +206,9 @@ class PoseField:
         return None if M is None else M.copy()
 
     def __set__(self, obj, value) -> None:
+        if self.once and self.key in obj.__dict__:
+            raise AttributeError(f"{type(obj).__name__}.{self.name} is set once, when the object is made; "
+                                 f"make a new {type(obj).__name__} instead")
         if value is None and self.optional:
             obj.__dict__[self.key] = None
             return
