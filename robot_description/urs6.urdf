@@ -128,6 +128,24 @@
       <mass value="0.004"/>
       <inertia ixx="2e-7" ixy="0" ixz="0" iyy="2e-7" iyz="0" izz="2e-7"/>
     </inertial>
+    <visual name="yoke1_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <visual name="yoke1_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <collision name="yoke1_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
+    <collision name="yoke1_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
   </link>
   <joint name="leg1_spin" type="revolute">
     <parent link="leg1_yoke"/>
@@ -223,6 +241,24 @@
       <mass value="0.004"/>
       <inertia ixx="2e-7" ixy="0" ixz="0" iyy="2e-7" iyz="0" izz="2e-7"/>
     </inertial>
+    <visual name="yoke2_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <visual name="yoke2_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <collision name="yoke2_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
+    <collision name="yoke2_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
   </link>
   <joint name="leg2_spin" type="revolute">
     <parent link="leg2_yoke"/>
@@ -318,6 +354,24 @@
       <mass value="0.004"/>
       <inertia ixx="2e-7" ixy="0" ixz="0" iyy="2e-7" iyz="0" izz="2e-7"/>
     </inertial>
+    <visual name="yoke3_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <visual name="yoke3_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <collision name="yoke3_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
+    <collision name="yoke3_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
   </link>
   <joint name="leg3_spin" type="revolute">
     <parent link="leg3_yoke"/>
@@ -413,6 +467,24 @@
       <mass value="0.004"/>
       <inertia ixx="2e-7" ixy="0" ixz="0" iyy="2e-7" iyz="0" izz="2e-7"/>
     </inertial>
+    <visual name="yoke4_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <visual name="yoke4_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <collision name="yoke4_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
+    <collision name="yoke4_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
   </link>
   <joint name="leg4_spin" type="revolute">
     <parent link="leg4_yoke"/>
@@ -508,6 +580,24 @@
       <mass value="0.004"/>
       <inertia ixx="2e-7" ixy="0" ixz="0" iyy="2e-7" iyz="0" izz="2e-7"/>
     </inertial>
+    <visual name="yoke5_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <visual name="yoke5_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <collision name="yoke5_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
+    <collision name="yoke5_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
   </link>
   <joint name="leg5_spin" type="revolute">
     <parent link="leg5_yoke"/>
@@ -603,6 +693,24 @@
       <mass value="0.004"/>
       <inertia ixx="2e-7" ixy="0" ixz="0" iyy="2e-7" iyz="0" izz="2e-7"/>
     </inertial>
+    <visual name="yoke6_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <visual name="yoke6_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+      <material name="yoke"><color rgba="0.55 0.56 0.6 1"/></material>
+    </visual>
+    <collision name="yoke6_motor_pin">
+      <origin xyz="0 0 0" rpy="0 0 -1.570796326795"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
+    <collision name="yoke6_spin_pin">
+      <origin xyz="0 0 0" rpy="0 1.570796326795 0"/>
+      <geometry><cylinder radius="0.0025" length="0.02"/></geometry>
+    </collision>
   </link>
   <joint name="leg6_spin" type="revolute">
     <parent link="leg6_yoke"/>

@@ -18,6 +18,7 @@ from urs6_pin.collision import (
     robot_geometry_model,
     static_interferences,
 )
+from urs6_pin.description.parts import yoke_part_names
 from urs6_pin.description.urdf import leg_names
 from urs6_pin.dynamics.closed_loop import ClosedLoopModel
 from urs6_pin.exceptions import DesignError, InvalidInput
@@ -80,7 +81,7 @@ def clear_design(design):
 def test_shapes_hang_on_the_right_joints_with_the_design_sizes(design, checker):
     gm, m, s = checker.geometry_model, checker.model, design.shapes
     objs = {o.name: o for o in gm.geometryObjects}
-    assert len(objs) == 23
+    assert len(objs) == 35                                  # 23 + the six U-joint crosses' two pins
     for i in range(6):
         n = leg_names(i)
         prox, dist, mot = objs[n["proximal"]], objs[n["distal"]], objs[f"motor{i + 1}"]
@@ -126,7 +127,8 @@ def test_the_checker_shapes_are_the_urdf_parts_shape_by_shape(design, checker):
     from urs6_pin.description.parts import robot_parts
     joint_of = {"base": "universe", "platform": "platform_free"}
     joint_of.update({leg_names(i)[k]: leg_names(i)[j] for i in range(6) for k, j in (("proximal", "spin"),
-                                                                                     ("distal", "elbow"))})
+                                                                                     ("distal", "elbow"),
+                                                                                     ("yoke", "motor"))})
     kinds = {"capsule": coal.Capsule, "cylinder": coal.Cylinder, "box": coal.Box}
     parts = robot_parts(design)
     objs = list(checker.geometry_model.geometryObjects)
@@ -144,7 +146,7 @@ def test_geometry_model_on_the_closed_loop_model(design, closed_loop):
     """Built on ClosedLoopModel's tree (so both share q); a model without the
     robot's joints is refused."""
     gm = robot_geometry_model(design, closed_loop.model)
-    assert gm.ngeoms == 23 and len(gm.collisionPairs) == 208
+    assert gm.ngeoms == 35 and len(gm.collisionPairs) == 520
     ch = SelfCollisionChecker(design, closed_loop.model)
     q = closed_loop.q_from_pose(design.home)
     assert ch.check(q).min_distance == pytest.approx(SelfCollisionChecker(design).check(q).min_distance, abs=1e-12)
@@ -158,7 +160,7 @@ def test_excluded_shapes_leave_every_check(design, checker, closed_loop, rng):
     marker = ("marker_bracket", "marker_plate")
     without = SelfCollisionChecker(design, exclude=marker)
     kept = [p for p in checker.pairs if not set(p) & set(marker)]
-    assert without.pairs == kept and len(checker.pairs) - len(kept) == 38
+    assert without.pairs == kept and len(checker.pairs) - len(kept) == 62
     for _ in range(5):
         pose = design.home * pin.SE3(pin.exp3(rng.normal(0, 0.1, 3)), rng.normal(0, 0.01, 3))
         q = closed_loop.q_from_pose(pose)
@@ -172,7 +174,7 @@ def test_the_pair_rule(checker):
     gm = checker.geometry_model
     objs = list(gm.geometryObjects)
     pairs = {frozenset(p) for p in checker.pairs}
-    assert len(pairs) == len(checker.pairs) == 208 == len(collision_pairs(gm))
+    assert len(pairs) == len(checker.pairs) == 520 == len(collision_pairs(gm))
     for i in range(len(objs)):
         for j in range(i + 1, len(objs)):
             a, b = objs[i], objs[j]
@@ -188,6 +190,9 @@ def test_the_pair_rule(checker):
         assert frozenset((n["distal"], "tool")) in pairs                    # kept on purpose
         assert frozenset((n["proximal"], "base_plate")) in pairs
         assert frozenset((n["proximal"], f"motor{(i + 1) % 6 + 1}")) in pairs
+        for part in yoke_part_names(i):             # the cross: not against its motor and proximal link
+            assert not {frozenset((part, other)) for other in (f"motor{i + 1}", n["proximal"])} & pairs
+            assert {frozenset((part, n["distal"])), frozenset((part, f"motor{(i + 1) % 6 + 1}"))} <= pairs
     assert frozenset(("motor1", "base_plate")) not in pairs and frozenset(("platform", "tool")) not in pairs
     for part in ("marker_plate", "marker_bracket"):
         assert frozenset((part, "tool")) not in pairs and frozenset((part, "platform")) not in pairs
@@ -213,7 +218,8 @@ def test_excluded_pairs_touch_at_home_and_are_not_reported(design, checker):
     reported = {frozenset(p[:2]) for p in checker.colliding_pairs(q)}
     for i in range(6):
         n = leg_names(i)
-        for pair in ((n["proximal"], f"motor{i + 1}"), (n["proximal"], n["distal"]), (n["distal"], "platform")):
+        cross = [(part, other) for part in yoke_part_names(i) for other in (f"motor{i + 1}", n["proximal"])]
+        for pair in [(n["proximal"], f"motor{i + 1}"), (n["proximal"], n["distal"]), (n["distal"], "platform")] + cross:
             assert dist(*pair) <= 0.0
             assert frozenset(pair) not in reported
     assert static_interferences(design) == []           # the motors do not overlap each other
@@ -354,7 +360,7 @@ def test_the_marker_plate_is_clear_of_the_legs_over_the_workspace(design, checke
     the platform downwards, the marker parts stand above it)."""
     from urs6_pin.analysis.workspace import TargetWorkspace
     idx = [k for k, p in enumerate(checker.pairs) if {"marker_plate", "marker_bracket"} & set(p)]
-    assert len(idx) == 38
+    assert len(idx) == 62
     g = np.arange(-0.06, 0.0601, 0.02)
     P = np.array([(x, y, z) for x in g for y in g for z in g if x * x + y * y + z * z <= 0.06 ** 2 + 1e-12])
     v = np.random.default_rng(5).normal(size=(300, 3))

@@ -49,6 +49,17 @@ def test_the_file_puts_the_motors_at_a_and_the_platform_at_home(design):
         assert np.abs(sites[f"leg{i + 1}_ball"] - design.c_platform[i]).max() < RESOLUTION
 
 
+def test_every_body_with_mass_has_a_geom():
+    """The platform and, per leg, the yoke, proximal and distal bodies (19)
+    each carry a geom (the base's parts are world geoms)."""
+    root = ET.fromstring(MJCF.read_text())
+    massive = [b for b in root.iter("body") if float(b.find("inertial").get("mass")) > 0]
+    assert len(massive) == 19
+    for body in massive:
+        assert body.findall("geom"), body.get("name")
+    assert root.findall("./worldbody/geom")
+
+
 def _floats(s):
     return np.array([float(x) for x in s.split()])
 

@@ -1,4 +1,5 @@
 """The generated URDF and loop-closure file, and the number rule they are written by."""
+import dataclasses
 import math
 import re
 import xml.etree.ElementTree as ET
@@ -276,6 +277,55 @@ def test_yourdfpy_and_pinocchio_read_the_same_shapes_from_the_urdf(design):
     assert {o.name for o in urdf_geometry_model(design, model).geometryObjects} == set(parts)
     T = robot.get_transform(frame_to="platform", frame_from="base")
     assert np.abs(T - design.home.homogeneous).max() < RESOLUTION
+
+
+def test_every_link_with_mass_has_a_visual_and_a_collision_element():
+    """The 19 massive links (platform; per leg yoke, proximal, distal link)
+    each carry a shape to see and one to check."""
+    massive = [link for link in ET.fromstring(URDF.read_text()).iter("link")
+               if link.find("inertial") is not None and float(link.find("inertial/mass").get("value")) > 0]
+    assert len(massive) == 19
+    for link in massive:
+        assert link.findall("visual") and link.findall("collision"), link.get("name")
+
+
+def test_the_u_joint_cross_is_two_pins_at_a_along_u_and_the_crank_inside_the_motor(design, rng):
+    """Each yoke carries two cylinders (radius proximal_radius / 2, length 4
+    proximal_radius) centred on A_i, along u_i and along A_i B_i at home;
+    at any motor and spin angles their end discs stay inside the motor's
+    cylinder (axis u_i, centred on A_i)."""
+    from urs6_pin.description.parts import yoke_inside_motor, yoke_part_names
+    from urs6_pin.description.urdf import urdf_geometry_model
+    model = pin.buildModelFromUrdf(str(URDF))
+    gm = urdf_geometry_model(design, model)
+    data, gd = model.createData(), gm.createData()
+    s = design.shapes
+    for trial in range(6):
+        q = pin.neutral(model)
+        if trial:
+            q[7:] = rng.uniform(-np.pi, np.pi, model.nq - 7)
+        pin.forwardKinematics(model, data, q)
+        pin.updateGeometryPlacements(model, data, gm, gd)
+        for i in range(6):
+            crank = (design.b0[i] - design.a[i]) / np.linalg.norm(design.b0[i] - design.a[i])
+            for name, axis in zip(yoke_part_names(i), (design.u[i], crank)):
+                k = gm.getGeometryId(name)
+                cyl, M = gm.geometryObjects[k].geometry, gd.oMg[k]
+                assert model.names[gm.geometryObjects[k].parentJoint] == leg_names(i)["motor"]
+                assert (cyl.radius, 2 * cyl.halfLength) == pytest.approx((s.proximal_radius / 2, 4 * s.proximal_radius))
+                assert np.abs(M.translation - design.a[i]).max() < RESOLUTION
+                if trial == 0:
+                    assert np.abs(np.cross(M.rotation[:, 2], axis)).max() < RESOLUTION, name
+                ang = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+                rim = np.stack([cyl.radius * np.cos(ang), cyl.radius * np.sin(ang), np.zeros_like(ang)], 1)
+                for end in (-cyl.halfLength, cyl.halfLength):
+                    p = (rim + [0, 0, end]) @ M.rotation.T + M.translation - design.a[i]
+                    along = p @ design.u[i]
+                    radial = np.linalg.norm(p - np.outer(along, design.u[i]), axis=1)
+                    assert np.abs(along).max() <= s.motor_length / 2 and radial.max() <= s.motor_radius
+    assert all(yoke_inside_motor(design, i) for i in range(6))
+    small = design.replace(shapes=dataclasses.replace(s, motor_length=0.015))
+    assert not yoke_inside_motor(small, 0)                 # a 20 mm pin along u_i sticks out of a 15 mm motor
 
 
 def test_capsules_are_drawn_as_a_cylinder_and_two_end_spheres(design):

@@ -13,6 +13,8 @@ the one description of the parts is :mod:`urs6_pin.description.parts`, sizes fro
 ``legN_proximal``  capsule A_i -> B_i, radius ``proximal_radius``, on joint ``legN_spin``
 ``legN_distal``    capsule B_i -> C_i (the distal tip), radius ``distal_radius``, on ``legN_elbow``
 ``motorN``         cylinder of axis u_i centred on A_i (``motor_radius``, ``motor_length``), on the universe
+``yokeN_motor_pin`` the U-joint cross at A_i: two crossed cylinders (pins along u_i and A_i B_i),
+``yokeN_spin_pin``  on ``legN_motor``; inside the motor cylinder (:mod:`urs6_pin.description.parts`)
 ``base_plate``     disc (``base_plate_radius``, ``base_plate_thickness``) on the universe, axis z,
                    its top face at the lowest point of the motors
 ``platform``       disc (``platform_radius``, ``platform_thickness``) on ``platform_free``, axis z_P,
@@ -28,12 +30,14 @@ as capsules with Pinocchio's ``<collision_checking>`` extension, so these are
 
 Collision pairs (:func:`collision_pairs`): every pair of shapes except
 
-1. shapes on the same joint (the motors and the base plate; platform, tool and marker):
-   they never move relative to each other; check them once with
+1. shapes on the same joint (the motors and the base plate; platform, tool and marker;
+   a cross's two pins): they never move relative to each other; check them once with
    :func:`static_interferences`;
 2. shapes joined at a joint, which touch by construction:
    ``legN_proximal`` / ``motorN`` (the U joint at A_i lies on the motor axis, at the
-   centre of the motor cylinder), ``legN_proximal`` / ``legN_distal`` (the elbow at
+   centre of the motor cylinder), the pins of ``yokeN`` / ``motorN`` and /
+   ``legN_proximal`` (the cross at A_i, inside the motor, carries the proximal link),
+   ``legN_proximal`` / ``legN_distal`` (the elbow at
    B_i) and ``legN_distal`` / ``platform`` (the ball joint at C_i lies on the
    platform's bottom face).
 
@@ -57,7 +61,7 @@ import pinocchio as pin
 
 from urs6_pin.conventions import N_LEGS
 from urs6_pin.description.leg_frames import leg_names
-from urs6_pin.description.parts import lowest_motor_point
+from urs6_pin.description.parts import lowest_motor_point, yoke_part_names
 from urs6_pin.description.urdf import urdf_geometry_model, urdf_string
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.model.design import Design
@@ -100,6 +104,8 @@ def excluded_pair_reason(name1: str, joint1: int, name2: str, joint2: int) -> st
         n = leg_names(i)
         if pair == {n["proximal"], f"motor{i + 1}"}:
             return "U joint at A_i"
+        if pair & set(yoke_part_names(i)) and pair - set(yoke_part_names(i)) <= {n["proximal"], f"motor{i + 1}"}:
+            return "U-joint cross at A_i"
         if pair == {n["proximal"], n["distal"]}:
             return "elbow at B_i"
         if pair == {n["distal"], "platform"}:
@@ -116,11 +122,12 @@ def collision_pairs(gm: pin.GeometryModel) -> list[tuple[int, int]]:
 
 def static_interferences(design: Design, margin: float = 0.0) -> list[tuple[str, str, float]]:
     """Pairs of shapes on the *same* joint (motors, base plate; platform, tool,
-    marker bracket and plate) that are closer than ``margin`` (m), except the
-    designed contacts (the base plate under the motors, the tool and the
-    marker bracket on the platform, the plate on its bracket): ``(name1, name2,
-    distance)``, distance negative when they overlap.  These pairs are left
-    out of the moving checks since their distance never changes."""
+    marker bracket and plate; the pins of a cross) that are closer than
+    ``margin`` (m), except the designed contacts (the base plate under the
+    motors, the tool and the marker bracket on the platform, the plate on its
+    bracket, the crossed pins of a U joint): ``(name1, name2, distance)``,
+    distance negative when they overlap.  These pairs are left out of the
+    moving checks since their distance never changes."""
     model = _tree_model(design)
     gm = robot_geometry_model(design, model)
     data, q = model.createData(), pin.neutral(model)
@@ -130,7 +137,8 @@ def static_interferences(design: Design, margin: float = 0.0) -> list[tuple[str,
     objs = list(gm.geometryObjects)
     designed = ({frozenset(("tool", "platform")), frozenset(("marker_bracket", "platform")),
                  frozenset(("marker_plate", "marker_bracket"))}
-                | {frozenset((f"motor{i + 1}", "base_plate")) for i in range(N_LEGS)})
+                | {frozenset((f"motor{i + 1}", "base_plate")) for i in range(N_LEGS)}
+                | {frozenset(yoke_part_names(i)) for i in range(N_LEGS)})          # the crossed pins
     out = []
     for i in range(len(objs)):
         for j in range(i + 1, len(objs)):
