@@ -146,7 +146,7 @@ def test_geometry_model_on_the_closed_loop_model(design, closed_loop):
     """Built on ClosedLoopModel's tree (so both share q); a model without the
     robot's joints is refused."""
     gm = robot_geometry_model(design, closed_loop.model)
-    assert gm.ngeoms == 35 and len(gm.collisionPairs) == 520
+    assert gm.ngeoms == 35 and len(gm.collisionPairs) == 208
     ch = SelfCollisionChecker(design, closed_loop.model)
     q = closed_loop.q_from_pose(design.home)
     assert ch.check(q).min_distance == pytest.approx(SelfCollisionChecker(design).check(q).min_distance, abs=1e-12)
@@ -160,7 +160,7 @@ def test_excluded_shapes_leave_every_check(design, checker, closed_loop, rng):
     marker = ("marker_bracket", "marker_plate")
     without = SelfCollisionChecker(design, exclude=marker)
     kept = [p for p in checker.pairs if not set(p) & set(marker)]
-    assert without.pairs == kept and len(checker.pairs) - len(kept) == 62
+    assert without.pairs == kept and len(checker.pairs) - len(kept) == 38
     for _ in range(5):
         pose = design.home * pin.SE3(pin.exp3(rng.normal(0, 0.1, 3)), rng.normal(0, 0.01, 3))
         q = closed_loop.q_from_pose(pose)
@@ -174,7 +174,7 @@ def test_the_pair_rule(checker):
     gm = checker.geometry_model
     objs = list(gm.geometryObjects)
     pairs = {frozenset(p) for p in checker.pairs}
-    assert len(pairs) == len(checker.pairs) == 520 == len(collision_pairs(gm))
+    assert len(pairs) == len(checker.pairs) == 208 == len(collision_pairs(gm))
     for i in range(len(objs)):
         for j in range(i + 1, len(objs)):
             a, b = objs[i], objs[j]
@@ -190,9 +190,8 @@ def test_the_pair_rule(checker):
         assert frozenset((n["distal"], "tool")) in pairs                    # kept on purpose
         assert frozenset((n["proximal"], "base_plate")) in pairs
         assert frozenset((n["proximal"], f"motor{(i + 1) % 6 + 1}")) in pairs
-        for part in yoke_part_names(i):             # the cross: not against its motor and proximal link
-            assert not {frozenset((part, other)) for other in (f"motor{i + 1}", n["proximal"])} & pairs
-            assert {frozenset((part, n["distal"])), frozenset((part, f"motor{(i + 1) % 6 + 1}"))} <= pairs
+        for part in yoke_part_names(i):             # the cross, inside its motor: covered by the motor's pairs
+            assert not any(part in p for p in pairs)
     assert frozenset(("motor1", "base_plate")) not in pairs and frozenset(("platform", "tool")) not in pairs
     for part in ("marker_plate", "marker_bracket"):
         assert frozenset((part, "tool")) not in pairs and frozenset((part, "platform")) not in pairs
@@ -360,7 +359,7 @@ def test_the_marker_plate_is_clear_of_the_legs_over_the_workspace(design, checke
     the platform downwards, the marker parts stand above it)."""
     from urs6_pin.analysis.workspace import TargetWorkspace
     idx = [k for k, p in enumerate(checker.pairs) if {"marker_plate", "marker_bracket"} & set(p)]
-    assert len(idx) == 62
+    assert len(idx) == 38
     g = np.arange(-0.06, 0.0601, 0.02)
     P = np.array([(x, y, z) for x in g for y in g for z in g if x * x + y * y + z * z <= 0.06 ** 2 + 1e-12])
     v = np.random.default_rng(5).normal(size=(300, 3))
@@ -433,3 +432,13 @@ def test_bad_inputs_raise_invalid_input(design, checker):
         checker.check_pose(np.full((4, 4), np.nan))
     with pytest.raises(InvalidInput):
         checker.distances(np.zeros((5, 5)))
+
+
+def test_a_cross_outside_its_motor_is_refused_since_its_pairs_are_left_out(design):
+    """The crosses' pairs are not checked because each lies inside its motor's
+    cylinder; a design where it would not is refused, naming the field."""
+    import dataclasses
+
+    small = design.replace(shapes=dataclasses.replace(design.shapes, motor_length=0.015))
+    with pytest.raises(DesignError, match="collision_shapes.*leg 1 "):
+        SelfCollisionChecker(small)

@@ -35,11 +35,15 @@ Collision pairs (:func:`collision_pairs`): every pair of shapes except
    :func:`static_interferences`;
 2. shapes joined at a joint, which touch by construction:
    ``legN_proximal`` / ``motorN`` (the U joint at A_i lies on the motor axis, at the
-   centre of the motor cylinder), the pins of ``yokeN`` / ``motorN`` and /
-   ``legN_proximal`` (the cross at A_i, inside the motor, carries the proximal link),
+   centre of the motor cylinder),
    ``legN_proximal`` / ``legN_distal`` (the elbow at
    B_i) and ``legN_distal`` / ``platform`` (the ball joint at C_i lies on the
-   platform's bottom face).
+   platform's bottom face);
+3. the pins of the U-joint cross ``yokeN`` against anything: the cross lies
+   inside its motor's cylinder at every joint angle
+   (:func:`urs6_pin.description.parts.yoke_inside_motor`, tested), so whatever
+   touches it touches ``motorN`` first, whose pairs are checked (checking them
+   would add 312 pairs, 2.5 times the work, and never change a result).
 
 ``legN_distal`` / ``tool`` is *kept*: the distal link meets the platform from
 below and the tool leaves it upwards, so they are disjoint (1 cm apart at home
@@ -59,11 +63,11 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-from urs6_pin.conventions import N_LEGS
+from urs6_pin.conventions import N_LEGS, leg_label
 from urs6_pin.description.leg_frames import leg_names
-from urs6_pin.description.parts import lowest_motor_point, yoke_part_names
+from urs6_pin.description.parts import lowest_motor_point, yoke_inside_motor, yoke_part_names
 from urs6_pin.description.urdf import urdf_geometry_model, urdf_string
-from urs6_pin.exceptions import InvalidInput
+from urs6_pin.exceptions import DesignError, InvalidInput
 from urs6_pin.model.design import Design
 from urs6_pin.model.kinematics import as_pose
 
@@ -86,7 +90,16 @@ def robot_geometry_model(design: Design, model: pin.Model | None = None) -> pin.
     ``model``, the tree model of :func:`urs6_pin.description.urdf.urdf_string` (built
     here when None), with the collision pairs of :func:`collision_pairs`.
 
-    Placements are in the frames of the parent joints, m."""
+    Placements are in the frames of the parent joints, m.  Raises
+    ``DesignError`` (naming ``collision_shapes``) if a U-joint cross does not
+    fit inside its motor's cylinder: the pairs leave the crosses out on that
+    condition (rule 3 of the module docstring)."""
+    outside = [i for i in range(N_LEGS) if not yoke_inside_motor(design, i)]
+    if outside:
+        raise DesignError("collision_shapes", f"the U-joint cross of {', '.join(leg_label(i) for i in outside)} "
+                          f"(pins of radius proximal_radius / 2, length 4 proximal_radius) sticks out of the motor "
+                          f"cylinder (motor_radius, motor_length); the collision checker assumes it lies inside: "
+                          f"make the motor larger or the proximal radius smaller")
     model = _tree_model(design) if model is None else model
     gm = urdf_geometry_model(design, model)
     for a, b in collision_pairs(gm):
@@ -104,8 +117,8 @@ def excluded_pair_reason(name1: str, joint1: int, name2: str, joint2: int) -> st
         n = leg_names(i)
         if pair == {n["proximal"], f"motor{i + 1}"}:
             return "U joint at A_i"
-        if pair & set(yoke_part_names(i)) and pair - set(yoke_part_names(i)) <= {n["proximal"], f"motor{i + 1}"}:
-            return "U-joint cross at A_i"
+        if pair & set(yoke_part_names(i)):
+            return "U-joint cross inside motor_i's cylinder: its contacts are the motor's"
         if pair == {n["proximal"], n["distal"]}:
             return "elbow at B_i"
         if pair == {n["distal"], "platform"}:
