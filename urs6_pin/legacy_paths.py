@@ -32,7 +32,10 @@ URS6_PIN_ALIASES = {
 }
 """Old ``urs6_pin.<name>`` -> new module.  ``dynamics``, ``sim``, ``collision``
 and ``vision`` are packages now, under their old names, exporting the same
-public names: they need no alias."""
+public names (they need no alias), but for the three changes README.md lists
+under "Module paths of 0.1" (``vision.marker_in_camera`` takes ``T_B_C``; the
+test-only pose samplers left the library; ``urdf_geometry_model`` is in
+``description.urdf``)."""
 
 CONTROLLERS_ALIASES = {
     "demo": "controllers.scenarios.demo", "peg_in_hole": "controllers.scenarios.peg_in_hole",
