@@ -1,7 +1,9 @@
 """Controller benchmark: tick times (the simulator's step excluded) of the
-position and RCC controllers with each QP backend, the warm DKP against the
-paper's 12-unknown solver, and a 10 s run paced at 1 kHz on absolute
-deadlines against the simulator (missed deadlines counted).
+position and RCC controllers with each QP backend, the RCC at rest and in
+motion (a sinusoidal push moves the platform by millimetres each second, so
+encoder counts change and the warm DKP works in most ticks), the warm DKP
+against the paper's 12-unknown solver, and a 10 s run paced at 1 kHz on
+absolute deadlines against the simulator (missed deadlines counted).
 
     python benchmarks/bench_controllers.py [--quick]
 
@@ -12,6 +14,7 @@ includes.  Medians and 99th percentiles, microseconds.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import platform
 import statistics
@@ -30,11 +33,22 @@ def pct(ts, q):
     return float(np.percentile(ts, q))
 
 
-def tick_times(controller, sim, n):
-    """(median, p99) of controller.step(sim) in us over n ticks, sim.advance() between them (not timed)."""
+def push(t):
+    """The environment's wrench on the platform (6,) [N, Nm] at time t (s): sinusoids of 0.7-1.3 Hz, 1.5-2 N and
+    0.02 Nm, a few millimetres and milliradians of deflection against the RCC's default stiffness."""
+    s, w = math.sin, 2.0 * math.pi
+    return np.array([2.0 * s(w * t), 1.5 * s(w * 0.7 * t + 1.0), 2.0 * s(w * 1.3 * t + 2.0),
+                     0.02 * s(w * 0.9 * t), 0.02 * s(w * 1.1 * t + 0.5), 0.02 * s(w * 0.8 * t + 1.5)])
+
+
+def tick_times(controller, sim, n, moving=False):
+    """(median, p99) of controller.step(sim) in us over n ticks, sim.advance() between them (not timed); with
+    ``moving`` the simulator's external wrench follows :func:`push` (set between ticks, not timed)."""
     ts = []
     clock = time.perf_counter_ns
     for _ in range(n):
+        if moving:
+            sim.external_wrench = push(sim.time)
         t0 = clock()
         controller.step(sim)
         ts.append((clock() - t0) / 1e3)
@@ -104,8 +118,10 @@ def dkp_times(design, n):
     return out
 
 
-def dkp_in_tick_times(design, n):
-    """(median, p99) us of the warm DKP inside RCC ticks against the simulator (4096-count encoders)."""
+def dkp_in_tick_times(design, n, moving=False):
+    """The warm DKP inside RCC ticks against the simulator (4096-count encoders), at rest or under :func:`push`:
+    (median, p99) us of the solves, the share of ticks that solved (the estimator keeps the pose of the same
+    counts), the mean us per tick, and the platform's RMS speed (m/s)."""
     rcc = ctl.RCCController(design, target=design.home)
     solve, ts = rcc.estimator.dkp.solve, []
 
@@ -116,10 +132,14 @@ def dkp_in_tick_times(design, n):
         return M
     rcc.estimator.dkp.solve = timed
     sim = Simulator(design)
+    v2 = 0.0
     for _ in range(n):
+        if moving:
+            sim.external_wrench = push(sim.time)
         rcc.step(sim)
         sim.advance()
-    return statistics.median(ts), pct(ts, 99)
+        v2 += float(sim.platform_twist[:3] @ sim.platform_twist[:3])
+    return statistics.median(ts), pct(ts, 99), len(ts) / n, sum(ts) / n, math.sqrt(v2 / n)
 
 
 def main():
@@ -134,9 +154,11 @@ def main():
 
     for name, (med, p99, err) in dkp_times(d, n).items():
         print(f"warm DKP, {name}: {med:.1f} us median, {p99:.1f} us p99, max error {err:.1e}")
-    med, p99 = dkp_in_tick_times(d, n)
-    print(f"warm DKP inside the RCC tick (FastDKP, the tick's guess, 4096-count encoders): {med:.1f} us median, "
-          f"{p99:.1f} us p99")
+    for moving in (False, True):
+        med, p99, share, per_tick, speed = dkp_in_tick_times(d, n, moving)
+        print(f"warm DKP inside the RCC tick ({'in motion, ' if moving else 'at rest, '}{1e3 * speed:.1f} mm/s RMS; "
+              f"FastDKP, the tick's guess, 4096-count encoders): solved in {100 * share:.0f} % of the ticks (a count "
+              f"changed), {med:.1f} us median {p99:.1f} us p99 a solve, {per_tick:.1f} us a tick on average")
     print("  target: warm DKP <= 25 us median")
 
     base = estimator_times(d, Simulator(d), n)
@@ -146,6 +168,7 @@ def main():
     for solver in ("daqp", "osqp", "proxqp"):
         pos = tick_times(ctl.PositionController(d, circle, solver=solver), Simulator(d), n)
         rcc = tick_times(ctl.RCCController(d, target=d.home, solver=solver), Simulator(d), n)
+        moving = tick_times(ctl.RCCController(d, target=d.home, solver=solver), Simulator(d), n, moving=True)
         # the QP binding most ticks: pick-and-place under a 2 N collaborative force limit (the robot lags)
         binding = ctl.PositionController(d, pick_place(d), qp=ctl.TorqueQP(d, solver=solver, force_limit=2.0,
                                                                           time_budget=float("inf")))
@@ -153,10 +176,11 @@ def main():
         binding.reset()
         share = binding_share(binding, Simulator(d), n)
         print(f"{solver:6s}: position tick (trajectory, IKP, PID, feedforward, QP) {pos[0]:6.1f} us median "
-              f"{pos[1]:6.1f} p99 | RCC tick (DKP, J, gravity, wrench, QP) {rcc[0]:6.1f} median {rcc[1]:6.1f} p99 | "
-              f"position under a 2 N force limit, QP run in {100 * share:.0f} % of ticks {sat[0]:6.1f} median "
-              f"{sat[1]:6.1f} p99")
-    print("  targets: RCC tick <= 150 us median and <= 500 us p99; position tick <= 200 us median")
+              f"{pos[1]:6.1f} p99 | RCC tick (DKP, J, gravity, wrench, QP) at rest {rcc[0]:6.1f} median {rcc[1]:6.1f} "
+              f"p99, in motion {moving[0]:6.1f} median {moving[1]:6.1f} p99 | position under a 2 N force limit, QP "
+              f"run in {100 * share:.0f} % of ticks {sat[0]:6.1f} median {sat[1]:6.1f} p99")
+    print("  targets: RCC tick <= 150 us median and <= 500 us p99 (at rest and in motion); position tick <= 200 us "
+          "median")
 
     for label, make in (("RCC", lambda: ctl.RCCController(d, target=d.home, realtime=True)),
                         ("position", lambda: ctl.PositionController(d, circle, realtime=True))):

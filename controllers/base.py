@@ -216,7 +216,7 @@ class Controller(ABC):
             else:
                 r = self.qp.solve_torques(demand.torques, s.theta_dot, jacobians=(s.K_diag, s.J))
             currents = r.currents
-            if not np.isfinite(currents).all():
+            if not math.isfinite(currents @ currents) and not np.isfinite(currents).all():   # cheap test first
                 raise FloatingPointError("the limit layer returned non-finite currents")
             robot.command_currents(currents)
             # the torques are applied from now to the next tick: the owners of state hear of them

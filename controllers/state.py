@@ -49,6 +49,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 import pinocchio as pin
 from scipy.linalg.lapack import dgesv
@@ -63,6 +64,25 @@ from urs6_pin.model.kinematics import DKPSolver, FastDKP, forward_kinematics, ja
 from urs6_pin.model.legs import check_serial_singularity
 
 __all__ = ["TickState", "StateEstimator"]
+
+
+@numba.njit
+def _track(theta_hat, theta_dot, disturbance, accel, th, dt, w, wd):  # pragma: no cover  (compiled)
+    """One tick of the rate observer (module docstring), in place, per motor:
+    predict with the model's acceleration ``accel`` and the ``disturbance``,
+    correct the angle, rate and disturbance with the measured angle ``th``.
+    The arithmetic of the numpy form it replaces, in the same order."""
+    k_angle = (2.0 * w + wd) * dt
+    k_rate = (w * w + 2.0 * w * wd) * dt
+    k_dist = w * w * wd * dt
+    half_dt2 = 0.5 * dt * dt
+    for i in range(6):
+        a = accel[i] + disturbance[i]
+        pred = theta_hat[i] + theta_dot[i] * dt + half_dt2 * a
+        e = th[i] - pred
+        theta_hat[i] = pred + k_angle * e
+        theta_dot[i] += a * dt + k_rate * e
+        disturbance[i] += k_dist * e
 
 
 @dataclass
@@ -157,6 +177,8 @@ class StateEstimator:
         self.reference_dkp = DKPSolver(design)
         self.feedforward = Feedforward(design, closed_loop)
         self.state = TickState(_estimator=self)
+        z = np.zeros(6)
+        _track(z, z.copy(), z.copy(), z.copy(), z.copy(), 1e-3, 1.0, 1.0)   # compiled here, not in the first tick
         self._initial_pose = design.home if initial_pose is None else initial_pose
         self._res = 2.0 * math.pi / design.motor.encoder_counts
         self.reset()
@@ -171,10 +193,11 @@ class StateEstimator:
         self._cached_dynamics = None
         self._gravity_set = None               # the gravity array last given to the feedforward
         self._jacobians_valid = False          # K, J of a previous tick, for the DKP's guess
+        self._solved_here = False              # the last solve's K and J are at its pose, for these counts
         self._M_inv = None
         self._dynamics_age = 0
         self._theta_hat = np.zeros(6)
-        self._accel = np.zeros(6)          # the model's motor accelerations for the coming period, rad/s^2
+        self._accel = np.zeros(6)          # the model's motor accelerations for the coming period, rad/s^2 (ours)
         self._disturbance = np.zeros(6)    # estimated unmodelled acceleration, rad/s^2
 
     def angles(self, counts) -> np.ndarray:
@@ -199,16 +222,11 @@ class StateEstimator:
             self._started = True
         else:
             # tracking observer: predict with the model's acceleration and the disturbance, correct with the angle
-            w = self.velocity_bandwidth
-            a = self._accel + self._disturbance
-            pred = self._theta_hat + s.theta_dot * dt + (0.5 * dt * dt) * a
-            e = th - pred
-            wd = self.disturbance_bandwidth
-            self._theta_hat = pred + ((2.0 * w + wd) * dt) * e
-            s.theta_dot += a * dt + ((w * w + 2.0 * w * wd) * dt) * e
-            self._disturbance += (w * w * wd * dt) * e
-        self._accel = np.zeros(6)
+            _track(self._theta_hat, s.theta_dot, self._disturbance, self._accel, th, dt, self.velocity_bandwidth,
+                   self.disturbance_bandwidth)
+        self._accel[:] = 0.0
         dth = th - s.theta
+        moved = bool(dth.any())                # a count changed (the angles are a function of the counts)
         s.theta[:] = th
         s.t = t
         # constant gravity: the same (read-only) array every tick; a callable's: a new array every tick (so the
@@ -217,20 +235,41 @@ class StateEstimator:
         s.gravity = g if g is not None else np.array(self._gravity_of(t), dtype=float)
         if s.gravity is not self._gravity_set:   # the same array while gravity is constant
             self.feedforward.gravity = self._gravity_set = s.gravity
+        if moved or not self._solved_here:
+            self._update_pose(s, th, dth, moved)
+        else:
+            # the same counts as the last solve, whose K and J are at its pose: the solve would return that
+            # pose, K and J again, bit for bit, with no Newton step; only the rates below changed
+            s.dkp_iterations = 0
+        # platform twist: J xdot = K theta_dot
+        _, _, tw, info = dgesv(s.J, s.K_diag * s.theta_dot, overwrite_a=0, overwrite_b=1)
+        if info != 0:
+            raise SingularConfiguration("J is singular at the measured pose (parallel singularity)")
+        s.twist = tw
+        return s
+
+    def _update_pose(self, s: TickState, th, dth, moved: bool) -> None:
+        """The warm DKP: ``s.pose``, ``s.K_diag``, ``s.J`` for the angles ``th``."""
         # warm DKP from the previous pose moved by the first-order change the measured angles imply, J dx = K
         # dtheta with the previous tick's K and J (the count flips included, which a prediction from the rates
-        # cannot know): what is left for the Newton solve is second order, usually one step
+        # cannot know): what is left for the Newton solve is second order, usually one step; no count changed:
+        # the previous pose itself (what the step would give exactly)
         prev = s.pose
         guess = prev
-        if self._jacobians_valid:
+        if self._jacobians_valid and moved:
             _, _, dx, info = dgesv(s.J, s.K_diag * dth, overwrite_a=0, overwrite_b=1)
             if info == 0:
                 guess = pin.SE3(pin.exp3(dx[3:]) @ prev.rotation, prev.translation + dx[:3])
+        self._solved_here = False
         try:
-            s.pose = self.dkp.solve(th, guess)
-            s.dkp_iterations = self.dkp.iterations
-            s.J = self.dkp.J
-            s.K_diag = self.dkp.k_diagonal()
+            dkp = self.dkp
+            s.pose = dkp.solve(th, guess)
+            s.dkp_iterations = dkp.iterations
+            s.J = dkp.J
+            s.K_diag = dkp.k_diagonal()
+            # K and J at the pose returned, unless the last Newton step was accepted without evaluating the
+            # residual again (FastDKP's residual is then exactly its tol): they are at the iterate before it
+            at_pose = dkp.residual < dkp.tol
         except NoConvergence:
             try:
                 s.pose = self.reference_dkp.solve(th, prev)
@@ -239,14 +278,10 @@ class StateEstimator:
             s.dkp_iterations = -1
             K, J = jacobians_diag(self.design, s.pose, th)
             s.K_diag, s.J = K, J
+            at_pose = False                    # not FastDKP's arithmetic: the next tick solves again
         self._jacobians_valid = True
         check_serial_singularity(s.K_diag, self.design.legs)
-        # platform twist: J xdot = K theta_dot
-        _, _, tw, info = dgesv(s.J, s.K_diag * s.theta_dot, overwrite_a=0, overwrite_b=1)
-        if info != 0:
-            raise SingularConfiguration("J is singular at the measured pose (parallel singularity)")
-        s.twist = tw
-        return s
+        self._solved_here = at_pose
 
     def dynamics_terms(self, state: TickState):
         """``(M, bias, g)`` for ``state`` (see :meth:`TickState.dynamics`),

@@ -269,10 +269,13 @@ def test_a_failing_tick_commands_the_safe_action_and_run_stops(design, failure, 
     t_fault = sim.time
     with caplog.at_level(logging.ERROR, logger="controllers.base"):
         log = ctl.run(sim, rcc, 0.5)
-    assert log.fault is not None and len(log) == 1 and rcc.faults == 1
+    # the run ends on the failing tick: the first (the DKP's: the first with a count changed, the estimator
+    # keeping the pose of unchanged counts without solving)
+    assert log.fault is not None and rcc.faults == 1 and (len(log) == 1 or failure == "dkp" and len(log) < 100)
     fault = rcc.fault
     assert isinstance(fault.exception, FAILURES[failure]) and fault.kind is type(fault.exception)
-    assert str(fault) == f"{type(fault.exception).__name__}: {fault.exception}" and fault.t == t_fault
+    assert str(fault) == f"{type(fault.exception).__name__}: {fault.exception}"
+    assert fault.t == pytest.approx(t_fault + (len(log) - 1) * sim.dt, abs=1e-12)   # the failing tick's time
     assert fault.traceback.startswith("Traceback") and "in step" in fault.traceback
     assert fault.exception.__traceback__ is not None
     if failure != "nan_target":
@@ -367,3 +370,32 @@ def test_one_parse_and_one_feedforward_for_a_controlled_simulator(design, monkey
     shared = ctl.run(sim, pc, 0.3)
     assert shared.fault is None and np.array_equal(shared.true_pose, alone.true_pose)
     assert np.array_equal(shared.currents, alone.currents)
+
+
+def test_unchanged_counts_keep_the_pose_without_a_solve(design):
+    """Under a slowly varying push the estimator runs the warm DKP on every
+    tick whose counts changed, and keeps the pose otherwise; what it keeps
+    is what a fresh FastDKP gives at those angles from that pose, bit for bit
+    (the pose, no Newton step, K and J)."""
+    from urs6_pin.model.kinematics import FastDKP
+    sim = Simulator(design)
+    rcc = ctl.RCCController(design, target=design.home)
+    est, calls = rcc.estimator, []
+    solve = est.dkp.solve
+    est.dkp.solve = lambda theta, guess: calls.append(1) or solve(theta, guess)
+    fresh, counts, kept = FastDKP(design), None, 0
+    for k in range(800):
+        sim.external_wrench = np.array([1.5 * math.sin(6.0 * k * 1e-3), 1.0, 0.0, 0.0, 0.0, 0.01])
+        before = len(calls)
+        rcc.step(sim)
+        s, solved = rcc.state, len(calls) > before
+        if counts is None or not np.array_equal(counts, s.counts):
+            assert solved, k
+        if not solved:
+            kept += 1
+            pose = fresh.solve(s.theta, s.pose)
+            assert fresh.iterations == 0 and np.array_equal(pose.homogeneous, s.pose.homogeneous)
+            assert np.array_equal(fresh.J, s.J) and np.array_equal(fresh.k_diagonal(), s.K_diag)
+        counts = s.counts.copy()
+        sim.advance()
+    assert rcc.fault is None and 100 < kept < 800 - 50, kept

@@ -402,7 +402,7 @@ def test_rate_limit_yields_to_a_moved_hard_limit(design):
     give more force: the force limit holds, the rate limit is relaxed about
     the largest feasible scaling of the previous torques."""
     rng = np.random.default_rng(3)
-    qp = ctl.TorqueQP(design, force_limit=10.0, torque_rate=5.0)      # 5 mNm per tick
+    qp = ctl.TorqueQP(design, force_limit=10.0, torque_rate=5.0, time_budget=math.inf)      # 5 mNm per tick
     _, _, jac_a = pose_jacobians(design, rng)
     w = np.array([0.0, 0.0, 60.0, 0.0, 0.0, 0.0])
     for _ in range(200):
@@ -419,7 +419,7 @@ def test_rate_limit_yields_to_a_moved_hard_limit(design):
 
 
 def test_voltage_limit_uses_theta_dot(design):
-    qp = ctl.TorqueQP(design, bus_voltage=V_BUS, winding_resistance=R_WINDING)
+    qp = ctl.TorqueQP(design, bus_voltage=V_BUS, winding_resistance=R_WINDING, time_budget=math.inf)
     kt = design.motor.torque_constant
     for _ in range(5):
         r = tick(qp, qp.solve_torques(np.full(6, 2.0), np.zeros(6)))
@@ -489,8 +489,9 @@ def test_solve_wrench_from_pose_matches_precomputed_jacobians(design):
     rng = np.random.default_rng(5)
     pose, theta, jac = pose_jacobians(design, rng)
     w = np.array([30.0, -10.0, 50.0, 0.3, -0.2, 0.1])
-    a = ctl.TorqueQP(design).solve_wrench(w, pose, theta, np.zeros(6))
-    b = ctl.TorqueQP(design).solve_wrench(w, None, None, np.zeros(6), jacobians=jac)
+    # no time budget: on a loaded machine one of the two answers could come late and fall back
+    a = ctl.TorqueQP(design, time_budget=math.inf).solve_wrench(w, pose, theta, np.zeros(6))
+    b = ctl.TorqueQP(design, time_budget=math.inf).solve_wrench(w, None, None, np.zeros(6), jacobians=jac)
     assert np.array_equal(a.torques, b.torques) and a.status == b.status
 
 
@@ -540,7 +541,7 @@ def test_a_solve_changes_no_state_and_applied_commits_the_tick(design):
 def test_the_readme_snippet_inspects_without_using_up_anything(design):
     """The README's call, twice: the 15 N force limit binds before the first
     rate step from zero, both times, and nothing was committed."""
-    qp = ctl.TorqueQP(design, solver="daqp", force_limit=15.0)
+    qp = ctl.TorqueQP(design, solver="daqp", force_limit=15.0, time_budget=math.inf)   # never late, under any load
     jac = urs6_pin.jacobians_diag(design, design.home)
     a = qp.solve_torques(np.full(6, 4.0), np.zeros(6), jacobians=jac)
     b = qp.solve_torques(np.full(6, 4.0), np.zeros(6), jacobians=jac)
@@ -609,7 +610,8 @@ def test_limits_can_be_passed_in(design):
         ra, rb = tick(a, a.solve_torques(demand, jacobians=jac)), tick(b, b.solve_torques(demand, jacobians=jac))
         assert np.array_equal(ra.torques, rb.torques) and ra.active == rb.active
     kt = design.motor.torque_constant
-    no_rate = ctl.TorqueQP(design, limits=[ThermalLimit("motor", 1.0, 2.5, 2.0, kt, 1e-3), MotorZeroBox()])
+    no_rate = ctl.TorqueQP(design, limits=[ThermalLimit("motor", 1.0, 2.5, 2.0, kt, 1e-3), MotorZeroBox()],
+                           time_budget=math.inf)
     assert no_rate.rate is None and no_rate.force is None and no_rate.drive_thermal is None
     r = no_rate.solve_torques(demand)                       # from zero, no rate limit: all at once
     np.testing.assert_array_equal(r.torques, np.r_[0.3, demand[1:]])

@@ -352,16 +352,16 @@ def stack_limits(limits, tick, parts: list | None = None):
     """Intersect the limits: ``(lb, ub, G, h)`` with the boxes combined
     elementwise (max of lower, min of upper bounds) and the inequalities
     stacked (G, h None if there are none).  If ``parts`` is a list, each
-    limit's ``(name, Bounds or None, Constraint or None)`` is appended to it."""
+    limit's ``(name, Bounds or None, Constraint or None)`` is appended to it.
+    The arrays may be a limit's own (read-only): do not write into them."""
     lb, ub, Gs, hs = None, None, [], []
     for lim in limits:
         b = lim.bounds(tick)
         if b is not None:
             if lb is None:
-                lb, ub = b.lb.copy(), b.ub.copy()
+                lb, ub = b.lb, b.ub
             else:
-                np.maximum(lb, b.lb, out=lb)
-                np.minimum(ub, b.ub, out=ub)
+                lb, ub = np.maximum(lb, b.lb), np.minimum(ub, b.ub)
         c = lim.inequalities(tick)
         if c is not None:
             Gs.append(c.G)

@@ -42,6 +42,7 @@ import enum
 import math
 import time
 
+import numba
 import numpy as np
 import qpsolvers
 
@@ -93,20 +94,37 @@ class TickData:
     """What the objectives and limits read during one tick (owned and
     overwritten by :class:`TorqueQP`): the demand (``tau_desired`` Nm or
     ``wrench_desired`` [N, Nm]), ``K_diag`` (6,) and ``J`` (6, 6),
-    ``wrench_map`` = ``J^T K^-1`` (w = wrench_map @ tau) or None,
-    ``theta_dot`` (6,) rad/s, ``previous`` (6,) Nm the torques last
-    applied (:meth:`TorqueQP.applied`), ``anchor`` (6,) Nm a point satisfying
-    every limit, ``dt`` s."""
+    ``wrench_map`` = ``J^T K^-1`` (w = wrench_map @ tau; computed when first
+    read, None without jacobians), ``theta_dot`` (6,) rad/s, ``previous``
+    (6,) Nm the torques last applied (:meth:`TorqueQP.applied`), ``anchor``
+    (6,) Nm a point satisfying every limit, ``dt`` s.  Read-only for the
+    objectives and limits."""
 
-    __slots__ = ("tau_desired", "wrench_desired", "K_diag", "J", "wrench_map", "theta_dot", "previous", "anchor",
+    __slots__ = ("tau_desired", "wrench_desired", "K_diag", "J", "_wrench_map", "theta_dot", "previous", "anchor",
                  "dt")
 
     def __init__(self, dt: float):
-        self.tau_desired = self.wrench_desired = self.K_diag = self.J = self.wrench_map = None
+        self.tau_desired = self.wrench_desired = self.K_diag = self.J = self._wrench_map = None
         self.theta_dot = np.zeros(6)
         self.previous = np.zeros(6)
         self.anchor = np.zeros(6)
         self.dt = dt
+
+    def set_jacobians(self, K_diag, J) -> None:
+        """This tick's ``K_diag`` (6,) and ``J`` (6, 6), or None and None."""
+        self.K_diag, self.J, self._wrench_map = K_diag, J, None
+
+    @property
+    def wrench_map(self):
+        """``J^T K^-1`` (6, 6) of this tick's jacobians, or None."""
+        M = self._wrench_map
+        if M is None and self.J is not None:
+            M = self._wrench_map = self.J.T / self.K_diag
+        return M
+
+    @wrench_map.setter
+    def wrench_map(self, M) -> None:
+        self._wrench_map = M
 
 
 class TorqueQPResult:
@@ -149,13 +167,26 @@ class TorqueQPResult:
                 f"{why}, active={self.active})")
 
 
+@numba.njit
+def _within(x, lb, ub, prev, step):  # pragma: no cover  (compiled; tested through TorqueQP)
+    """True if ``lb <= x <= ub`` and ``|x - prev| <= step`` for every motor (the
+    boxes and one rate step; NaN fails): the common tick's test in one call."""
+    for i in range(x.shape[0]):
+        xi = x[i]
+        if not (lb[i] <= xi and xi <= ub[i] and abs(xi - prev[i]) <= step):
+            return False
+    return True
+
+
 _NONE_SATURATED = np.zeros(6, dtype=bool)
 _NONE_SATURATED.flags.writeable = False
 _UNCONSTRAINED, _OPTIMAL, _FALLBACK = TorqueQPStatus.UNCONSTRAINED, TorqueQPStatus.OPTIMAL, TorqueQPStatus.FALLBACK
 
 
-def _vec6(x, what: str) -> np.ndarray:
-    v = np.array(x, dtype=float)           # a copy: the caller may reuse its array
+def _vec6(x, what: str, copy: bool = True) -> np.ndarray:
+    """``x`` as a finite (6,) float array: a copy unless ``copy=False`` (for
+    what is only read during the call)."""
+    v = np.array(x, dtype=float) if copy else np.asarray(x, dtype=float)
     if v.shape != (6,):
         raise InvalidInput(f"{what} must have shape (6,), got {v.shape}")
     if not math.isfinite(v @ v) and not np.isfinite(v).all():      # the cheap test first (it may overflow)
@@ -274,6 +305,11 @@ class TorqueQP:
         self._tick = TickData(dt)
         self._prev = np.zeros(6)
         self._zero = np.zeros(6)
+        # compiled here, not in the first tick: for the boxes as a limit's own read-only arrays and as computed ones
+        frozen = self._zero.copy()
+        frozen.flags.writeable = False
+        for box in (self._zero, frozen):
+            _within(self._zero, box, box, self._zero, 0.0)
 
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
@@ -347,7 +383,7 @@ class TorqueQP:
     # ------------------------------------------------------------------ one tick's data
     def _torque_tick(self, tau_desired, theta_dot, jacobians) -> None:
         tick = self._tick
-        tick.tau_desired = _vec6(tau_desired, "tau_desired")
+        tick.tau_desired = _vec6(tau_desired, "tau_desired")     # a copy: it may be returned as the torques
         self._set_theta_dot(theta_dot)
         if jacobians is not None:
             self._set_jacobians(jacobians)
@@ -355,10 +391,10 @@ class TorqueQP:
             raise InvalidInput(f"the {' and '.join(self._needing_jacobians)} limit needs the platform's jacobians: "
                                "pass jacobians=(K_diag, J)")
         else:
-            tick.K_diag = tick.J = tick.wrench_map = None
+            tick.set_jacobians(None, None)
 
     def _wrench_tick(self, wrench_desired, pose, theta, theta_dot, jacobians) -> None:
-        self._tick.wrench_desired = _vec6(wrench_desired, "wrench_desired")
+        self._tick.wrench_desired = _vec6(wrench_desired, "wrench_desired", copy=False)    # only read
         self._set_theta_dot(theta_dot)
         if jacobians is None:
             if pose is None:
@@ -373,7 +409,7 @@ class TorqueQP:
                 raise InvalidInput(f"the {' and '.join(self._needing_theta_dot)} limit needs theta_dot (6,) rad/s")
             self._tick.theta_dot = self._zero
         else:
-            self._tick.theta_dot = _vec6(theta_dot, "theta_dot")
+            self._tick.theta_dot = _vec6(theta_dot, "theta_dot", copy=False)
 
     def _set_jacobians(self, jacobians):
         try:
@@ -387,11 +423,9 @@ class TorqueQP:
             raise InvalidInput(f"jacobians must be K_diag (6,) and J (6, 6), got {Kd.shape}, {J.shape}")
         if not Kd.all():
             raise urs6_pin.SingularConfiguration("a diagonal entry of K is zero: the torque map is singular")
-        M = J.T / Kd
-        if not math.isfinite(M.sum()) and not np.isfinite(M).all():    # the cheap test first (it may overflow)
-            raise InvalidInput("jacobians must be finite")
-        tick = self._tick
-        tick.K_diag, tick.J, tick.wrench_map = Kd, J, M
+        if not math.isfinite(Kd @ Kd + J.sum()) and not (np.isfinite(Kd).all() and np.isfinite(J).all()):
+            raise InvalidInput("jacobians must be finite")         # (the cheap test first: it may overflow)
+        self._tick.set_jacobians(Kd, J)
 
     # ------------------------------------------------------------------ the solve (pure)
     def _stack(self, objective, quick: bool):
@@ -408,8 +442,8 @@ class TorqueQP:
         # the common tick: the demand within every limit and within one rate step of the previous torques (the
         # rate interval is then not widened: the anchor, clip(prev), is within a step of prev since x_u is)
         step = self._quick_step
-        if (quick and step is not None and (step == math.inf or np.abs(x_u - prev).max() <= step)
-                and is_feasible(x_u, lb, ub, G, h)):
+        if (quick and step is not None and _within(x_u, lb, ub, prev, step)
+                and (G is None or float((G @ x_u - h).max()) <= 0.0)):
             return x_u, lb, ub, G, h, h_in, False, parts, True
         anchor = np.minimum(np.maximum(prev, lb), ub)
         if G is not None:
@@ -423,8 +457,7 @@ class TorqueQP:
         if self._relative:
             relaxed = any(lim.relaxed(tick) for lim in self._relative)
             rlb, rub, rG, rh = stack_limits(self._relative, tick, parts)
-            np.maximum(lb, rlb, out=lb)
-            np.minimum(ub, rub, out=ub)
+            lb, ub = np.maximum(lb, rlb), np.minimum(ub, rub)
             if rG is not None:         # relative inequalities (none by default) hold the anchor by contract
                 G, h = (rG, rh) if G is None else (np.vstack([G, rG]), np.concatenate([h, rh]))
                 h_in = h * _INNER

@@ -260,6 +260,9 @@ class Feedforward(OwnGravity):
         self.clm = clm = shared_closed_loop(design, closed_loop)     # read only: shared, never parsed again
         self.model = clm.dynamics_model(gravity)    # our own copy: its gravity is ours
         self.data = self.model.createData()         # our own: calls on clm.data do not interfere
+        # Pinocchio 4 fills the whole of crba's mass matrix, earlier versions only its upper triangle
+        M0 = pin.crba(self.model, self.data, pin.neutral(self.model))
+        self._crba_symmetric = bool(np.array_equal(M0, M0.T))
         k = self._k = design.legs
         n6 = N_LEGS
         nq, nv = self.model.nq, self.model.nv
@@ -524,7 +527,8 @@ class Feedforward(OwnGravity):
         """M (6, 6) at the last tree_state: ``A^-1 (Q M_tree Q^T) A^-T``."""
         q = self._q if self._identity else self._q[self._q_take]
         Mt = pin.crba(self.model, self.data, q)
-        Mt = np.triu(Mt) + np.triu(Mt, 1).T
+        if not self._crba_symmetric:
+            Mt = np.triu(Mt) + np.triu(Mt, 1).T
         if not self._identity:                                               # pragma: no cover
             Mt = Mt[np.ix_(self._v_from_tree, self._v_from_tree)]
         QM = self._Q @ Mt @ self._Q.T
