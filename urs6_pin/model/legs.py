@@ -172,6 +172,16 @@ def elbow_points(legs: LegConstants, theta) -> np.ndarray:
     return b
 
 
+_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]     # columns (y, z, x) and (z, x, y)
+
+
+def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise ``a x b`` of two (..., 3) arrays, the same floats as
+    ``np.cross`` (the same products and differences) at an eighth of its
+    cost on six rows."""
+    return a.take(_NEXT, -1) * b.take(_AFTER, -1) - a.take(_AFTER, -1) * b.take(_NEXT, -1)
+
+
 def leg_jacobian_rows(legs: LegConstants, p, c, b):
     """K diagonal (6,) and J (6, 6) of eqs. 22-24 (twist ``[pdot, omega]``)
     from the platform point ``p`` (3,), ball centres ``c`` and elbows ``b``
@@ -180,8 +190,8 @@ def leg_jacobian_rows(legs: LegConstants, p, c, b):
     cb = c - b
     ba = b - legs.a
     ca = c - legs.a
-    Kd = (np.cross(ba, ca) * legs.u).sum(1)
-    J = np.hstack([cb, np.cross(c - p, cb)])
+    Kd = (_cross_rows(ba, ca) * legs.u).sum(-1)
+    J = np.concatenate([cb, _cross_rows(c - p, cb)], axis=-1)
     return Kd, J
 
 
