@@ -29,7 +29,6 @@ Direct kinematics
 from __future__ import annotations
 
 import math
-import threading
 from typing import NamedTuple
 
 import numpy as np
@@ -727,37 +726,18 @@ def forward_kinematics(design: Design, theta, guess=None, *, tol: float | None =
     mode connected to home).  ``tol`` (m, on the leg lengths; default 1e-12)
     and ``max_iter`` (default 25) apply to either solver.  In a loop, keep a
     ``FastDKP`` (and a ``DKPSolver`` as its fallback) instead: this function
-    keeps one FastDKP per thread, design and settings (the last few), so calls
-    from several threads are independent.  Raises :class:`InvalidInput` for
-    a bad theta or guess.
+    builds its solver each call (~10 us; it keeps no state between calls, so
+    calls from several threads are independent).  Raises :class:`InvalidInput`
+    for a bad theta or guess.
     """
     tol = 1e-12 if tol is None else tol
     max_iter = 25 if max_iter is None else max_iter
     if guess is not None:
         try:
-            return _thread_fast_dkp(design, tol, max_iter).solve(theta, guess)
+            return FastDKP(design, tol=tol, max_iter=max_iter).solve(theta, guess)
         except NoConvergence:
             pass                                  # the 12-unknown Newton from the same guess, below
     return DKPSolver(design, tol=tol, max_iter=max_iter).solve(theta, guess)
-
-
-_FAST_DKP = threading.local()      # .solvers: {(id(design), tol, max_iter): (design, FastDKP)} of this thread
-_FAST_DKP_KEPT = 8                 # solvers kept per thread (a FastDKP costs ~10 us to build, a solve ~19 us)
-
-
-def _thread_fast_dkp(design: Design, tol: float, max_iter: int) -> FastDKP:
-    """This thread's FastDKP for ``design`` and these settings (the design is
-    held with it, so its id is not reused while the entry lives)."""
-    solvers = getattr(_FAST_DKP, "solvers", None)
-    if solvers is None:
-        solvers = _FAST_DKP.solvers = {}
-    key = (id(design), tol, max_iter)
-    entry = solvers.get(key)
-    if entry is None:
-        if len(solvers) >= _FAST_DKP_KEPT:
-            solvers.clear()
-        entry = solvers[key] = (design, FastDKP(design, tol=tol, max_iter=max_iter))
-    return entry[1]
 
 
 def assembly_modes(design: Design, theta, n_starts: int = 500, seed: int = 0,
