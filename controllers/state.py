@@ -177,6 +177,7 @@ class StateEstimator:
         self.reference_dkp = DKPSolver(design)
         self.feedforward = Feedforward(design, closed_loop)
         self.state = TickState(_estimator=self)
+        self._identity6 = np.eye(6)
         z = np.zeros(6)
         _track(z, z.copy(), z.copy(), z.copy(), z.copy(), 1e-3, 1.0, 1.0)   # compiled here, not in the first tick
         self._initial_pose = design.home if initial_pose is None else initial_pose
@@ -300,6 +301,10 @@ class StateEstimator:
         s = self.state
         M, bias, _ = s.dynamics()
         if self._M_inv is None:                # once per dynamics update (every dynamics_period ticks)
-            self._M_inv = np.linalg.inv(M)
+            # LAPACK's gesv on the identity, as np.linalg.inv, without numpy's wrapper (a third of the time)
+            _, _, M_inv, info = dgesv(M, self._identity6, overwrite_a=0, overwrite_b=0)
+            if info != 0:
+                raise SingularConfiguration("the motor-space mass matrix is singular")
+            self._M_inv = np.ascontiguousarray(M_inv)     # C order as numpy's (the product below sums alike)
         tau = np.asarray(torques, dtype=float) - bias - s.friction()
         self._accel = self._M_inv @ tau

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+import numba
 import numpy as np
 from scipy.spatial import ConvexHull
 
@@ -77,6 +78,29 @@ class Limit:
     def relaxed(self, tick) -> bool:
         """True if this (relative) limit was widened this tick to hold ``tick.anchor``."""
         return False
+
+
+@numba.njit
+def _integrate_budget(e, torques, tc, tc2, dt, empty):  # pragma: no cover  (compiled; tested through ThermalLimit)
+    """``e <- max(0, e + (tau^2 - tc^2) dt)`` in place (the numpy form's arithmetic) and its largest entry;
+    -1 without touching ``e`` when it is all zero (``empty``) and every |tau| <= tc (it stays zero)."""
+    n = torques.shape[0]
+    if empty:
+        hot = False
+        for i in range(n):
+            if abs(torques[i]) > tc:
+                hot = True
+        if not hot:
+            return -1.0
+    most = 0.0
+    for i in range(n):
+        x = e[i] + (torques[i] * torques[i] - tc2) * dt
+        if x < 0.0:
+            x = 0.0
+        e[i] = x
+        if x > most:
+            most = x
+    return most
 
 
 class ThermalLimit(Limit):
@@ -142,6 +166,7 @@ class ThermalLimit(Limit):
         self._e = np.zeros(6)                            # kt^2 E, Nm^2 s
         self._cool = True                                # every E <= knee
         self._empty = True                               # every E == 0
+        _integrate_budget(np.zeros(6), np.zeros(6), tc, self._tc2, dt, True)   # compiled here, not in a tick
 
     @property
     def energy(self) -> np.ndarray:
@@ -170,12 +195,10 @@ class ThermalLimit(Limit):
         return Bounds(-ub, ub)
 
     def advance(self, torques: np.ndarray, dt: float) -> None:
-        if self._empty and np.abs(torques).max() <= self.continuous_torque:
+        """(finite torques: TorqueQP.applied checks them)"""
+        most = _integrate_budget(self._e, torques, self.continuous_torque, self._tc2, dt, self._empty)
+        if most < 0.0:
             return                                       # nothing used, nothing used now: E stays 0
-        e = self._e
-        e += (torques * torques - self._tc2) * dt
-        np.maximum(e, 0.0, out=e)
-        most = e.max()
         self._cool = most <= self._knee
         self._empty = most == 0.0
 

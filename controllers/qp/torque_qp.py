@@ -178,6 +178,22 @@ def _within(x, lb, ub, prev, step):  # pragma: no cover  (compiled; tested throu
     return True
 
 
+@numba.njit
+def _jacobians_fault(K_diag, J):  # pragma: no cover  (compiled; tested through TorqueQP)
+    """0 if K_diag and J are usable, 1 if an entry of K_diag is zero, 2 if an entry is not finite."""
+    for i in range(K_diag.shape[0]):
+        if K_diag[i] == 0.0:
+            return 1
+    for i in range(K_diag.shape[0]):
+        if not math.isfinite(K_diag[i]):
+            return 2
+    for i in range(J.shape[0]):
+        for j in range(J.shape[1]):
+            if not math.isfinite(J[i, j]):
+                return 2
+    return 0
+
+
 _NONE_SATURATED = np.zeros(6, dtype=bool)
 _NONE_SATURATED.flags.writeable = False
 _UNCONSTRAINED, _OPTIMAL, _FALLBACK = TorqueQPStatus.UNCONSTRAINED, TorqueQPStatus.OPTIMAL, TorqueQPStatus.FALLBACK
@@ -310,6 +326,9 @@ class TorqueQP:
         frozen.flags.writeable = False
         for box in (self._zero, frozen):
             _within(self._zero, box, box, self._zero, 0.0)
+        eye = np.eye(6)
+        for J in (eye, eye.T):                 # J as the estimator's DKP holds it (its transpose's view) and as given
+            _jacobians_fault(self._zero + 1.0, J)
 
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
@@ -421,10 +440,11 @@ class TorqueQP:
             Kd = np.diag(Kd).copy()
         if Kd.shape != (6,) or J.shape != (6, 6):
             raise InvalidInput(f"jacobians must be K_diag (6,) and J (6, 6), got {Kd.shape}, {J.shape}")
-        if not Kd.all():
+        fault = _jacobians_fault(Kd, J)
+        if fault == 1:
             raise urs6_pin.SingularConfiguration("a diagonal entry of K is zero: the torque map is singular")
-        if not math.isfinite(Kd @ Kd + J.sum()) and not (np.isfinite(Kd).all() and np.isfinite(J).all()):
-            raise InvalidInput("jacobians must be finite")         # (the cheap test first: it may overflow)
+        if fault:
+            raise InvalidInput("jacobians must be finite")
         self._tick.set_jacobians(Kd, J)
 
     # ------------------------------------------------------------------ the solve (pure)

@@ -89,7 +89,7 @@ import math
 import numba
 import numpy as np
 import pinocchio as pin
-from scipy.linalg.lapack import dgesv
+from scipy.linalg.lapack import dgesv, dgetrf, dgetrs
 
 from urs6_pin.conventions import GRAVITY_DOWN, N_LEGS, leg_label
 from urs6_pin.dynamics.closed_loop import ClosedLoopModel, OwnGravity, shared_closed_loop
@@ -361,6 +361,10 @@ class Feedforward(OwnGravity):
         if sorted(jq) != list(range(nq)) or sorted(jv) != list(range(nv)):
             raise InvalidInput("unexpected joint layout of the Pinocchio model")  # pragma: no cover
         self._identity = bool((jq == np.arange(nq)).all() and (jv == np.arange(nv)).all())
+        # the motor entries of v and a: every third from 0 in the canonical layout (a slice: cheaper)
+        stride = slice(0, 3 * n6, 3)
+        self._motor_v_take = (stride if self._identity and np.array_equal(clm.motor_v, np.arange(nv)[stride])
+                              else clm.motor_v)
         self._q_take = np.argsort(jq)               # q = q_canonical[_q_take]
         self._v_take = np.argsort(jv)
         self._v_from_tree = jv                      # tau_canonical = tau_tree[jv]
@@ -510,33 +514,43 @@ class Feedforward(OwnGravity):
         C(theta, theta_dot) theta_dot + g(theta), Nm; ``gravity`` (6,) = g(theta),
         Nm, the torques that hold the robot against this object's gravity.
         Motor-space dynamics: ``tau = M theta_ddot + bias + friction -
-        K J^-T external_wrench``.  No friction in any of them."""
+        K J^-T external_wrench``.  No friction in any of them.  One LU of
+        ``A = J_l^T K^-1`` serves the three (what virtual_power solves for each)."""
         q, v, a = self.tree_state(pose, twist, None)
-        thdd0 = a[self.clm.motor_v].copy()                 # motor accelerations at zero platform acceleration
-        tau0 = self.virtual_power(self.rnea(), None, friction=False)
+        thdd0 = a[self._motor_v_take].copy()               # motor accelerations at zero platform acceleration
+        w_bias = self._Q @ self.rnea()                     # the platform wrench of the tree torques of (q, v, a0)
         qq = q if self._identity else q[self._q_take]
-        zero = self._zero_nv
-        tg = pin.rnea(self.model, self.data, qq, zero, zero)
+        tg = pin.computeGeneralizedGravity(self.model, self.data, qq)       # rnea(q, 0, 0), cheaper
         if not self._identity:                                               # pragma: no cover
             tg = tg[self._v_from_tree]
-        grav = self.virtual_power(tg, None, friction=False)
-        M = self._motor_mass()
+        lu, piv = self._factor_A()
+        tau0, _ = dgetrs(lu, piv, w_bias)
+        grav, _ = dgetrs(lu, piv, self._Q @ tg)
+        M = self._mass(lu, piv)
         return M, tau0 - M @ thdd0, grav
 
-    def _motor_mass(self) -> np.ndarray:
-        """M (6, 6) at the last tree_state: ``A^-1 (Q M_tree Q^T) A^-T``."""
+    def _factor_A(self):
+        """LU (dgetrf) of ``A = J_l^T K^-1`` at the last tree_state (Q's motor columns)."""
+        lu, piv, info = dgetrf(self._A)
+        if info != 0:
+            raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
+        return lu, piv
+
+    def _mass(self, lu, piv) -> np.ndarray:
+        """M (6, 6) at the last tree_state: ``A^-1 (Q M_tree Q^T) A^-T``, A's LU given."""
         q = self._q if self._identity else self._q[self._q_take]
         Mt = pin.crba(self.model, self.data, q)
         if not self._crba_symmetric:
             Mt = np.triu(Mt) + np.triu(Mt, 1).T
         if not self._identity:                                               # pragma: no cover
             Mt = Mt[np.ix_(self._v_from_tree, self._v_from_tree)]
-        QM = self._Q @ Mt @ self._Q.T
-        _, _, Y, info = dgesv(self._A, QM, overwrite_a=0, overwrite_b=1)
-        if info != 0:
-            raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
-        _, _, M, _ = dgesv(self._A, Y.T.copy(), overwrite_a=0, overwrite_b=1)
+        Y, _ = dgetrs(lu, piv, self._Q @ Mt @ self._Q.T)
+        M, _ = dgetrs(lu, piv, Y.T.copy())
         return 0.5 * (M + M.T)
+
+    def _motor_mass(self) -> np.ndarray:
+        """M (6, 6) at the last tree_state."""
+        return self._mass(*self._factor_A())
 
     # ------------------------------------------------------------ mass matrix
     def mass_matrix(self, pose) -> np.ndarray:
