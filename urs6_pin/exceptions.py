@@ -58,3 +58,31 @@ class SimulationDiverged(Urs6Error):
         self.cause = cause
         self.time = time
         super().__init__(message)
+
+
+class MotionError(Urs6Error):
+    """A guarded joint motion (:func:`urs6_pin.calibration.motion.move_joints`) stopped on a sign of trouble: a
+    tracking error, a rate or a current beyond its limit, a motion that did not end in time.  The drives were
+    switched off (zero currents) before it was raised.
+
+    Attributes: ``legs`` (indices 0..5 of the motors concerned) and ``time`` (robot time, s)."""
+
+    def __init__(self, message: str, legs=(), time: float = float("nan")):
+        self.legs = tuple(int(i) for i in legs)
+        self.time = time
+        super().__init__(message)
+
+
+class HomingError(Urs6Error):
+    """Homing (:func:`urs6_pin.calibration.homing.home`) refused to start or stopped: the design's path to
+    the end stops is not safe, or a crank did not behave as one that reaches its stop (it stopped early,
+    moved too fast, left its stop unpowered).  The drives were switched off (zero currents) before it was
+    raised.
+
+    Attributes: ``legs`` (indices 0..5 of the motors concerned, empty when it concerns the design) and
+    ``time`` (robot time, s; NaN before any motion)."""
+
+    def __init__(self, message: str, legs=(), time: float = float("nan")):
+        self.legs = tuple(int(i) for i in legs)
+        self.time = time
+        super().__init__(message)
