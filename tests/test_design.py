@@ -143,3 +143,36 @@ def test_a_bad_marker_section_names_the_field(raw, key, value, field):
     with pytest.raises(u.DesignError) as e:
         design_from_dict(d)
     assert e.value.field == field
+
+
+# ------------------------------------------------------------------ per-motor stop angles
+def test_theta_limits_per_motor_load_write_and_read_back(raw, design):
+    """``limits.theta_deg`` takes one [lower, upper] for every motor or six pairs (one per motor, legs 1..6);
+    the writer writes the one range as the shipped file has it, and six pairs when they differ, which load
+    back to the same angles."""
+    from urs6_pin.model.design_writer import design_yaml
+    assert np.array_equal(design.limits.theta, np.radians(np.tile(raw["limits"]["theta_deg"], (6, 1))))
+    assert "theta_deg: [-90, 90]\n" in design_yaml(design)
+    stops = [[-51.0 - 0.37 * i, 90.0 - 0.1 * i] for i in range(6)]
+    d = copy.deepcopy(raw)
+    d["limits"]["theta_deg"] = stops
+    per_motor = design_from_dict(d)
+    assert np.allclose(np.degrees(per_motor.limits.theta), stops, rtol=0, atol=1e-12)
+    again = design_from_dict(yaml.safe_load(design_yaml(per_motor)))
+    assert np.allclose(again.limits.theta, per_motor.limits.theta, rtol=0, atol=1e-14)
+    replaced = design.replace(limits=per_motor.limits)           # the same through Design.replace
+    assert np.array_equal(replaced.limits.theta, per_motor.limits.theta)
+
+
+@pytest.mark.parametrize("value, says", [
+    ([[-50, 90]] * 5, "6 such pairs"),                          # five pairs
+    ([[-50, 90]] * 5 + [[10, 90]], "leg 6 (index 5)"),          # one motor's range without 0
+    ([[-50, 90]] * 5 + [[-50, "x"]], "limits.theta_deg[5][1]"),  # not a number
+    ([-50, 90, 3], "6 such pairs"),
+])
+def test_theta_limits_per_motor_errors_name_the_field(raw, value, says):
+    d = copy.deepcopy(raw)
+    d["limits"]["theta_deg"] = value
+    with pytest.raises(u.DesignError) as e:
+        design_from_dict(d)
+    assert e.value.field.startswith("limits.theta_deg") and says in str(e.value)

@@ -160,7 +160,9 @@ class DriveData:
 @dataclass(frozen=True)
 class Limits:
     """Joint limits, rad.  ``theta`` is (6, 2) [lower, upper] of the actuated
-    joints; ``spin`` the range of the second U-joint dof (rotation of the
+    joints, one row per motor: the angles of its mechanical end stops (the
+    file's ``limits.theta_deg``, one pair for all or six pairs; homing finds
+    each motor's encoder zero from them, :mod:`urs6_pin.calibration`); ``spin`` the range of the second U-joint dof (rotation of the
     proximal link about its own axis A_i B_i); ``elbow`` the range of the interior angle
     between proximal and distal link at B_i; ``ball_cone`` the half-angle of
     the cone, about the ball joint's axis fixed to the platform, in which the
@@ -398,13 +400,12 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
 
     lim = _get(data, "limits", "")
     _check_keys(lim, ("theta_deg", "spin_deg", "elbow_deg", "ball_cone_half_angle_deg"), "limits")
-    th = _get(lim, "theta_deg", "limits")
-    th = np.radians(_vector(th, "limits.theta_deg", 2))
+    th = _theta_limits(_get(lim, "theta_deg", "limits"))
     sp = np.radians(_vector(_get(lim, "spin_deg", "limits"), "limits.spin_deg", 2))
     el = np.radians(_vector(_get(lim, "elbow_deg", "limits"), "limits.elbow_deg", 2))
     cone = math.radians(_number(_get(lim, "ball_cone_half_angle_deg", "limits"),
                                 "limits.ball_cone_half_angle_deg", positive=True))
-    limits = Limits(theta=_readonly(np.tile(th, (N_LEGS, 1))), spin=(sp[0], sp[1]),
+    limits = Limits(theta=_readonly(th), spin=(sp[0], sp[1]),
                     elbow=(el[0], el[1]), ball_cone=cone)
 
     _check_keys(_get(data, "links", ""), ("yoke", "proximal", "distal"), "links")
@@ -465,6 +466,18 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
     return design
 
 
+def _theta_limits(th) -> np.ndarray:
+    """``limits.theta_deg``: one ``[lower, upper]`` for every motor, or six of them (one per motor, legs 1..6:
+    the stop angles of each motor, e.g. refined by a calibration), degrees -> (6, 2) rad."""
+    w = "limits.theta_deg"
+    if isinstance(th, (list, tuple)) and len(th) == N_LEGS and all(isinstance(r, (list, tuple)) for r in th):
+        return np.radians(np.array([_vector(r, f"{w}[{i}]", 2) for i, r in enumerate(th)]))
+    if isinstance(th, (list, tuple)) and len(th) == 2 and not any(isinstance(r, (list, tuple)) for r in th):
+        return np.radians(np.tile(_vector(th, w, 2), (N_LEGS, 1)))
+    raise DesignError(w, f"expected [lower, upper] (degrees, every motor) or {N_LEGS} such pairs (one per motor), "
+                      f"got {th!r}")
+
+
 def _marker(m) -> MarkerPlate:
     """The optional ``marker`` section: every key optional (the
     :class:`MarkerPlate` defaults), unknown keys refused."""
@@ -506,9 +519,14 @@ def _validate(d: Design) -> None:
         if abs(length[i] - d.h[i]) > 1e-9 * max(1.0, d.h[i]):
             raise DesignError(f"legs[{i}].h", f"is {d.h[i]:.12g} m but |C_i - b0_i| at the home pose is "
                               f"{length[i]:.12g} m: b0 must be B_i at home (theta = 0)")
-    lo, hi = d.limits.theta[:, 0], d.limits.theta[:, 1]
-    if not (lo < 0).all() or not (hi > 0).all():
-        raise DesignError("limits.theta_deg", "the range must contain 0 (the home angle)")
+    th = d.limits.theta
+    if th.shape != (N_LEGS, 2) or not np.isfinite(th).all():
+        raise DesignError("limits.theta_deg", f"expected ({N_LEGS}, 2) finite [lower, upper] stop angles, got "
+                          f"shape {th.shape}")
+    for i in range(N_LEGS):
+        if not th[i, 0] < 0 < th[i, 1]:
+            raise DesignError("limits.theta_deg", f"{leg_label(i)}: the range [{math.degrees(th[i, 0]):.6g}, "
+                              f"{math.degrees(th[i, 1]):.6g}] deg must contain 0 (the home angle)")
     if not d.limits.spin[0] < 0 < d.limits.spin[1]:
         raise DesignError("limits.spin_deg", "the range must contain 0 (the home spin)")
     e0, e1 = d.limits.elbow

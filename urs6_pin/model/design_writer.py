@@ -55,7 +55,7 @@ limits:
   # actuated joint range about home (our choice; the target workspace uses
   # less than +-62 deg; interference with the base plate is the collision
   # checker's business, urs6_pin.collision)
-  theta_deg: [{th0:.6g}, {th1:.6g}]
+  theta_deg: {theta}
   # spin: second dof of the U joint (proximal link about its axis A_i B_i),
   # typical of a cross-pin universal joint (our choice)
   spin_deg: [{sp0:.6g}, {sp1:.6g}]
@@ -140,8 +140,10 @@ def design_yaml(design: Design, header: str = "") -> str:
         e += f",\n     ball_axis: {_vec(d.ball_axis[i])}"
         legs.append(e + "}")
     th = np.degrees(d.limits.theta)
-    if np.ptp(th, axis=0).max() > 1e-9:
-        raise ValueError("the file format holds one motor range for all legs")
+    if np.ptp(th, axis=0).max() == 0.0:          # one range for every motor, as the shipped file writes it
+        theta = _vec(th[0])
+    else:                                        # per-motor stop angles, legs 1..6
+        theta = "[" + ", ".join(_vec(r) for r in th) + "]"
     rpy = np.degrees(pin.rpy.matrixToRpy(d.home.rotation))
     mrpy = np.degrees(pin.rpy.matrixToRpy(d.marker.pose.rotation))
     return TEMPLATE.format(
@@ -149,7 +151,7 @@ def design_yaml(design: Design, header: str = "") -> str:
         pm=d.platform_mass, pcom=_vec(d.platform_com), pI="[" + ", ".join(_vec(r) for r in d.platform_inertia) + "]",
         hp=_vec(d.home.translation), rpy=_vec(np.where(np.abs(rpy) < 1e-12, 0.0, rpy)),
         mode="[" + ", ".join(str(int(m)) for m in d.working_mode) + "]",
-        th0=th[0, 0], th1=th[0, 1], sp0=np.degrees(d.limits.spin[0]), sp1=np.degrees(d.limits.spin[1]),
+        theta=theta, sp0=np.degrees(d.limits.spin[0]), sp1=np.degrees(d.limits.spin[1]),
         el0=np.degrees(d.limits.elbow[0]), el1=np.degrees(d.limits.elbow[1]),
         cone=np.degrees(d.limits.ball_cone), yoke=_link(d.yoke), proximal=_link(d.proximal),
         distal=_link(d.distal), bl=float(d.b_length.mean()), hl=float(d.h.mean()), mk=d.marker,
