@@ -236,3 +236,77 @@ def test_the_plant_applies_the_one_friction_law(design):
         sim.advance()
     assert np.abs(with_friction.v - commanded.v).max() < 1e-12
     assert np.abs(with_friction.v - free.v).max() > 1e-4
+
+
+# ------------------------------------------------------------ incremental encoders at power-up
+def _moved(sim):
+    """The same motion on every simulator: set moving from home without gravity, 50 ms."""
+    sim.reset(sim.design.home, twist=TWIST)
+    sim.advance(0.05)
+
+
+def test_encoder_zero_offsets_the_counts_and_nothing_else(design):
+    """``encoder_zero`` given: every reading is the zeroed reading plus it (noise included, the same
+    generator), the physics the same; a reset keeps it; read back as a copy."""
+    zero = np.array([5, -7, 4096, -4096, 0, 123456])
+    a = Simulator(design, world_gravity=(0, 0, 0), encoder_noise=0.7, seed=3)
+    b = Simulator(design, world_gravity=(0, 0, 0), encoder_noise=0.7, seed=3, encoder_zero=zero)
+    assert np.array_equal(a.encoder_zero, np.zeros(6)) and a.encoder_zero.dtype == np.int64
+    for sim in (a, b):
+        _moved(sim)
+    assert np.array_equal(a.theta, b.theta) and np.abs(a.theta).max() > 0.01
+    for _ in range(5):
+        assert np.array_equal(b.read_encoders() - zero, a.read_encoders())
+    z = b.encoder_zero
+    z[0] = 99
+    assert np.array_equal(b.encoder_zero, zero)
+    with pytest.raises(u.InvalidInput, match="encoder_zero"):
+        Simulator(design, encoder_zero=[0.5] * 6)
+    with pytest.raises(u.InvalidInput, match="encoder_zero"):
+        Simulator(design, encoder_zero="anywhere")
+
+
+def test_power_up_counts_read_zero_where_the_cranks_are(design):
+    """``encoder_zero="power_up"``: the counts read 0 at the initial configuration, and from there they
+    count the encoder's edges: counts = floor(theta cpr / 2 pi) + zero, with zero = -floor(theta_0 cpr / 2 pi)."""
+    theta0 = np.radians([-40.3, -35.0, -41.7, -38.2, -36.6, -39.9])
+    sim = Simulator(design, initial_theta=theta0, encoder_zero="power_up")
+    assert np.array_equal(sim.read_encoders(), np.zeros(6))
+    k = design.motor.encoder_counts / (2 * math.pi)
+    assert np.array_equal(sim.encoder_zero, -np.floor(theta0 * k))
+    sim.command_currents(np.full(6, 0.5))
+    sim.advance(0.05)
+    assert np.abs(sim.read_encoders()).min() > 10                                     # it moved
+    assert np.array_equal(sim.read_encoders(), np.floor(sim.theta * k) - np.floor(theta0 * k))
+
+
+def test_random_power_up_counts_are_seeded_and_leave_the_noise_alone(design):
+    cpr = design.motor.encoder_counts
+    z = [Simulator(design, encoder_zero="random", seed=s).encoder_zero for s in (1, 1, 2)]
+    assert np.array_equal(z[0], z[1]) and not np.array_equal(z[0], z[2])
+    assert all(((-cpr <= x) & (x < cpr)).all() for x in z)
+    a = Simulator(design, encoder_noise=2.0, seed=4)
+    b = Simulator(design, encoder_noise=2.0, seed=4, encoder_zero="random")
+    assert all(np.array_equal(a.read_encoders(), b.read_encoders() - b.encoder_zero) for _ in range(10))
+
+
+def test_the_simulator_starts_at_given_motor_angles(design):
+    """``initial_theta``: at rest at those motor angles (the cold DKP's pose); on the lower stops it stays
+    there under gravity; beyond the stops, or with initial_pose too, InvalidInput naming the leg."""
+    pose = pin.SE3(pin.exp3(np.radians([8.0, -5.0, 20.0])), design.home.translation + [0.02, -0.03, 0.01])
+    theta0 = u.inverse_kinematics(design, pose)
+    sim = Simulator(design, initial_theta=theta0)
+    assert np.allclose(sim.theta, theta0, atol=1e-10) and not sim.theta_dot.any()
+    assert sim.platform_pose.isApprox(pose, 1e-9)
+    assert sim.constraint_residual() < 1e-9
+    low = design.limits.theta[:, 0]
+    rest = Simulator(design, initial_theta=low)
+    rest.command_currents(np.zeros(6))
+    rest.advance(0.1)
+    assert np.abs(rest.theta - low).max() < 1e-12 and rest.at_stop.all()
+    bad = low.copy()
+    bad[3] -= 0.01
+    with pytest.raises(u.InvalidInput, match=r"leg 4 \(index 3\).*beyond its stops"):
+        Simulator(design, initial_theta=bad)
+    with pytest.raises(u.InvalidInput, match="not both"):
+        Simulator(design, initial_theta=theta0, initial_pose=design.home)

@@ -15,9 +15,31 @@ Actuation: each drive is a current loop (ideal: the current follows the
 set-point) saturated at the drive's peak current; the motor makes
 ``torque_constant * current``, limited to the motor's peak torque; friction
 (:func:`urs6_pin.dynamics.friction.motor_friction`, compiled with the drive's
-bookkeeping in ``_joint_torques``) opposes the motion.  Encoders count
-``counts_per_turn`` per turn, zeroed at home, with optional Gaussian noise (in
-counts) from a seeded generator: runs are deterministic per seed.
+bookkeeping in ``_joint_torques``) opposes the motion.
+
+Encoders: incremental, ``counts_per_turn`` a turn in the positive theta
+direction, with optional Gaussian noise (in counts) from a seeded generator
+(runs are deterministic per seed).  The count of motor i is::
+
+    counts_i = floor(theta_i * counts_per_turn / (2 pi) + noise) + encoder_zero_i
+
+``encoder_zero`` (6,) int64, the counts that theta = 0 reads, is set when the
+simulator is made (a power-up) and kept by :meth:`Simulator.reset` (a reset
+moves the robot, not the counters): ``encoder_zero=None`` (the default) is 0,
+counts zeroed at home (theta = 0) as every controller on the design's theta
+expects; ``"power_up"`` makes the counts read 0 wherever the cranks are at
+construction, as an incremental encoder does at power-up (``-floor(theta_0 *
+counts_per_turn / (2 pi))``: the count edges stay where the disc has them);
+``"random"`` draws it uniformly in ``[-counts_per_turn, counts_per_turn)``
+from a generator of its own seeded by ``seed`` (a power-up anywhere, the noise
+sequence unchanged); six integers give it.  A robot whose counts are not
+zeroed at home is homed first (:func:`urs6_pin.calibration.home`) and run
+through :class:`urs6_pin.calibration.HomedRobot`.
+
+Initial configuration: at rest at the design's home, at ``initial_pose``, or
+at the motor angles ``initial_theta`` (rad, within the stops: e.g. the
+design's lower stops, where the robot rests after it fell unpowered), the
+platform pose then by the cold DKP (continuation from home in joint space).
 
 End stops: every motor has a rigid mechanical stop at each end of its range
 (the design's ``limits.theta``), a unilateral constraint: when a step would
@@ -57,9 +79,10 @@ import pinocchio as pin
 from urs6_pin.conventions import GRAVITY_DOWN, leg_label
 from urs6_pin.dynamics.closed_loop import ClosedLoopModel, gravity_motion, shared_closed_loop
 from urs6_pin.dynamics.friction import motor_friction_compiled
-from urs6_pin.exceptions import InvalidInput, NoConvergence, SimulationDiverged
+from urs6_pin.exceptions import InvalidInput, NoConvergence, SimulationDiverged, UnreachablePose
 from urs6_pin.inputs import angles6, as_float_array, as_pose, finite_number
 from urs6_pin.model.design import Design
+from urs6_pin.model.kinematics import forward_kinematics
 from urs6_pin.robot import Robot
 
 __all__ = ["Simulator", "BaseMotion", "SimulationDiverged", "MAX_SUBDIVISIONS"]
@@ -114,7 +137,8 @@ class Simulator(Robot):
                  encoder_noise: float = 0.0, seed: int = 0, baumgarte=(400.0, 40.0),
                  project_every: int = 0, closure_tolerance: float = 1e-6, initial_pose=None,
                  friction: bool = True, environment: Sequence = (), stops: bool = True,
-                 max_step_angle: float = 0.01, closed_loop: ClosedLoopModel | None = None):
+                 max_step_angle: float = 0.01, closed_loop: ClosedLoopModel | None = None,
+                 initial_theta=None, encoder_zero=None):
         dt = finite_number(dt, "dt", positive=True)
         if not (isinstance(substeps, (int, np.integer)) and substeps >= 1):
             raise InvalidInput(f"substeps must be an integer >= 1, got {substeps!r}")
@@ -158,11 +182,56 @@ class Simulator(Robot):
         #: largest ball-joint gap seen since the last reset (before the guard's projections), m;
         #: measured only while the guard is on (a finite ``closure_tolerance``)
         self.max_closure_gap = 0.0
+        if initial_theta is not None:
+            if initial_pose is not None:
+                raise InvalidInput("give initial_pose or initial_theta, not both")
+            initial_pose = self._pose_of_theta(initial_theta)
         self.reset(design.home if initial_pose is None else initial_pose)
+        self._encoder_zero = self._make_encoder_zero(encoder_zero, seed)
+
+    def _pose_of_theta(self, theta) -> pin.SE3:
+        """The platform pose (cold DKP) of motor angles ``theta`` (6,), rad, checked against the stops."""
+        th = angles6(theta, "initial_theta")
+        lo, hi = self._stop_lo, self._stop_hi
+        out = np.flatnonzero((th < lo) | (th > hi))
+        if len(out):
+            i = int(out[0])
+            raise InvalidInput(f"initial_theta: {leg_label(i)} at {math.degrees(th[i]):.6g} deg is beyond its stops "
+                               f"[{math.degrees(lo[i]):.6g}, {math.degrees(hi[i]):.6g}] deg (design limits.theta_deg)")
+        try:
+            return forward_kinematics(self.design, th)
+        except (NoConvergence, UnreachablePose) as e:
+            raise InvalidInput(f"initial_theta {np.degrees(th).round(3).tolist()} deg: the robot has no assembly "
+                               f"connected to home there ({e})") from None
+
+    def _make_encoder_zero(self, zero, seed) -> np.ndarray:
+        """The counts theta = 0 reads (module docstring), from the ``encoder_zero`` argument."""
+        cpr = self.counts_per_turn
+        if zero is None:
+            z = np.zeros(6, dtype=np.int64)
+        elif isinstance(zero, str) and zero == "power_up":
+            z = -np.floor(self.theta * (cpr / (2.0 * math.pi))).astype(np.int64)
+        elif isinstance(zero, str) and zero == "random":
+            z = np.random.default_rng([int(seed), 18]).integers(-cpr, cpr, 6).astype(np.int64)
+        else:
+            a = np.asarray(zero)
+            if (a.shape != (6,) or a.dtype == bool or not np.issubdtype(a.dtype, np.number)
+                    or not np.isfinite(a).all() or (a != np.round(a)).any()):
+                raise InvalidInput(f"encoder_zero must be None, 'power_up', 'random' or 6 integers (the counts that "
+                                   f"theta = 0 reads), got {zero!r}")
+            z = a.astype(np.int64)
+        z.setflags(write=False)
+        return z
+
+    @property
+    def encoder_zero(self) -> np.ndarray:
+        """The counts (6,) int64 that theta = 0 reads (module docstring): what homing must find."""
+        return self._encoder_zero.copy()
 
     # ------------------------------------------------------------- state
     def reset(self, pose, twist=None) -> None:
-        """Put the robot at rest (or moving with ``twist``) at ``pose``; t = 0."""
+        """Put the robot at rest (or moving with ``twist``) at ``pose``; t = 0.  The encoders keep their
+        ``encoder_zero`` (a reset moves the robot; only a new simulator is a power-up)."""
         self.q = self.clm.q_from_pose(as_pose(pose))
         self.v = np.zeros(self.model.nv) if twist is None else self.clm.v_from_twist(self.q, twist)
         self._checked_q = None                     # the q the closure guard last checked (see advance)
@@ -240,7 +309,7 @@ class Simulator(Robot):
         counts = self.theta * (self.counts_per_turn / (2.0 * math.pi))
         if self.encoder_noise > 0:
             counts = counts + self.rng.normal(0.0, self.encoder_noise, 6)
-        return np.floor(counts).astype(np.int64)
+        return np.floor(counts).astype(np.int64) + self._encoder_zero
 
     def command_currents(self, currents) -> None:
         i = angles6(currents, "currents")
