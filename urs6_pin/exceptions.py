@@ -86,3 +86,11 @@ class HomingError(Urs6Error):
         self.legs = tuple(int(i) for i in legs)
         self.time = time
         super().__init__(message)
+
+
+class CalibrationError(Urs6Error):
+    """The kinematic calibration (:func:`urs6_pin.calibration.calibrate.calibrate`,
+    :func:`urs6_pin.calibration.identification.identify`) refused its data or its fit: too few poses seen,
+    measurements the model cannot explain (a wrong marker, outliers beyond what it rejects, residuals far above
+    the assumed noise), or parameters beyond what a build could be off.  The message names what is wrong and
+    the numbers behind it; no design is returned."""
