@@ -34,11 +34,12 @@ def pct(ts, q):
 
 
 def push(t):
-    """The environment's wrench on the platform (6,) [N, Nm] at time t (s): sinusoids of 0.7-1.3 Hz, 1.5-2 N and
-    0.02 Nm, a few millimetres and milliradians of deflection against the RCC's default stiffness."""
+    """The environment's wrench on the platform (6,) [N, Nm] at time t (s): sinusoids of 0.7-1.3 Hz, 0.2-0.3 N and
+    3 mNm, which move the platform by millimetres each second against the RCC's default stiffness (7 mm/s RMS;
+    encoder counts change in about half the ticks)."""
     s, w = math.sin, 2.0 * math.pi
-    return np.array([2.0 * s(w * t), 1.5 * s(w * 0.7 * t + 1.0), 2.0 * s(w * 1.3 * t + 2.0),
-                     0.02 * s(w * 0.9 * t), 0.02 * s(w * 1.1 * t + 0.5), 0.02 * s(w * 0.8 * t + 1.5)])
+    return np.array([0.3 * s(w * t), 0.225 * s(w * 0.7 * t + 1.0), 0.3 * s(w * 1.3 * t + 2.0),
+                     0.003 * s(w * 0.9 * t), 0.003 * s(w * 1.1 * t + 0.5), 0.003 * s(w * 0.8 * t + 1.5)])
 
 
 def tick_times(controller, sim, n, moving=False):
