@@ -152,7 +152,7 @@ def test_theta_limits_per_motor_load_write_and_read_back(raw, design):
     back to the same angles."""
     from urs6_pin.model.design_writer import design_yaml
     assert np.array_equal(design.limits.theta, np.radians(np.tile(raw["limits"]["theta_deg"], (6, 1))))
-    assert "theta_deg: [-90, 90]\n" in design_yaml(design)
+    assert "theta_deg: [{:.15g}, {:.15g}]\n".format(*raw["limits"]["theta_deg"]) in design_yaml(design)
     stops = [[-51.0 - 0.37 * i, 90.0 - 0.1 * i] for i in range(6)]
     d = copy.deepcopy(raw)
     d["limits"]["theta_deg"] = stops

@@ -44,10 +44,10 @@ def k_counts(design):
 
 # ------------------------------------------------------------------ the plan
 def test_the_shipped_stops_are_refused_naming_the_collision(design):
-    """The shipped design's lower stops (-90 deg) lie beyond a self-collision on the way down (a distal link
-    against a motor near -53 deg): homing refuses it and says where to put the stops."""
+    """Lower stops at -90 deg (the shipped design's until issue 18) lie beyond a self-collision on the way
+    down (a distal link against a motor near -53 deg): homing refuses them and says where to put them."""
     with pytest.raises(HomingError) as e:
-        cal.homing_plan(design)
+        cal.homing_plan(with_stops(design, -90.0))
     text = str(e.value)
     assert "limits.theta_deg" in text and "motor" in text and "self-collision" in text
     assert re.search(r"above -5\d(\.\d+)? deg", text), text
