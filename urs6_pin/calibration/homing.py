@@ -32,9 +32,11 @@ The phases of :func:`home` (robot time; the defaults; ``k = counts_per_turn / (2
 2. *Travel check.*  On the path the cranks travel in proportion to their stop angles: a crank whose
    travel differs from that of the others by more than ``travel_tolerance`` (rad) stopped before its
    stop (an obstacle, a jammed joint) or did not start on the path: refused, naming it.
-3. *On the stops.*  Pushing gently, the counts are averaged over ``average_time`` s; then the drives are
-   switched off for ``rest_time`` s: a crank on its stop stays there, a crank held up by anything but its
-   stop (an obstacle, a push on the platform) moves: refused, naming it.
+3. *On the stops.*  Pushing gently, the counts are averaged over ``average_time`` s (their mean must not
+   drift between the window's halves by more than :data:`MOVED_COUNTS`); then the drives are switched off
+   for ``rest_time`` s: a crank on its stop stays there (its mean count over the last ``average_time``
+   within :data:`MOVED_COUNTS` of the pushed one), a crank held up by anything but its stop (an obstacle,
+   a push on the platform) moves: refused, naming it.
 4. *Zero.*  ``zero = round(mean counts on the stop - floor(theta_lo k))``: with the ideal encoder
    (counts = floor(theta k) + zero) this is exact on the stop, and the rounding absorbs encoder noise.
 5. *Return.*  Along the checked path back to theta = 0 by :func:`urs6_pin.calibration.motion.move_joints`
@@ -71,7 +73,11 @@ from urs6_pin.model.design import Design
 from urs6_pin.model.kinematics import forward_kinematics, singularity_measures
 from urs6_pin.robot import Robot
 
-__all__ = ["HomingPlan", "HomingResult", "homing_plan", "home", "run_homing"]
+__all__ = ["HomingPlan", "HomingResult", "homing_plan", "home", "run_homing", "MOVED_COUNTS"]
+
+MOVED_COUNTS = 1.5
+"""A crank on its stop has moved when its mean count over a reading window changed by more than this
+(counts): ten standard deviations of the mean of 25 readings with 0.5 counts of encoder noise."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -303,20 +309,24 @@ def run_homing(robot: Robot, design: Design, *, plan: HomingPlan | None = None, 
         for j in range(n_avg):
             _guarded(robot, push_cmd, "pushing on the stops")
             counts[j] = robot.read_encoders()
-        spread = counts.max(0) - counts.min(0)
-        if spread.max() > 2:
-            moving = np.flatnonzero(spread > 2)
-            raise _refuse(robot, f"homing: {legs_text(moving)} moved by {spread[moving].max():.0f} counts while "
-                                 "pushed onto its stop: not on a stop", moving)
-        before = np.asarray(robot.read_encoders(), dtype=np.int64)
-        for _ in range(max(1, int(round(rest_time / dt)))):
+        half = n_avg // 2
+        drift = np.abs(counts[half:].mean(0) - counts[:max(half, 1)].mean(0))
+        moving = np.flatnonzero(drift > MOVED_COUNTS)
+        if len(moving):
+            raise _refuse(robot, f"homing: {legs_text(moving)} moved by {drift[moving].max():.1f} counts (mean) "
+                                 f"within {average_time} s while pushed onto its stop: not on a stop", moving)
+        n_rest = max(n_avg, int(round(rest_time / dt)))
+        rest = np.zeros((n_avg, 6))
+        for j in range(n_rest):
             _guarded(robot, np.zeros(6), "resting unpowered on the stops")
-        moved = np.abs(np.asarray(robot.read_encoders(), dtype=np.int64) - before)
-        off = np.flatnonzero(moved > 2)
+            if j >= n_rest - n_avg:
+                rest[j - (n_rest - n_avg)] = robot.read_encoders()
+        moved = np.abs(rest.mean(0) - counts.mean(0))
+        off = np.flatnonzero(moved > MOVED_COUNTS)
         if len(off):
-            raise _refuse(robot, f"homing: {legs_text(off)} moved by {moved[off].max()} counts when the drives were "
-                                 "switched off on the stops: held up by something other than its stop (an obstacle, "
-                                 "a push on the platform), not resting on it", off)
+            raise _refuse(robot, f"homing: {legs_text(off)} moved by {moved[off].max():.1f} counts (mean) when the "
+                                 "drives were switched off on the stops: held up by something other than its stop (an "
+                                 "obstacle, a push on the platform), not resting on it", off)
         stop_time = robot.time - t3
 
         # ---------------------------------------------------------------- 4. zero
