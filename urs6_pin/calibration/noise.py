@@ -1,0 +1,75 @@
+"""The noise the calibration assumes: the camera's per-image pose noise, averaged over frames, and the
+encoders' quantisation carried to the marker pose through the kinematics.
+
+Per calibration pose k the 6-vector error ``e_k = [t - t_meas (m, camera frame), log(R_meas^T R) (rad,
+measured marker frame)]`` (:func:`urs6_pin.calibration.prediction.pose_errors`) has the covariance::
+
+    Sigma_k = diag(s_p^2, s_p^2, s_p^2, s_r^2, s_r^2, s_r^2) / n_k  +  D_k (q^2 / 12) D_k^T
+
+with ``s_p``, ``s_r`` the per-image standard deviations of the marker's position (m) and rotation (rad),
+``n_k`` the number of frames averaged at that pose, ``q = 2 pi / counts_per_turn`` one encoder count (a
+uniform error within a count has variance q^2 / 12: the mean half count is a constant per motor, which the
+crank phase absorbs) and ``D_k = de/dtheta`` (6 x 6) at pose k.  On the shipped design with 4096-count
+encoders the second term is about 0.1 mm and 0.1 deg: as large as five averaged images of the 40 mm marker
+at 0.55 m, so it is not left out.  The residuals the least squares sees are ``W_k e_k`` with
+``W_k = chol(Sigma_k)^-1``: unit variance, uncorrelated, when the model and this noise are right.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from urs6_pin.exceptions import InvalidInput
+
+__all__ = ["NoiseModel", "DEFAULT_SIGMA_POSITION", "DEFAULT_SIGMA_ROTATION"]
+
+DEFAULT_SIGMA_POSITION = 0.4e-3
+"""m, per image: the 40 mm marker at 0.55 m (calibration notes; the shipped detector does better,
+benchmarks/RESULTS.md "Vision": 0.08 mm median)."""
+DEFAULT_SIGMA_ROTATION = math.radians(0.35)
+"""rad, per image (the same source; 0.07 deg median with the shipped detector)."""
+
+
+@dataclass(frozen=True)
+class NoiseModel:
+    """``sigma_position`` (m) and ``sigma_rotation`` (rad) per image; ``counts_per_turn`` of the encoders (0
+    or None: no quantisation term)."""
+    sigma_position: float = DEFAULT_SIGMA_POSITION
+    sigma_rotation: float = DEFAULT_SIGMA_ROTATION
+    counts_per_turn: int | None = 4096
+
+    def __post_init__(self):
+        for name in ("sigma_position", "sigma_rotation"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise InvalidInput(f"{name} must be a positive number, got {v!r}")
+        c = self.counts_per_turn
+        if c is not None and (isinstance(c, bool) or not isinstance(c, (int, np.integer)) or c < 0):
+            raise InvalidInput(f"counts_per_turn must be a positive integer or None, got {c!r}")
+
+    @property
+    def encoder_variance(self) -> float:
+        """rad^2: ``q^2 / 12`` of one count (0 without encoders)."""
+        if not self.counts_per_turn:
+            return 0.0
+        q = 2.0 * math.pi / self.counts_per_turn
+        return q * q / 12.0
+
+    def covariance(self, de_dtheta: np.ndarray, frames) -> np.ndarray:
+        """``Sigma_k`` (N, 6, 6) (module docstring) from ``de_dtheta`` (N, 6, 6) and the frames averaged per
+        pose (N,) or one number."""
+        D = np.asarray(de_dtheta, dtype=float)
+        n = np.broadcast_to(np.asarray(frames, dtype=float), (len(D),))
+        if not (n >= 1).all():
+            raise InvalidInput(f"frames must be >= 1 per pose, got {np.asarray(frames)!r}")
+        S = self.encoder_variance * (D @ np.swapaxes(D, 1, 2))
+        idx = np.arange(3)
+        S[:, idx, idx] += (self.sigma_position ** 2 / n)[:, None]
+        S[:, idx + 3, idx + 3] += (self.sigma_rotation ** 2 / n)[:, None]
+        return S
+
+    def whitening(self, de_dtheta: np.ndarray, frames) -> np.ndarray:
+        """``W_k = chol(Sigma_k)^-1`` (N, 6, 6): ``W_k e_k`` has unit covariance."""
+        return np.linalg.inv(np.linalg.cholesky(self.covariance(de_dtheta, frames)))
