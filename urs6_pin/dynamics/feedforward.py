@@ -89,7 +89,7 @@ import math
 import numba
 import numpy as np
 import pinocchio as pin
-from scipy.linalg.lapack import dgesv, dgetrf, dgetrs
+from scipy.linalg.lapack import dgesv
 
 from urs6_pin.conventions import GRAVITY_DOWN, N_LEGS, leg_label
 from urs6_pin.dynamics.closed_loop import ClosedLoopModel, OwnGravity, shared_closed_loop
@@ -514,43 +514,34 @@ class Feedforward(OwnGravity):
         C(theta, theta_dot) theta_dot + g(theta), Nm; ``gravity`` (6,) = g(theta),
         Nm, the torques that hold the robot against this object's gravity.
         Motor-space dynamics: ``tau = M theta_ddot + bias + friction -
-        K J^-T external_wrench``.  No friction in any of them.  One LU of
-        ``A = J_l^T K^-1`` serves the three (what virtual_power solves for each)."""
+        K J^-T external_wrench``.  No friction in any of them."""
         q, v, a = self.tree_state(pose, twist, None)
         thdd0 = a[self._motor_v_take].copy()               # motor accelerations at zero platform acceleration
-        w_bias = self._Q @ self.rnea()                     # the platform wrench of the tree torques of (q, v, a0)
+        tau0 = self.virtual_power(self.rnea(), None, friction=False)
         qq = q if self._identity else q[self._q_take]
         tg = pin.computeGeneralizedGravity(self.model, self.data, qq)       # rnea(q, 0, 0), cheaper
         if not self._identity:                                               # pragma: no cover
             tg = tg[self._v_from_tree]
-        lu, piv = self._factor_A()
-        tau0, _ = dgetrs(lu, piv, w_bias)
-        grav, _ = dgetrs(lu, piv, self._Q @ tg)
-        M = self._mass(lu, piv)
+        grav = self.virtual_power(tg, None, friction=False)
+        M = self._motor_mass()
         return M, tau0 - M @ thdd0, grav
 
-    def _factor_A(self):
-        """LU (dgetrf) of ``A = J_l^T K^-1`` at the last tree_state (Q's motor columns)."""
-        lu, piv, info = dgetrf(self._A)
-        if info != 0:
-            raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
-        return lu, piv
-
-    def _mass(self, lu, piv) -> np.ndarray:
-        """M (6, 6) at the last tree_state: ``A^-1 (Q M_tree Q^T) A^-T``, A's LU given."""
+    def _motor_mass(self) -> np.ndarray:
+        """M (6, 6) at the last tree_state: ``A^-1 (Q M_tree Q^T) A^-T``.  (gesv, not
+        getrf once and getrs: OpenBLAS runs getrs on several right-hand sides in
+        threads, which took milliseconds on a loaded machine.)"""
         q = self._q if self._identity else self._q[self._q_take]
         Mt = pin.crba(self.model, self.data, q)
         if not self._crba_symmetric:
             Mt = np.triu(Mt) + np.triu(Mt, 1).T
         if not self._identity:                                               # pragma: no cover
             Mt = Mt[np.ix_(self._v_from_tree, self._v_from_tree)]
-        Y, _ = dgetrs(lu, piv, self._Q @ Mt @ self._Q.T)
-        M, _ = dgetrs(lu, piv, Y.T.copy())
+        QM = self._Q @ Mt @ self._Q.T
+        _, _, Y, info = dgesv(self._A, QM, overwrite_a=0, overwrite_b=1)
+        if info != 0:
+            raise SingularConfiguration("the platform is at a parallel singularity (J is singular)")
+        _, _, M, _ = dgesv(self._A, Y.T.copy(), overwrite_a=0, overwrite_b=1)
         return 0.5 * (M + M.T)
-
-    def _motor_mass(self) -> np.ndarray:
-        """M (6, 6) at the last tree_state."""
-        return self._mass(*self._factor_A())
 
     # ------------------------------------------------------------ mass matrix
     def mass_matrix(self, pose) -> np.ndarray:
