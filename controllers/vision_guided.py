@@ -61,7 +61,7 @@ from ruckig import ControlInterface, InputParameter, OutputParameter, Result, Ru
 from controllers.position import PositionController
 from controllers.state import TickState
 from urs6_pin.exceptions import InvalidInput, Urs6Error
-from urs6_pin.inputs import as_float_array, as_pose, finite_number
+from urs6_pin.inputs import PoseField, as_float_array, finite_number
 from urs6_pin.model.design import Design
 from urs6_pin.vision.frames import camera_in_base, marker_on_platform, target_platform_pose, target_platform_position
 
@@ -302,7 +302,11 @@ class VisionGuidedController(PositionController):
     (m, the marker's distance from its target point as the last visible packet saw it),
     ``target_capture_time`` (s, the capture time of the packet behind ``target``); counters
     ``packets_used``, ``unmatched`` (packets whose capture time was outside the history) and
-    ``clamped_packets``."""
+    ``clamped_packets``.  ``marker_target`` and ``marker_pose`` are the controller's own copies (read back as
+    copies: changing what was passed in or read back does not change the controller)."""
+
+    marker_target = PoseField()
+    marker_pose = PoseField()
 
     def __init__(self, design: Design, receiver, marker_target, *, marker_pose=None, max_speed: float = 0.05,
                  max_acceleration: float = 0.25, max_jerk: float = 2.5, sphere_radius: float = SPHERE_RADIUS,
@@ -311,8 +315,8 @@ class VisionGuidedController(PositionController):
             if not callable(getattr(receiver, name, None)):
                 raise InvalidInput(f"receiver must have poll(now) and fresh(now) (a PoseReceiver); it has no {name}")
         self.receiver = receiver
-        self.marker_target = as_pose(marker_target, "marker_target")
-        self.marker_pose = marker_on_platform(design) if marker_pose is None else as_pose(marker_pose, "marker_pose")
+        self.marker_target = marker_target
+        self.marker_pose = marker_on_platform(design) if marker_pose is None else marker_pose
         self.sphere_radius = finite_number(sphere_radius, "sphere_radius", positive=True)
         self.centre = design.home.translation.copy() if centre is None else as_float_array(centre, "centre", (3,))
         self.rotation = design.home.rotation.copy()
@@ -354,9 +358,10 @@ class VisionGuidedController(PositionController):
         if T_B_P is None:
             self.unmatched += 1
             return
-        T_B_C = camera_in_base(T_B_P, self.marker_pose, sample.pose)
-        m_target = self.marker_target.translation
-        raw = target_platform_position(T_B_C, m_target, self.marker_pose, self.rotation)
+        T_P_M = self._marker_pose                  # read, not handed out: no copy (PoseField)
+        T_B_C = camera_in_base(T_B_P, T_P_M, sample.pose)
+        m_target = self._marker_target.translation
+        raw = target_platform_position(T_B_C, m_target, T_P_M, self.rotation)
         self.target, self.clamped = clamp_to_sphere(raw, self.centre, self.sphere_radius)
         self.clamped_packets += self.clamped
         d = sample.pose.translation - m_target

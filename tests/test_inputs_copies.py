@@ -144,3 +144,41 @@ def test_the_twin_comparison_sees_a_shared_pose(design):
 
     meddled, untouched = run_twins(design, build, lambda c: None)
     assert meddled != untouched
+
+
+def test_a_hole_block_keeps_its_pose(design):
+    """The contact's block: what it was made from, and what it hands out,
+    changed in place, leave its pose (and the contact it gives) unchanged."""
+    from urs6_pin.sim import HoleBlock
+
+    given = offset(design.home, (0.0, 0.0, 0.08))
+    block = HoleBlock(given)
+    ref = offset(design.home, (0.0, 0.0, 0.08)).homogeneous
+    scramble(given)
+    scramble(block.pose)
+    assert np.array_equal(block.pose.homogeneous, ref)
+
+
+def test_a_vision_guided_controller_keeps_its_marker_poses(design):
+    """marker_target and marker_pose are the controller's own: changing what
+    was passed in or read back does not move its target."""
+    from urs6_pin.vision.frames import marker_on_platform
+
+    class Silent:                                  # a receiver that never has a packet
+        max_age = 0.2
+
+        def poll(self, now):
+            return 0
+
+        def fresh(self, now):
+            return False
+
+    target = pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.55]))
+    T_P_M = marker_on_platform(design)
+    vgc = ctl.VisionGuidedController(design, Silent(), target, marker_pose=T_P_M)
+    scramble(target)
+    scramble(T_P_M)
+    scramble(vgc.marker_target)
+    scramble(vgc.marker_pose)
+    assert np.array_equal(vgc.marker_target.translation, [0.0, 0.0, 0.55])
+    assert np.array_equal(vgc.marker_pose.homogeneous, marker_on_platform(design).homogeneous)

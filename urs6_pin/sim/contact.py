@@ -42,7 +42,7 @@ import numpy as np
 import pinocchio as pin
 
 from urs6_pin.exceptions import InvalidInput
-from urs6_pin.inputs import as_pose
+from urs6_pin.inputs import PoseField, read_pose
 from urs6_pin.model.design import Design
 
 __all__ = ["HoleBlock", "Contact", "PegContactModel", "peg_contacts", "CompliantContact"]
@@ -66,7 +66,7 @@ class HoleBlock:
     circle): wall normals deviate by at most ``pi / segments`` from the radial
     direction, and the corners of the polygon are ``r (1 / cos(pi / segments) - 1)``
     outside the circle (0.2 % of r at 24 sides)."""
-    pose: pin.SE3
+    pose: pin.SE3 = PoseField(once=True, label="HoleBlock.pose")
     size: tuple[float, float, float] = (0.06, 0.06, 0.03)
     hole_diameter: float = 0.0104
     chamfer_size: float = 0.0015
@@ -75,7 +75,6 @@ class HoleBlock:
     segments: int = 24
 
     def __post_init__(self):
-        object.__setattr__(self, "pose", pin.SE3(as_pose(self.pose)))   # a copy: the block is immutable
         size = tuple(float(x) for x in np.asarray(self.size, dtype=float).ravel())
         if len(size) != 3 or not all(math.isfinite(x) and x > 0 for x in size):
             raise InvalidInput(f"block size must be 3 positive lengths (m), got {self.size!r}")
@@ -368,7 +367,7 @@ class PegContactModel:
     def contacts(self, platform_pose) -> list[Contact]:
         """Contacts of the peg with the block at ``platform_pose`` (placement
         of the platform frame in the base frame), base frame, deepest first."""
-        M = self._Kinv * as_pose(platform_pose)                  # platform in the block frame
+        M = self._Kinv * read_pose(platform_pose)                 # platform in the block frame
         R = M.rotation
         c = M.act(self._peg_center)
         a = R[:, 2].copy()
