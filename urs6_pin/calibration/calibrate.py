@@ -9,16 +9,17 @@ see it.  Its steps (robot time in brackets, the defaults):
 
 1. Home: move to theta = 0 and capture (below); the marker must be seen there.  The first camera estimate
    is ``T_B_C = T_B_P T_P_M T_C_M^-1`` with the nominal DKP.
-2. Poses: :func:`urs6_pin.calibration.poses.select_poses` (40 identification poses chosen greedily for the
+2. Poses: :func:`urs6_pin.calibration.poses.select_poses` (60 identification poses chosen greedily for the
    log det of the information, 10 held-out poses spread over the rest, all in a nearest-neighbour order), or
    the ``poses`` given.
 3. At each pose: a guarded joint move to the nominal IKP angles (:func:`urs6_pin.calibration.motion.
-   move_joints`, or ``move_to(theta)`` when given; about 1-2 s), then the *capture* (:func:`capture`):
+   move_joints` at 0.5 rad/s, or ``move_to(theta)`` when given; about 1 s), then the *capture* (:func:`capture`):
    ``frames`` calls of ``measure()``, each after an active hold of at least ``frame_period`` (5 at 30 Hz: a
    short settling move to the same target, about 0.05 s each; a drive left on its last current lets the
    robot sag), the encoder counts read with each; the observation is the mean of the frames seen
    (:func:`~urs6_pin.calibration.identification.mean_pose`) at the most frequent counts, theta those counts.
-   A pose where no frame sees the marker is skipped.
+   A pose where no frame sees the marker is skipped.  On the simulated robot as built the whole run (71
+   poses) takes about 80 s of robot time.
 4. Back home; :func:`~urs6_pin.calibration.identification.identify` on the identification poses seen (home
    included), with the frames each averaged.
 5. Validation: the calibrated model's marker poses against the measured ones at the held-out poses; refused
@@ -165,8 +166,8 @@ def _holdout_errors(ident: Identification, theta, meas, guesses, before: bool) -
 
 
 def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None, frames: int = 5, move_to=None,
-              progress: bool | None = True, n_poses: int = 40, n_holdout: int = 10, frame_period: float = 1 / 30,
-              speed: float = 0.3, gravity=GRAVITY_DOWN, noise: NoiseModel | None = None,
+              progress: bool | None = True, n_poses: int = 60, n_holdout: int = 10, frame_period: float = 1 / 30,
+              speed: float = 0.5, gravity=GRAVITY_DOWN, noise: NoiseModel | None = None,
               max_count_change: int = 2, max_normalised_rms: float = 3.0, name: str | None = None,
               candidate_options: dict | None = None, identify_options: dict | None = None,
               motion_options: dict | None = None) -> CalibrationResult:

@@ -149,10 +149,13 @@ class Identification:
     iterations: int
     seconds: float
     noise: NoiseModel = field(default_factory=NoiseModel)
+    dropped_basis: np.ndarray = field(default_factory=lambda: np.zeros((N_PARAMETERS, 0)))
+    """(78, n_dropped): the dropped directions in parameter units (m, rad) for one unit of their scaled
+    coordinate, i.e. a build error of the tolerance's size along each (their prior)."""
 
     def __post_init__(self):
         for name in ("x", "x_before", "std", "covariance", "inliers", "errors_before", "errors_after",
-                     "normalised_before", "normalised_after", "singular_values", "R", "p"):
+                     "normalised_before", "normalised_after", "singular_values", "R", "p", "dropped_basis"):
             a = np.array(getattr(self, name))
             a.setflags(write=False)
             object.__setattr__(self, name, a)
@@ -187,6 +190,23 @@ class Identification:
     def change(self) -> np.ndarray:
         """``x`` (78,): the parameters' changes from nominal (the camera and marker from their first estimate)."""
         return self.x.copy()
+
+    def platform_pose_std(self, theta=None, guess=None) -> tuple[np.ndarray, np.ndarray]:
+        """How well the data place the platform *in the base frame* at motor angles ``theta`` (default home):
+        the standard deviations (3,) of its position (m) and (3,) of its rotation (rad, base axes), from the
+        fit's covariance and the dropped directions at their prior (one build tolerance each).  The base frame
+        is the motor points' (the gauge), which the camera sees only through the legs: this is the absolute
+        accuracy in that frame.  In the camera frame the model does far better (the held-out residuals)."""
+        th = np.zeros((1, 6)) if theta is None else np.atleast_2d(np.asarray(theta, dtype=float))
+        R0, p0 = _platform_guesses(self.layout.design, th, None if guess is None else [guess])
+        if theta is None and guess is None:
+            h = self.design().home
+            R0, p0 = h.rotation[None], h.translation[None]
+        pr = predict(self.layout, self.x, th, R0, p0, jacobian=True)
+        dT = pr.dT[0]
+        cov = dT @ (self.covariance + self.dropped_basis @ self.dropped_basis.T) @ dT.T
+        sd = np.sqrt(np.maximum(np.diag(cov), 0.0))
+        return sd[:3], sd[3:]
 
 
 # ------------------------------------------------------------------------------------------------- helpers
@@ -537,6 +557,7 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
     kept_sv = sv[:k_keep]
     dropped_idx = np.flatnonzero(sv < max(threshold, 1e-9 * sv[0]))
     dropped = _directions(layout, basis_g, Vt, sv, dropped_idx)
+    dropped_basis = layout.scales[:, None] * (basis_g @ Vt[dropped_idx].T)
     e_after = pose_errors(predict(layout, x_hat, theta, Rc, pc), R_meas, t_meas)
     nb = np.linalg.norm(np.einsum("nij,nj->ni", W, e_before), axis=1)
     na = np.linalg.norm(np.einsum("nij,nj->ni", W, e_after), axis=1)
@@ -545,7 +566,7 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
         inliers=inliers, errors_before=e_before, errors_after=e_after, normalised_before=nb, normalised_after=na,
         singular_values=sv, threshold=float(threshold), n_kept=k_keep, dropped=dropped,
         condition_number=float(kept_sv[0] / kept_sv[-1]), variance_factor=variance_factor, R=Rc, p=pc,
-        iterations=iterations, seconds=time.perf_counter() - t_start, noise=noise)
+        iterations=iterations, seconds=time.perf_counter() - t_start, noise=noise, dropped_basis=dropped_basis)
 
 
 def _fmt_stats(e: np.ndarray) -> str:

@@ -90,6 +90,9 @@ class CalibrationReport:
     identification_time: float
     zero: tuple | None = None
     notes: tuple = field(default_factory=tuple)
+    home_std: tuple = (math.nan,) * 6
+    """The home pose's standard deviations in the base frame, position (3, m) then rotation (3, rad): how well
+    the data place the platform relative to the motor points (:meth:`Identification.platform_pose_std`)."""
 
     def parameter(self, name: str) -> ParameterChange:
         """The :class:`ParameterChange` called ``name`` (e.g. ``"leg 1 (index 0) crank phase (stop angle)"``)."""
@@ -119,6 +122,13 @@ class CalibrationReport:
         if not (math.isnan(fs[0]) or math.isnan(fs[1])):
             lines.append(f"Per-image scatter of the frames: {fs[0] * 1e3:.3f} mm, {math.degrees(fs[1]):.3f} deg.")
         lines.append(f"Variance factor (chi^2 per degree of freedom): {self.variance_factor:.3g}.")
+        hs = np.asarray(self.home_std)
+        if np.isfinite(hs).all():
+            lines.append("The base frame (the motor points' Kabsch frame) is seen only through the legs: the home pose in "
+                         f"it is known to {', '.join(f'{v * 1e3:.2f}' for v in hs[:3])} mm and "
+                         f"{', '.join(f'{math.degrees(v):.2f}' for v in hs[3:])} deg (one sigma, x y z; the dropped "
+                         "directions at one build tolerance): the absolute accuracy in the base frame.  The camera "
+                         "frame is what the data define (the held-out residuals).")
         lines.append(f"Robot time {self.robot_time:.1f} s; identification {self.identification_time:.2f} s.")
         if self.zero is not None:
             lines.append(f"Zero counts of the calibrated design: {list(self.zero)} (those of the homing: the "
@@ -141,7 +151,8 @@ class CalibrationReport:
             "moved": self.moved, "frame_scatter": list(self.frame_scatter),
             "variance_factor": self.variance_factor, "robot_time": self.robot_time,
             "identification_time": self.identification_time,
-            "zero": None if self.zero is None else list(self.zero), "notes": list(self.notes)}
+            "zero": None if self.zero is None else list(self.zero), "notes": list(self.notes),
+            "home_std": list(self.home_std)}
 
 
 def build_report(ident: Identification, *, holdout_before=None, holdout_after=None, unseen: int = 0, moved: int = 0,
@@ -163,5 +174,6 @@ def build_report(ident: Identification, *, holdout_before=None, holdout_after=No
         dropped=tuple(str(d) for d in ident.dropped), rejected=tuple(int(i) for i in np.flatnonzero(~inl)),
         unseen=int(unseen), moved=int(moved), frame_scatter=tuple(float(v) for v in frame_scatter),
         variance_factor=ident.variance_factor, robot_time=float(robot_time), identification_time=ident.seconds,
-        zero=None if zero is None else tuple(int(z) for z in zero), notes=tuple(notes))
+        zero=None if zero is None else tuple(int(z) for z in zero), notes=tuple(notes),
+        home_std=tuple(float(v) for v in np.concatenate(ident.platform_pose_std())))
 
