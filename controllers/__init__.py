@@ -14,17 +14,17 @@ the layer above; the simulated camera process is the plant's
 (:mod:`urs6_pin.sim.vision_process`).
 """
 from controllers import trajectory
-from controllers.base import Controller, Demand
+from controllers.base import Controller, Demand, Fault
 from controllers.observer import MomentumObserver
 from controllers.position import JointGains, PositionController
-from controllers.qp import TorqueQP, TorqueQPResult
+from controllers.qp import TorqueQP, TorqueQPResult, TorqueQPStatus
 from controllers.rcc import Compliance, RCCController
 from controllers.runner import RunLog, run, run_paced
 from controllers.state import StateEstimator, TickState
 from controllers.vision_guided import OnlineTrajectory, VisionGuidedController
 from urs6_pin import legacy_paths as _legacy_paths
 
-__all__ = ["trajectory", "TorqueQP", "TorqueQPResult", "Controller", "Demand", "StateEstimator", "TickState",
+__all__ = ["trajectory", "TorqueQP", "TorqueQPResult", "TorqueQPStatus", "Controller", "Demand", "Fault", "StateEstimator", "TickState",
            "JointGains", "PositionController", "Compliance", "RCCController", "MomentumObserver", "RunLog", "run",
            "run_paced", "VisionGuidedController", "OnlineTrajectory"]
 

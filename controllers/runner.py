@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from controllers.base import Fault
 from urs6_pin.inputs import finite_number
 
 __all__ = ["RunLog", "RunRecorder", "run", "run_paced"]
@@ -51,7 +52,7 @@ class RunLog:
     at_stop: np.ndarray | None
     tick_s: np.ndarray
     extra: dict = field(default_factory=dict)
-    fault: str | None = None
+    fault: Fault | None = None
 
     def __len__(self) -> int:
         return len(self.t)

@@ -58,7 +58,7 @@ from urs6_pin.conventions import GRAVITY_DOWN
 from urs6_pin.dynamics.feedforward import Feedforward
 from urs6_pin.dynamics.friction import motor_friction
 from urs6_pin.exceptions import InvalidInput, NoConvergence, SingularConfiguration
-from urs6_pin.inputs import as_float_array, finite_number
+from urs6_pin.inputs import as_float_array, as_pose, finite_number
 from urs6_pin.model.design import Design
 from urs6_pin.model.kinematics import DKPSolver, FastDKP, forward_kinematics, jacobians_diag
 from urs6_pin.model.legs import check_serial_singularity
@@ -95,7 +95,11 @@ class TickState:
     ``twist`` (6,) the platform twist ``J^-1 K theta_dot``; ``gravity`` (3,)
     m/s^2, base frame; ``dkp_iterations`` of the warm DKP (``-1``: it fell
     back to a full solve).  :meth:`dynamics` gives ``(M, bias, g)`` at this
-    state, computed at most once a tick."""
+    state, computed at most once a tick.
+
+    The estimator's own scratch, as Pinocchio's ``Data``: overwritten every
+    tick and handed to the law as it is (no copies in the 1 kHz tick); a law
+    reads it and keeps copies of what it wants to keep (``pose.copy()``)."""
     t: float = 0.0
     counts: np.ndarray = field(default_factory=lambda: np.zeros(6, dtype=np.int64))
     theta: np.ndarray = field(default_factory=lambda: np.zeros(6))
@@ -180,14 +184,14 @@ class StateEstimator:
         self._identity6 = np.eye(6)
         z = np.zeros(6)
         _track(z, z.copy(), z.copy(), z.copy(), z.copy(), 1e-3, 1.0, 1.0)   # compiled here, not in the first tick
-        self._initial_pose = design.home if initial_pose is None else initial_pose
+        self._initial_pose = design.home if initial_pose is None else as_pose(initial_pose, "initial_pose")
         self._res = 2.0 * math.pi / design.motor.encoder_counts
         self.reset()
 
     def reset(self) -> None:
         """Forget the rates and the previous pose (the next update starts again)."""
         self._started = False
-        self.state.pose = self._initial_pose
+        self.state.pose = self._initial_pose.copy()        # the tick replaces it; never the kept one
         self.state.theta_dot[:] = 0.0
         self.state.twist[:] = 0.0
         self._disturbance = np.zeros(6)

@@ -53,6 +53,7 @@ import numpy as np
 import pinocchio as pin
 
 from controllers import trajectory as tr
+from controllers.base import Fault
 from controllers.observer import MomentumObserver
 from controllers.rcc import Compliance, RCCController
 from controllers.runner import RunLog, RunRecorder
@@ -142,7 +143,7 @@ class DemoResult:
     qp_rate: int
     drive_saturation: int
     stop_ticks: int
-    fault: str | None
+    fault: Fault | None
     link: dict
     worker: dict
     peak_contact_force: float

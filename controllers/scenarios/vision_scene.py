@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from controllers.base import Fault
 from controllers.state import StateEstimator
 from controllers.trajectory import minimum_jerk
 from controllers.vision_guided import VisionGuidedController
@@ -237,7 +238,7 @@ class TrackingRun:
     base_stop: float
     counters: dict = field(default_factory=dict)
     worker_stats: dict = field(default_factory=dict)
-    fault: str | None = None
+    fault: Fault | None = None
 
     @property
     def error_norm(self) -> np.ndarray:
