@@ -246,6 +246,28 @@ def test_realistic_noise_model_drops_the_crank_distal_trade_offs(nominal, built,
     assert max(np.linalg.norm(p.translation - t.translation) for p, t in zip(before, truth)) > 0.5e-3
 
 
+def test_a_camera_prior_pins_the_base_frame(nominal, built, selection):
+    """The base frame is seen only through the legs: with ideal data the home pose in it is off by what the
+    dropped directions hold (a few tenths of a mm); the camera's place in the base known independently (a
+    marker on the base) removes most of it."""
+    cam = true_camera(nominal)
+    meas = ideal_measurements(built, cam, selection.theta, selection.poses)
+    free = identify(nominal, selection.theta, meas, frames=5, guesses=selection.poses)
+    pinned = identify(nominal, selection.theta, meas, frames=5, guesses=selection.poses,
+                      camera_prior=(cam, 5e-5, math.radians(0.02)))
+
+    def home_error(idf):
+        return np.linalg.norm(idf.design().home.translation - built.home.translation)
+
+    assert pinned.n_kept > free.n_kept
+    assert home_error(pinned) < 0.1e-3 and home_error(free) > 3 * home_error(pinned)
+    assert np.linalg.norm(pinned.camera.actInv(cam).translation) < 0.01e-3
+    sd_free, sd_pinned = free.platform_pose_std()[0], pinned.platform_pose_std()[0]
+    assert sd_pinned.max() < 0.6 * sd_free.max()
+    with pytest.raises(u.InvalidInput, match=r"camera_prior must be \(pose, sigma_position, sigma_rotation\)"):
+        identify(nominal, selection.theta, meas, camera_prior=(cam, 1e-4))
+
+
 def noisy(meas, rng, sp=0.1e-3, sr=math.radians(0.1)):
     return [pin.SE3(m.rotation @ pin.exp3(rng.normal(size=3) * sr), m.translation + rng.normal(size=3) * sp)
             for m in meas]

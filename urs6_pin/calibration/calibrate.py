@@ -169,6 +169,7 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
               progress: bool | None = True, n_poses: int = 60, n_holdout: int = 10, frame_period: float = 1 / 30,
               speed: float = 0.5, gravity=GRAVITY_DOWN, noise: NoiseModel | None = None,
               max_count_change: int = 2, max_normalised_rms: float = 3.0, name: str | None = None,
+              camera_prior=None,
               candidate_options: dict | None = None, identify_options: dict | None = None,
               motion_options: dict | None = None) -> CalibrationResult:
     """Calibrate ``robot`` (its encoders reading ``design``'s theta) with the camera behind ``measure``
@@ -182,7 +183,10 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
     joint moves at ``speed`` rad/s with gravity ``gravity`` in the base frame, ``motion_options`` passed on);
     ``noise``: the assumed :class:`NoiseModel` (default 0.4 mm, 0.35 deg per image and the design's
     encoders); ``identify_options`` for :func:`~urs6_pin.calibration.identification.identify`;
-    ``max_normalised_rms`` of the held-out poses; ``progress``: a bar over the poses (None: on a terminal).
+    ``max_normalised_rms`` of the held-out poses; ``progress``: a bar over the poses (None: on a terminal);
+    ``camera_prior``: ``(T_B_C, sigma_position, sigma_rotation)`` when the camera's place in the base frame is
+    known independently (a marker fixed to the base at a machined place, seen by the same camera): it pins the
+    base frame, which the platform's motion alone gives only to about 1 mm (the report's home pose sigma).
     Raises :class:`CalibrationError` naming what is wrong (the marker unseen, too few poses, a fit or a
     validation the data refuse), and the motion's own errors (MotionError) if a move fails."""
     if not isinstance(design, Design):
@@ -231,6 +235,10 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
                                "pose in the camera frame")
     T_B_P = forward_kinematics(design, c_home.theta, guess=home)
     camera0 = T_B_P * design.marker.pose * c_home.measurement.inverse()
+    id_opts = dict(identify_options or {})
+    if camera_prior is not None:
+        id_opts["camera_prior"] = camera_prior
+        camera0 = as_pose(tuple(camera_prior)[0], "camera_prior pose")
 
     # 2. the poses
     if poses is None:
@@ -262,14 +270,14 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
     usable = [c for c in fit if c.usable]
     unseen = sum(c.measurement is None for c in captures)
     moved = sum(c.moved for c in captures)
-    if len(usable) < (identify_options or {}).get("min_poses", 20):
+    if len(usable) < id_opts.get("min_poses", 20):
         raise CalibrationError(f"the marker was measured at only {len(usable)} of {len(fit)} identification poses "
                                f"({unseen} poses without a detection, {moved} with the robot moving during the "
                                "capture): check the camera sees the marker across the workspace, or choose poses "
                                "it sees (candidate_options max_facing / max_view)")
     ident = identify(design, np.array([c.theta for c in usable]), [c.measurement for c in usable],
                      frames=np.array([c.seen for c in usable]), camera=camera0, guesses=[c.pose for c in usable],
-                     noise=noise, **(identify_options or {}))
+                     noise=noise, **id_opts)
 
     # 5. held-out validation
     hold_ok = [c for c in hold if c.usable]

@@ -230,11 +230,12 @@ def _platform_guesses(design: Design, theta: np.ndarray, guesses):
 class _Problem:
     """The whitened residuals and their Jacobian on a subspace ``x = x_ref + S B z`` (warm DKP)."""
 
-    def __init__(self, layout, theta, R_meas, t_meas, W, R0, p0, x_ref, basis, rows):
+    def __init__(self, layout, theta, R_meas, t_meas, W, R0, p0, x_ref, basis, rows, prior=None):
         self.layout, self.theta, self.R_meas, self.t_meas, self.W = layout, theta, R_meas, t_meas, W
         self.R, self.p = R0.copy(), p0.copy()
         self.x_ref, self.SB = x_ref, layout.scales[:, None] * basis
         self.rows = rows
+        self.prior = np.zeros((0, N_PARAMETERS)) if prior is None else prior    # rows P: residuals P x
         self._z, self._r, self._J = None, None, None
 
     def x_of(self, z):
@@ -247,16 +248,21 @@ class _Problem:
         rows = self.rows
         pr = predict(self.layout, x, self.theta[rows], self.R[rows], self.p[rows], jacobian=True)
         n = rows.size
+        m = 6 * n + len(self.prior)
         if not pr.ok.all():
-            self._z, self._r, self._J = z.copy(), np.full(6 * n, np.inf), np.zeros((6 * n, z.size))
+            self._z, self._r, self._J = z.copy(), np.full(m, np.inf), np.zeros((m, z.size))
             return self._r, self._J
         self.R[rows], self.p[rows] = pr.R, pr.p
         e, de, _ = pose_errors(pr, self.R_meas[rows], self.t_meas[rows], jacobian=True)
         W = self.W[rows]
-        r = np.einsum("nij,nj->ni", W, e).ravel()
-        J = (W @ de).reshape(6 * n, -1) @ self.SB
+        r = np.concatenate([np.einsum("nij,nj->ni", W, e).ravel(), self.prior @ x])
+        J = np.vstack([(W @ de).reshape(6 * n, -1), self.prior]) @ self.SB
         self._z, self._r, self._J = z.copy(), r, J
         return r, J
+
+    def data_residuals(self, z):
+        """The whitened measurement residuals (n, 6), the priors' rows left out."""
+        return self.evaluate(z)[0][:6 * self.rows.size].reshape(-1, 6)
 
     def fun(self, z):
         return self.evaluate(z)[0]
@@ -297,6 +303,39 @@ def _svd(J: np.ndarray):
     w, V = np.linalg.eigh(J.T @ J)
     order = np.argsort(w)[::-1]
     return np.sqrt(np.maximum(w[order], 0.0)), V[:, order].T
+
+
+def _pose_prior(prior, name: str, *, with_pose: bool):
+    """``(pose, sigma_p, sigma_r)`` or ``(sigma_p, sigma_r)`` checked: positive sigmas (m, rad)."""
+    try:
+        items = tuple(prior)
+    except TypeError:
+        items = ()
+    if len(items) != (3 if with_pose else 2):
+        form = "(pose, sigma_position, sigma_rotation)" if with_pose else "(sigma_position, sigma_rotation)"
+        raise InvalidInput(f"{name} must be {form}, got {prior!r}")
+    sig = items[-2:]
+    for v, what in zip(sig, ("sigma_position", "sigma_rotation")):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise InvalidInput(f"{name}: {what} must be a positive number (m or rad), got {v!r}")
+    if with_pose:
+        return as_pose(items[0], f"{name} pose"), float(sig[0]), float(sig[1])
+    return float(sig[0]), float(sig[1])
+
+
+def _prior_rows(priors: dict) -> np.ndarray:
+    """The rows (k, 78) of the pose priors: ``{"camera": (sigma_p, sigma_r), "marker": (...)}`` on the
+    parameters' camera and marker blocks, which are zero at the prior poses (the layout's references)."""
+    rows = []
+    for name, start in (("camera", 66), ("marker", 72)):
+        if priors.get(name) is None:
+            continue
+        sp, sr = priors[name]
+        P = np.zeros((6, N_PARAMETERS))
+        P[0:3, start:start + 3] = np.eye(3) / sp
+        P[3:6, start + 3:start + 6] = np.eye(3) / sr
+        rows.append(P)
+    return np.vstack(rows) if rows else np.zeros((0, N_PARAMETERS))
 
 
 def _robust_scale(r6: np.ndarray) -> float:
@@ -374,10 +413,11 @@ class _Fit:
     z: np.ndarray
     scale: float
     converged: bool
+    prior: np.ndarray
 
 
 def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera, *, loss, f_scale, threshold,
-              max_nfev, scales, max_passes, previous: _Fit | None = None) -> _Fit:
+              max_nfev, scales, max_passes, priors, previous: _Fit | None = None) -> _Fit:
     """Steps 1-4 of :func:`identify` on the poses ``rows``: the camera's first estimate, the whitening, the
     "before" fit, the kept directions (SVD there), the robust fit with the loss's scale coming down to
     ``f_scale``.  The whitening and the platform poses are for every pose (the rejected ones too).
@@ -385,7 +425,8 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
     if previous is not None and np.array_equal(previous.rows, rows):
         layout, W, x_before, basis, k_keep = previous.layout, previous.W, previous.x_before, previous.basis, \
             previous.k_keep
-        prob = _Problem(layout, theta, R_meas, t_meas, W, previous.R, previous.p, x_before, basis, rows)
+        prob = _Problem(layout, theta, R_meas, t_meas, W, previous.R, previous.p, x_before, basis, rows,
+                        previous.prior)
         return _robust_passes(prob, layout, W, x_before, basis, k_keep, rows, previous.z, previous.scale, 0,
                               loss=loss, f_scale=f_scale, max_nfev=max_nfev, max_passes=max_passes)
     # 1. first camera estimate: T_B_C = T_B_P T_P_M T_C_M^-1 at every pose, robust mean
@@ -394,6 +435,7 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
         camera = _robust_mean_pose([pin.SE3(R0[k], p0[k]) * T_P_M * pin.SE3(R_meas[k], t_meas[k]).inverse()
                                     for k in rows])
     layout = ParameterLayout(design, camera, scales=scales)
+    prior = _prior_rows(priors)
     x0 = np.zeros(N_PARAMETERS)
     pr0 = predict(layout, x0, theta, R0, p0, jacobian=True)
     if not pr0.ok.all():
@@ -402,8 +444,8 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
     R0, p0 = pr0.R, pr0.p
     W = noise.whitening(pr0.dM_dtheta, frames)
     # 2. before: nominal geometry, camera and marker fitted
-    before = _Problem(layout, theta, R_meas, t_meas, W, R0, p0, x0, np.eye(N_PARAMETERS)[:, 66:78], rows)
-    scale = _robust_scale(before.fun(np.zeros(12)).reshape(-1, 6))
+    before = _Problem(layout, theta, R_meas, t_meas, W, R0, p0, x0, np.eye(N_PARAMETERS)[:, 66:78], rows, prior)
+    scale = _robust_scale(before.data_residuals(np.zeros(12)))
     sol_b = _solve(before, 12, loss, f_scale * min(max(1.0, scale), 1e12), max_nfev, tol=1e-8)
     nfev = int(sol_b.nfev)
     x_before = before.x_of(sol_b.x)
@@ -412,7 +454,7 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
     basis_g = layout.gauge_free_basis()
     Jw, _, _ = _whitened_jacobian(layout, x_before, theta[rows], R_meas[rows], t_meas[rows], W[rows], Rb[rows],
                                   pb[rows])
-    sv0, Vt0 = _svd((Jw * layout.scales) @ basis_g)
+    sv0, Vt0 = _svd((np.vstack([Jw, prior]) * layout.scales) @ basis_g)
     if not sv0[0] > 0:
         raise CalibrationError("the measurements carry no information on the parameters (zero Jacobian)")
     keep = sv0 >= max(threshold, 1e-9 * sv0[0])
@@ -420,8 +462,8 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
     k_keep = int(keep.sum())
     # 4. the robust fit; the loss's scale follows the residuals down to f_scale (whitened units): far from the
     # solution nearly quadratic (Gauss-Newton steps), near it the outliers weigh linearly
-    scale = _robust_scale(before.fun(sol_b.x).reshape(-1, 6))
-    prob = _Problem(layout, theta, R_meas, t_meas, W, Rb, pb, x_before, basis, rows)
+    scale = _robust_scale(before.data_residuals(sol_b.x))
+    prob = _Problem(layout, theta, R_meas, t_meas, W, Rb, pb, x_before, basis, rows, prior)
     return _robust_passes(prob, layout, W, x_before, basis, k_keep, rows, np.zeros(k_keep), scale, nfev, loss=loss,
                           f_scale=f_scale, max_nfev=max_nfev, max_passes=max_passes)
 
@@ -438,13 +480,13 @@ def _robust_passes(prob, layout, W, x_before, basis, k_keep, rows, z, scale, nfe
         nfev += int(sol.nfev)
         z = sol.x
         converged = sol.status > 0
-        scale = _robust_scale(prob.fun(z).reshape(-1, 6))
+        scale = _robust_scale(prob.data_residuals(z))
         if fs <= 1.05 * f_scale * max(1.0, scale):
             break
     else:
         converged = False
     return _Fit(layout, W, x_before, prob.x_of(z), basis, k_keep, prob.R.copy(), prob.p.copy(), nfev, rows, z, scale,
-                converged)
+                converged, prob.prior)
 
 
 # ---------------------------------------------------------------------------------------------- identify
@@ -452,7 +494,8 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
              noise: NoiseModel | None = None, threshold: float = DEFAULT_THRESHOLD, loss: str = "soft_l1",
              f_scale: float = 3.0, min_poses: int = 20, max_outlier_fraction: float = 0.25,
              max_normalised_rms: float = 3.0, max_sigmas: float = MAX_SIGMAS, max_nfev: int = 100,
-             scales: dict | None = None, max_passes: int = 4) -> Identification:
+             scales: dict | None = None, max_passes: int = 4, camera_prior=None,
+             marker_prior=None) -> Identification:
     """Identify the geometry, the camera and the marker from ``measured`` marker poses (N pin.SE3 or 4x4,
     camera frame, m) at the homed robot's motor angles ``theta`` (N, 6), rad (module docstring).
 
@@ -462,8 +505,16 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
     image, the design's encoder counts); ``threshold``: see step 3; ``loss``, ``f_scale``: as in
     ``least_squares`` (whitened units); ``min_poses``, ``max_outlier_fraction``, ``max_normalised_rms``,
     ``max_sigmas`` (default :data:`MAX_SIGMAS`): the refusals
-    of step 6; ``scales``: overrides of the parameters' scales.  Raises :class:`CalibrationError` naming what is
-    wrong, :class:`InvalidInput` for malformed arguments."""
+    of step 6; ``scales``: overrides of the parameters' scales.
+
+    Pose priors, for what the camera cannot tell from the platform's motion (the base frame is seen only
+    through the legs, and the platform frame through six ball centres 23 mm from P): ``camera_prior``
+    ``(T_B_C, sigma_position, sigma_rotation)``, the camera in the base frame known independently (e.g. from
+    a marker fixed to the base, machined at a known place), m and rad; ``marker_prior`` ``(sigma_position,
+    sigma_rotation)``, the marker known to sit at the design's ``marker.pose`` to within these.  Each adds six
+    residuals ``(its block of x) / sigma``.
+
+    Raises :class:`CalibrationError` naming what is wrong, :class:`InvalidInput` for malformed arguments."""
     t_start = time.perf_counter()
     if not isinstance(design, Design):
         raise InvalidInput(f"design must be a urs6_pin Design, got {type(design).__name__}")
@@ -484,10 +535,16 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
     t_meas = np.array([m.translation for m in meas])
     R0, p0 = _platform_guesses(design, theta, guesses)
 
+    priors = {}
+    if camera_prior is not None:
+        camera, sp, sr = _pose_prior(camera_prior, "camera_prior", with_pose=True)
+        priors["camera"] = (sp, sr)
+    if marker_prior is not None:
+        priors["marker"] = _pose_prior(marker_prior, "marker_prior", with_pose=False)
     if camera is not None:
         camera = as_pose(camera, "camera")
     fit_kw = dict(loss=loss, f_scale=f_scale, threshold=threshold, max_nfev=max_nfev, scales=scales,
-                  max_passes=max_passes)
+                  max_passes=max_passes, priors=priors)
 
     # the whole fit on the inliers (rows), again from the start each time they change, so that the result is
     # that of the inliers alone, whatever was rejected on the way
@@ -548,9 +605,9 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
     _check_changes(layout, x_hat, max_sigmas)
 
     # 7. statistics at the solution
-    Jz_hat = (Jw_hat * layout.scales) @ basis_g
+    Jz_hat = (np.vstack([Jw_hat, fit.prior]) * layout.scales) @ basis_g
     sv, Vt = _svd(Jz_hat)
-    Jk = (Jw_hat * layout.scales) @ basis
+    Jk = (np.vstack([Jw_hat, fit.prior]) * layout.scales) @ basis
     cov_z = np.linalg.inv(Jk.T @ Jk) * max(1.0, variance_factor)
     SB = layout.scales[:, None] * basis
     cov = SB @ cov_z @ SB.T
