@@ -480,3 +480,30 @@ def test_calibrate_refuses_what_measure_returns_when_it_is_not_a_pose(nominal, b
     robot = KinematicRobot(built, np.random.default_rng(0))
     with pytest.raises(CalibrationError, match=r"not a marker pose"):
         cal.calibrate(robot, nominal, lambda: np.full((4, 4), np.nan), move_to=robot.move_to, progress=False)
+
+
+def test_results_keep_their_own_copies(nominal, built, selection):
+    """What the poses, an identification and a capture hand out are copies: changing them changes nothing."""
+    p0 = selection.poses[0].translation.copy()
+    selection.poses[0].translation[0] += 1.0
+    assert np.array_equal(selection.poses[0].translation, p0)
+    with pytest.raises(ValueError):
+        selection.theta[0, 0] = 1.0
+    with pytest.raises(AttributeError):
+        selection.order = ()
+    _, i, pose, th = next(selection.visits())
+    pose.translation[0] += 1.0
+    th[0] += 1.0
+    assert np.array_equal(next(selection.visits())[2].translation, selection.poses[i].translation)
+    cam = true_camera(nominal)
+    meas = ideal_measurements(built, cam, selection.theta, selection.poses)
+    idf = identify(nominal, selection.theta, meas, guesses=selection.poses, noise=EXACT)
+    c = idf.camera
+    c.translation[0] += 1.0
+    assert np.abs(idf.camera.translation - cam.translation).max() < 1e-6
+    with pytest.raises(ValueError):
+        idf.x[0] = 1.0
+    cap = cal.Capture("fit", 0, np.zeros(6), np.zeros(6), meas[0], 1, 1, np.zeros((1, 6)), False, selection.poses[0])
+    m = cap.measurement
+    m.translation[0] += 1.0
+    assert np.array_equal(cap.measurement.translation, meas[0].translation)

@@ -50,7 +50,7 @@ from urs6_pin.calibration.report import CalibrationReport, build_report
 from urs6_pin.conventions import GRAVITY_DOWN
 from urs6_pin.dynamics.feedforward import Feedforward
 from urs6_pin.exceptions import CalibrationError, DesignError, InvalidInput
-from urs6_pin.inputs import as_pose
+from urs6_pin.inputs import PoseField, as_pose
 from urs6_pin.model.design import Design
 from urs6_pin.model.design_writer import write_design
 from urs6_pin.model.kinematics import forward_kinematics, inverse_kinematics
@@ -71,12 +71,18 @@ class Capture:
     index: int
     target: np.ndarray
     theta: np.ndarray
-    measurement: pin.SE3 | None
+    measurement: pin.SE3 | None = PoseField(optional=True)       # kept and handed out as copies
     seen: int
     frames: int
     deviations: np.ndarray
     moved: bool
-    pose: pin.SE3
+    pose: pin.SE3 = PoseField()
+
+    def __post_init__(self):
+        for name in ("target", "theta", "deviations"):
+            a = np.array(getattr(self, name), dtype=float)
+            a.setflags(write=False)
+            object.__setattr__(self, name, a)
 
     @property
     def usable(self) -> bool:
@@ -134,6 +140,13 @@ class CalibrationResult:
     poses: CalibrationPoses
     captures: tuple
     zero: np.ndarray | None
+
+    def __post_init__(self):
+        object.__setattr__(self, "captures", tuple(self.captures))
+        if self.zero is not None:
+            z = np.array(self.zero, dtype=np.int64)
+            z.setflags(write=False)
+            object.__setattr__(self, "zero", z)
 
     @property
     def camera(self) -> pin.SE3:
@@ -221,7 +234,7 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
         last_pose[0] = pose
         th, m, seen, dev, moved = capture(robot, measure, int(frames), lambda: hold(target), frame_period,
                                           max_count_change)
-        c = Capture(kind, index, np.array(target, dtype=float), th, m, seen, int(frames), dev, moved, pin.SE3(pose))
+        c = Capture(kind, index, target, th, m, seen, int(frames), dev, moved, pose)
         captures.append(c)
         return c
 
@@ -250,7 +263,7 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
         th_fit = np.array([inverse_kinematics(design, p) for p in fit]).reshape(-1, 6)
         th_hold = np.array([inverse_kinematics(design, p) for p in hold]).reshape(-1, 6)
         order = tuple([("fit", i) for i in range(len(fit))] + [("holdout", j) for j in range(len(hold))])
-        poses = CalibrationPoses(tuple(fit), th_fit, tuple(hold), th_hold, order, math.nan, math.nan, len(fit))
+        poses = CalibrationPoses(fit, th_fit, hold, th_hold, order, math.nan, math.nan, len(fit))
 
     # 3. the visits
     bar = tqdm(total=len(poses.order), desc="calibration poses", unit="pose", leave=False,

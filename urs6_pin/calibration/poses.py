@@ -44,16 +44,27 @@ __all__ = ["Candidates", "CalibrationPoses", "candidate_poses", "select_poses", 
            "information_gain"]
 
 
+def _frozen(a) -> np.ndarray:
+    b = np.array(a, dtype=float)
+    b.setflags(write=False)
+    return b
+
+
 @dataclass(frozen=True, eq=False)
 class Candidates:
     """Feasible candidate poses: rotations ``R`` (M, 3, 3), positions ``p`` (M, 3) (platform in the base
-    frame), nominal motor angles ``theta`` (M, 6) rad; ``drawn`` how many were drawn, ``rejected`` a dict
-    reason -> count."""
+    frame), nominal motor angles ``theta`` (M, 6) rad (read-only arrays); ``drawn`` how many were drawn,
+    ``rejected`` a dict reason -> count."""
     R: np.ndarray
     p: np.ndarray
     theta: np.ndarray
     drawn: int
     rejected: dict
+
+    def __post_init__(self):
+        for name in ("R", "p", "theta"):
+            object.__setattr__(self, name, _frozen(getattr(self, name)))
+        object.__setattr__(self, "rejected", dict(self.rejected))
 
     def __len__(self) -> int:
         return len(self.p)
@@ -62,29 +73,50 @@ class Candidates:
         return pin.SE3(self.R[k].copy(), self.p[k].copy())
 
 
-@dataclass(frozen=True, eq=False)
 class CalibrationPoses:
-    """The chosen poses.  ``poses`` / ``theta`` (N, 6): the identification poses; ``holdout`` /
-    ``holdout_theta``: the validation poses; ``order``: the visiting order, a list of ``("fit", i)`` and
+    """The chosen poses.  ``poses`` / ``theta`` (N, 6): the identification poses (platform in the base frame,
+    each read a tuple of new ``pin.SE3``) and their nominal motor angles (rad, read-only); ``holdout`` /
+    ``holdout_theta``: the validation poses; ``order``: the visiting order, a tuple of ``("fit", i)`` and
     ``("holdout", j)``; ``log_det`` and ``sigma_min``: the observability of the identification set (the
     information matrix with the unit prior, and the smallest singular value of the scaled, gauge-reduced,
-    whitened Jacobian without it); ``candidates``: how many feasible candidates there were."""
-    poses: tuple
-    theta: np.ndarray
-    holdout: tuple
-    holdout_theta: np.ndarray
-    order: tuple
-    log_det: float
-    sigma_min: float
-    candidates: int
+    whitened Jacobian without it; NaN for poses given by hand); ``candidates``: how many feasible candidates
+    there were."""
+
+    def __init__(self, poses, theta, holdout, holdout_theta, order, log_det: float, sigma_min: float,
+                 candidates: int):
+        fit = [as_pose(q, "poses") for q in poses]
+        hold = [as_pose(q, "holdout") for q in holdout]
+        self._R = _frozen(np.array([q.rotation for q in fit]).reshape(-1, 3, 3))
+        self._p = _frozen(np.array([q.translation for q in fit]).reshape(-1, 3))
+        self._hR = _frozen(np.array([q.rotation for q in hold]).reshape(-1, 3, 3))
+        self._hp = _frozen(np.array([q.translation for q in hold]).reshape(-1, 3))
+        self.theta = _frozen(np.asarray(theta, dtype=float).reshape(-1, 6))
+        self.holdout_theta = _frozen(np.asarray(holdout_theta, dtype=float).reshape(-1, 6))
+        if len(self.theta) != len(fit) or len(self.holdout_theta) != len(hold):
+            raise InvalidInput("CalibrationPoses: one row of motor angles per pose")
+        self.order = tuple((str(k), int(i)) for k, i in order)
+        self.log_det, self.sigma_min, self.candidates = float(log_det), float(sigma_min), int(candidates)
+
+    def __setattr__(self, name, value):
+        if name in self.__dict__:
+            raise AttributeError(f"CalibrationPoses.{name} is read-only")
+        object.__setattr__(self, name, value)
+
+    @property
+    def poses(self) -> tuple:
+        return tuple(pin.SE3(R.copy(), p.copy()) for R, p in zip(self._R, self._p))
+
+    @property
+    def holdout(self) -> tuple:
+        return tuple(pin.SE3(R.copy(), p.copy()) for R, p in zip(self._hR, self._hp))
 
     def visits(self):
-        """``(kind, index, pose, theta)`` in the visiting order (poses as new ``pin.SE3``)."""
+        """``(kind, index, pose, theta)`` in the visiting order (poses as new ``pin.SE3``, theta copies)."""
         for kind, i in self.order:
             if kind == "fit":
-                yield kind, i, pin.SE3(self.poses[i]), self.theta[i].copy()
+                yield kind, i, pin.SE3(self._R[i].copy(), self._p[i].copy()), self.theta[i].copy()
             else:
-                yield kind, i, pin.SE3(self.holdout[i]), self.holdout_theta[i].copy()
+                yield kind, i, pin.SE3(self._hR[i].copy(), self._hp[i].copy()), self.holdout_theta[i].copy()
 
 
 def _facing_and_view(camera: pin.SE3, R: np.ndarray, p: np.ndarray, marker: pin.SE3):
