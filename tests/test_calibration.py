@@ -491,10 +491,11 @@ def test_results_keep_their_own_copies(nominal, built, selection):
         selection.theta[0, 0] = 1.0
     with pytest.raises(AttributeError):
         selection.order = ()
-    _, i, pose, th = next(selection.visits())
+    kind, i, pose, th = next(selection.visits())
     pose.translation[0] += 1.0
     th[0] += 1.0
-    assert np.array_equal(next(selection.visits())[2].translation, selection.poses[i].translation)
+    kept = (selection.poses if kind == "fit" else selection.holdout)[i]
+    assert np.array_equal(next(selection.visits())[2].translation, kept.translation)
     cam = true_camera(nominal)
     meas = ideal_measurements(built, cam, selection.theta, selection.poses)
     idf = identify(nominal, selection.theta, meas, guesses=selection.poses, noise=EXACT)
