@@ -180,7 +180,7 @@ def _holdout_errors(ident: Identification, theta, meas, guesses, before: bool) -
 
 def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None, frames: int = 5, move_to=None,
               progress: bool | None = True, n_poses: int = 60, n_holdout: int = 10, frame_period: float = 1 / 30,
-              speed: float = 0.5, gravity=GRAVITY_DOWN, noise: NoiseModel | None = None,
+              speed: float = 0.5, gravity=None, noise: NoiseModel | None = None,
               max_count_change: int = 2, max_normalised_rms: float = 3.0, name: str | None = None,
               camera_prior=None,
               candidate_options: dict | None = None, identify_options: dict | None = None,
@@ -212,6 +212,9 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
     t_robot0 = robot.time
     last_pose = [design.home]
     if move_to is None:
+        if gravity is None:
+            gravity = getattr(robot, "gravity", None)
+            gravity = GRAVITY_DOWN if gravity is None else np.array(gravity, dtype=float)
         ff = Feedforward(design, gravity=gravity)
         opts = dict(motion_options or {})
 
