@@ -46,6 +46,9 @@ def homed_angles(counts, zero, counts_per_turn: int) -> np.ndarray:
     return counts_to_angles(np.asarray(counts, dtype=np.int64) - zero, counts_per_turn)
 
 
+_HOMED_OWN = ("_robot", "_zero")      # what a HomedRobot keeps itself; everything else is its robot's
+
+
 class HomedRobot(Robot):
     """``robot`` seen through its zero counts ``zero`` (6,) (from :func:`urs6_pin.calibration.home`): its
     encoders read ``robot.read_encoders() - zero``, the counts of the design's theta, zeroed at home.
@@ -54,7 +57,6 @@ class HomedRobot(Robot):
     ``external_wrench``, ``at_stop``, ...), so a controller, a run log or a scene that uses a simulator's
     extras works on it unchanged.  ``robot`` and ``zero`` are read back as :attr:`robot` and :attr:`zero`."""
 
-    _OWN = ("_robot", "_zero")
 
     def __init__(self, robot: Robot, zero):
         if not all(hasattr(robot, m) for m in ("read_encoders", "command_currents", "advance", "dt",
@@ -99,12 +101,12 @@ class HomedRobot(Robot):
         self._robot.advance(dt)
 
     def __getattr__(self, name):
-        if name in HomedRobot._OWN:                  # not yet set (copy, pickle): no recursion
+        if name in _HOMED_OWN:                  # not yet set (copy, pickle): no recursion
             raise AttributeError(name)
         return getattr(self._robot, name)
 
     def __setattr__(self, name, value) -> None:
-        if name in HomedRobot._OWN or isinstance(getattr(type(self), name, None), property):
+        if name in _HOMED_OWN or isinstance(getattr(type(self), name, None), property):
             raise AttributeError(f"HomedRobot.{name} is read-only")
         setattr(self._robot, name, value)
 

@@ -172,22 +172,28 @@ class ClosedLoopModel:
     def _make_scratch(self) -> None:
         """This object's own ``data`` and closures (models with their Baumgarte
         gains, and their datas)."""
+        vars(self).update(self._new_scratch())
+
+    def _new_scratch(self) -> dict:
+        """A new ``data`` and new closures (models and datas) for this tree
+        model and frames, by attribute name."""
         m = self.model
-        self.data = m.createData()
+        s = {"data": m.createData()}
         # Pinocchio's calls take StdVec containers, which hold copies of what is appended;
         # the Python lists reference the StdVec's own elements (iterating a StdVec is slow)
-        self.constraint_models = pin.StdVec_RigidConstraintModel()
+        models = s["constraint_models"] = pin.StdVec_RigidConstraintModel()
         for tip, ball in zip(self.tip_frames, self.ball_frames):
             ft, fb = m.frames[tip], m.frames[ball]
-            self.constraint_models.append(pin.RigidConstraintModel(
+            models.append(pin.RigidConstraintModel(
                 pin.ContactType.CONTACT_3D, m, ft.parentJoint, ft.placement, fb.parentJoint, fb.placement,
                 pin.ReferenceFrame.LOCAL))
-        self.constraint_datas = pin.StdVec_RigidConstraintData()
+        datas = s["constraint_datas"] = pin.StdVec_RigidConstraintData()
         for k in range(N_LEGS):
-            self.constraint_datas.append(self.constraint_models[k].createData())
-        self.constraint_list = [self.constraint_models[k] for k in range(N_LEGS)]
-        self.constraint_data_list = [self.constraint_datas[k] for k in range(N_LEGS)]
-        self._closure_pairs = list(zip(self.constraint_list, self.constraint_data_list))
+            datas.append(models[k].createData())
+        s["constraint_list"] = [models[k] for k in range(N_LEGS)]
+        s["constraint_data_list"] = [datas[k] for k in range(N_LEGS)]
+        s["_closure_pairs"] = list(zip(s["constraint_list"], s["constraint_data_list"]))
+        return s
 
     def with_own_data(self) -> "ClosedLoopModel":
         """A ClosedLoopModel of the same design that shares this one's parsed
@@ -196,7 +202,7 @@ class ClosedLoopModel:
         Baumgarte gains are its own) and datas.  For an owner that keeps
         scratch between calls or changes the closures (the simulator)."""
         other = copy.copy(self)
-        other._make_scratch()
+        vars(other).update(self._new_scratch())        # the same tree model and frames: its own scratch
         return other
 
     def dynamics_model(self, gravity=GRAVITY_DOWN) -> pin.Model:
