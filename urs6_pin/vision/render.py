@@ -79,16 +79,6 @@ BLACK_LEVEL = 30.0
 WHITE_LEVEL = 220.0
 
 
-def marker_bits(dictionary: int, marker_id: int) -> np.ndarray:
-    """Cell colours (n + 2, n + 2) of an ArUco marker with its one-cell black border, row 0 at the top of the
-    printed marker: 1 white, 0 black.  ``dictionary`` is a cv2.aruco.DICT_* constant."""
-    d = cv2.aruco.getPredefinedDictionary(dictionary)
-    n = d.markerSize
-    if not 0 <= marker_id < len(d.bytesList):
-        raise InvalidInput(f"marker id {marker_id} is not in the dictionary (ids 0..{len(d.bytesList) - 1})")
-    return (cv2.aruco.generateImageMarker(d, int(marker_id), n + 2, borderBits=1) > 127).astype(np.uint8)
-
-
 def marker_target(marker_id: int = 0, marker_length: float = 0.04, plate_size: float = 0.072,
                   dictionary: int = cv2.aruco.DICT_4X4_50, texels_per_cell: int = 128,
                   black: float = BLACK_LEVEL, white: float = WHITE_LEVEL) -> PlanarTarget:
