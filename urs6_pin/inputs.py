@@ -38,8 +38,17 @@ import pinocchio as pin
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.rotations import ORTHONORMAL_TOL
 
-__all__ = ["as_float_array", "vector6", "angles6", "finite_number", "check_rotation_translation", "as_pose",
+__all__ = ["read_only_copy", "as_float_array", "vector6", "angles6", "finite_number", "check_rotation_translation", "as_pose",
            "read_pose", "PoseField", "ORTHONORMAL_TOL"]
+
+
+def read_only_copy(x) -> np.ndarray:
+    """A float array copy of ``x`` that cannot be written: what an immutable
+    object (the design, its leg constants, a value object) keeps and hands
+    out, so nobody changes it behind its back (the copy rule above)."""
+    y = np.array(x, dtype=float)
+    y.setflags(write=False)
+    return y
 
 
 def as_float_array(x, name: str, shape: tuple | None = None, what: str = "numbers") -> np.ndarray:

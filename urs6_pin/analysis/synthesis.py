@@ -62,6 +62,7 @@ from urs6_pin.analysis.workspace import (
 )
 from urs6_pin.collision.clearance import clearances
 from urs6_pin.exceptions import DesignError, InvalidInput, Urs6Error
+from urs6_pin.inputs import read_only_copy
 from urs6_pin.model.design import Design
 from urs6_pin.model.design_writer import write_design
 from urs6_pin.model.kinematics import dimensionless_jacobian
@@ -247,7 +248,7 @@ class Problem:
             reach.append(s.reach_margin >= 0)
         dl, reach = np.concatenate(dl), np.concatenate(reach)
         dl /= np.linalg.norm(dl, axis=-1, keepdims=True)
-        return d.replace(ball_axis=_frozen(socket_axes(dl[reach] if reach.any() else dl)))
+        return d.replace(ball_axis=read_only_copy(socket_axes(dl[reach] if reach.any() else dl)))
 
     def poses(self, d: Design, names=("home", "orient")):
         """Rotations (N, 3, 3) and positions (N, 3), base frame, of the named sample sets for design ``d``."""
@@ -312,12 +313,6 @@ def socket_axes(directions: np.ndarray, iterations: int = 50) -> np.ndarray:
         ax = ax + (far - ax) / (k + 2)
         ax /= np.linalg.norm(ax, axis=1, keepdims=True)
     return ax
-
-
-def _frozen(x):
-    y = np.array(x, dtype=float)
-    y.setflags(write=False)
-    return y
 
 
 def _criteria(d: Design, R, P, *, need_force: bool, need_clearance: bool) -> dict:

@@ -34,7 +34,7 @@ from urs6_pin.calibration.parameters import ParameterLayout
 from urs6_pin.calibration.prediction import predict
 from urs6_pin.collision.clearance import smallest_clearance
 from urs6_pin.exceptions import InvalidInput
-from urs6_pin.inputs import as_pose
+from urs6_pin.inputs import as_pose, read_only_copy
 from urs6_pin.model.design import Design
 from urs6_pin.model.kinematics import inverse_kinematics_batch
 from urs6_pin.model.legs import elbow_points, ikp_coefficients, stretch_margin
@@ -42,12 +42,6 @@ from urs6_pin.rotations import tilt_torsion_to_rotation
 
 __all__ = ["Candidates", "CalibrationPoses", "candidate_poses", "select_poses", "visiting_order",
            "information_gain"]
-
-
-def _frozen(a) -> np.ndarray:
-    b = np.array(a, dtype=float)
-    b.setflags(write=False)
-    return b
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,7 +57,7 @@ class Candidates:
 
     def __post_init__(self):
         for name in ("R", "p", "theta"):
-            object.__setattr__(self, name, _frozen(getattr(self, name)))
+            object.__setattr__(self, name, read_only_copy(getattr(self, name)))
         object.__setattr__(self, "rejected", dict(self.rejected))
 
     def __len__(self) -> int:
@@ -86,12 +80,12 @@ class CalibrationPoses:
                  candidates: int):
         fit = [as_pose(q, "poses") for q in poses]
         hold = [as_pose(q, "holdout") for q in holdout]
-        self._R = _frozen(np.array([q.rotation for q in fit]).reshape(-1, 3, 3))
-        self._p = _frozen(np.array([q.translation for q in fit]).reshape(-1, 3))
-        self._hR = _frozen(np.array([q.rotation for q in hold]).reshape(-1, 3, 3))
-        self._hp = _frozen(np.array([q.translation for q in hold]).reshape(-1, 3))
-        self.theta = _frozen(np.asarray(theta, dtype=float).reshape(-1, 6))
-        self.holdout_theta = _frozen(np.asarray(holdout_theta, dtype=float).reshape(-1, 6))
+        self._R = read_only_copy(np.array([q.rotation for q in fit]).reshape(-1, 3, 3))
+        self._p = read_only_copy(np.array([q.translation for q in fit]).reshape(-1, 3))
+        self._hR = read_only_copy(np.array([q.rotation for q in hold]).reshape(-1, 3, 3))
+        self._hp = read_only_copy(np.array([q.translation for q in hold]).reshape(-1, 3))
+        self.theta = read_only_copy(np.asarray(theta, dtype=float).reshape(-1, 6))
+        self.holdout_theta = read_only_copy(np.asarray(holdout_theta, dtype=float).reshape(-1, 6))
         if len(self.theta) != len(fit) or len(self.holdout_theta) != len(hold):
             raise InvalidInput("CalibrationPoses: one row of motor angles per pose")
         self.order = tuple((str(k), int(i)) for k, i in order)

@@ -39,7 +39,7 @@ import yaml
 
 from urs6_pin.conventions import N_LEGS, leg_label
 from urs6_pin.exceptions import DesignError
-from urs6_pin.inputs import PoseField
+from urs6_pin.inputs import PoseField, read_only_copy
 from urs6_pin.model.legs import LegConstants, ikp_coefficients, leg_branch_angles, leg_constants
 
 __all__ = ["Design", "LinkInertia", "MotorData", "DriveData", "Limits", "CollisionShapes", "MarkerPlate",
@@ -105,12 +105,6 @@ def _vector(x, where: str, n: int = 3) -> np.ndarray:
     if not isinstance(x, (list, tuple)) or len(x) != n:
         raise DesignError(where, f"expected a list of {n} numbers, got {x!r}")
     return np.array([_number(v, f"{where}[{k}]") for k, v in enumerate(x)])
-
-
-def _readonly(a: np.ndarray) -> np.ndarray:
-    a = np.array(a, dtype=float)
-    a.setflags(write=False)
-    return a
 
 
 def _own_arrays(obj) -> None:
@@ -307,7 +301,7 @@ class Design:
             with np.errstate(all="ignore"):
                 dl = (self.b0 - c) @ R
                 axes = dl / np.linalg.norm(dl, axis=1, keepdims=True)
-            object.__setattr__(self, "ball_axis", _readonly(axes))
+            object.__setattr__(self, "ball_axis", read_only_copy(axes))
         with np.errstate(all="ignore"):        # a degenerate geometry is reported by _validate
             legs = leg_constants(self.a, self.u, self.b0, self.h, self.c_platform, self.working_mode,
                                  home.rotation, home.translation)
@@ -405,7 +399,7 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
     el = np.radians(_vector(_get(lim, "elbow_deg", "limits"), "limits.elbow_deg", 2))
     cone = math.radians(_number(_get(lim, "ball_cone_half_angle_deg", "limits"),
                                 "limits.ball_cone_half_angle_deg", positive=True))
-    limits = Limits(theta=_readonly(th), spin=(sp[0], sp[1]),
+    limits = Limits(theta=read_only_copy(th), spin=(sp[0], sp[1]),
                     elbow=(el[0], el[1]), ball_cone=cone)
 
     _check_keys(_get(data, "links", ""), ("yoke", "proximal", "distal"), "links")
@@ -455,12 +449,12 @@ def design_from_dict(data: Any, source: str = "<memory>") -> Design:
 
     marker = _marker(data.get("marker", {}))
 
-    design = Design(name=name, a=_readonly(a), u=_readonly(u), b0=_readonly(b0), h=_readonly(h),
-                    c_platform=_readonly(c), home=home_pose, working_mode=np.array(wm, dtype=int),
+    design = Design(name=name, a=read_only_copy(a), u=read_only_copy(u), b0=read_only_copy(b0), h=read_only_copy(h),
+                    c_platform=read_only_copy(c), home=home_pose, working_mode=np.array(wm, dtype=int),
                     limits=limits, yoke=yoke, proximal=proximal, distal=distal, platform_mass=pm,
-                    platform_com=_readonly(pcom), platform_inertia=_readonly(pI), motor=motor,
+                    platform_com=read_only_copy(pcom), platform_inertia=read_only_copy(pI), motor=motor,
                     drive=drive, shapes=shapes, source=source,
-                    ball_axis=_readonly(np.array(axes)) if axes else None, marker=marker)
+                    ball_axis=read_only_copy(np.array(axes)) if axes else None, marker=marker)
     design.working_mode.setflags(write=False)
     _validate(design)
     return design

@@ -38,6 +38,7 @@ import numpy as np
 
 from urs6_pin.conventions import N_LEGS, leg_label
 from urs6_pin.exceptions import SingularConfiguration, UnreachablePose
+from urs6_pin.inputs import read_only_copy
 
 __all__ = ["LegConstants", "leg_constants", "ikp_coefficients", "ikp_root_terms", "ikp_root",
            "leg_branch_angles", "elbow_points", "leg_jacobian_rows", "check_serial_singularity",
@@ -46,12 +47,6 @@ __all__ = ["LegConstants", "leg_constants", "ikp_coefficients", "ikp_root_terms"
 SINGULAR_TOL = 1e-7
 """|K_ii| / (b_i h_i), and sigma_min of the dimensionless J, below which a
 configuration is refused as singular (:class:`SingularConfiguration`)."""
-
-
-def _frozen(x) -> np.ndarray:
-    y = np.array(x, dtype=float)
-    y.setflags(write=False)
-    return y
 
 
 @dataclass(frozen=True, eq=False)
@@ -122,13 +117,14 @@ def leg_constants(a, u, b0, h, c_platform, working_mode, home_rotation, home_tra
     with np.errstate(all="ignore"):
         sign = float(np.sign(np.linalg.det(J_home)))
     return LegConstants(
-        a=_frozen(a), u=_frozen(u), w=_frozen(w), v=_frozen(v), m=_frozen(m), blen=_frozen(blen),
-        h=_frozen(h), h2=_frozen(h ** 2), k0=_frozen(h ** 2 - blen ** 2), klm=_frozen(klm),
-        klm_flat=_frozen(klm_flat), base_b=_frozen(a + w), uxv=_frozen(np.cross(u, v)),
-        uxm=_frozen(np.cross(u, m)), elbow_map=_frozen(elbow_map), cp=_frozen(cp),
-        r_aug=_frozen(np.hstack([cp, np.ones((N_LEGS, 1))])),
-        mode_sign=_frozen(np.where(np.asarray(working_mode) == 0, 1.0, -1.0)),
-        norm_k=_frozen(blen * h), char_length=float(np.linalg.norm(cp, axis=1).mean()), home_det_sign=sign)
+        a=read_only_copy(a), u=read_only_copy(u), w=read_only_copy(w), v=read_only_copy(v), m=read_only_copy(m),
+        blen=read_only_copy(blen),
+        h=read_only_copy(h), h2=read_only_copy(h ** 2), k0=read_only_copy(h ** 2 - blen ** 2), klm=read_only_copy(klm),
+        klm_flat=read_only_copy(klm_flat), base_b=read_only_copy(a + w), uxv=read_only_copy(np.cross(u, v)),
+        uxm=read_only_copy(np.cross(u, m)), elbow_map=read_only_copy(elbow_map), cp=read_only_copy(cp),
+        r_aug=read_only_copy(np.hstack([cp, np.ones((N_LEGS, 1))])),
+        mode_sign=read_only_copy(np.where(np.asarray(working_mode) == 0, 1.0, -1.0)),
+        norm_k=read_only_copy(blen * h), char_length=float(np.linalg.norm(cp, axis=1).mean()), home_det_sign=sign)
 
 
 def ikp_coefficients(legs: LegConstants, c: np.ndarray):
