@@ -35,7 +35,7 @@ def run_twins(design, build, meddle):
         controller = build(design, given)
         if meddling:
             for M in given:                                      # what the caller passed in
-                M.setRandom()
+                nudge(M)
         sim = Simulator(design)
         motion = []
         for _ in range(TICKS):
@@ -49,9 +49,19 @@ def run_twins(design, build, meddle):
     return out
 
 
+def nudge(M: pin.SE3) -> None:
+    """Change M in place by a fixed few mm and about a degree: a change
+    any controller that saw it would act on, small enough that a controller
+    that does see it (the aliasing one) still has a reachable target.  Not
+    M.setRandom(): its seed is the process's, and a random target far out of
+    the workspace stops the DKP (a CI run failed on that)."""
+    M.translation = M.translation + np.array([0.003, -0.002, 0.004])
+    M.rotation = M.rotation @ pin.exp3(np.array([0.02, -0.01, 0.015]))
+
+
 def scramble(M):
     if isinstance(M, pin.SE3):
-        M.setRandom()
+        nudge(M)
 
 
 def test_the_default_compliance_centre_is_not_shared():
