@@ -120,7 +120,7 @@
     <child link="leg1_yoke"/>
     <origin xyz="0.129180816902 -0.099131402881 0" rpy="2.022035880609 -0.2750695273 -1.878881517058"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796326795" upper="1.570796326795" effort="2.5" velocity="20"/>
+    <limit lower="-0.907571211037" upper="1.570796326795" effort="2.5" velocity="20"/>
   </joint>
   <link name="leg1_yoke">
     <inertial>
@@ -233,7 +233,7 @@
     <child link="leg2_yoke"/>
     <origin xyz="0.129180816902 0.099131402881 0" rpy="1.119556772981 -0.2750695273 1.878881517058"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796326795" upper="1.570796326795" effort="2.5" velocity="20"/>
+    <limit lower="-0.907571211037" upper="1.570796326795" effort="2.5" velocity="20"/>
   </joint>
   <link name="leg2_yoke">
     <inertial>
@@ -346,7 +346,7 @@
     <child link="leg3_yoke"/>
     <origin xyz="0.021259904757 0.161439570559 0" rpy="2.022035880609 -0.2750695273 0.215513585335"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796326795" upper="1.570796326795" effort="2.5" velocity="20"/>
+    <limit lower="-0.907571211037" upper="1.570796326795" effort="2.5" velocity="20"/>
   </joint>
   <link name="leg3_yoke">
     <inertial>
@@ -459,7 +459,7 @@
     <child link="leg4_yoke"/>
     <origin xyz="-0.150440721658 0.062308167678 0" rpy="1.119556772981 -0.2750695273 -2.309908687728"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796326795" upper="1.570796326795" effort="2.5" velocity="20"/>
+    <limit lower="-0.907571211037" upper="1.570796326795" effort="2.5" velocity="20"/>
   </joint>
   <link name="leg4_yoke">
     <inertial>
@@ -572,7 +572,7 @@
     <child link="leg5_yoke"/>
     <origin xyz="-0.150440721658 -0.062308167678 0" rpy="2.022035880609 -0.2750695273 2.309908687728"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796326795" upper="1.570796326795" effort="2.5" velocity="20"/>
+    <limit lower="-0.907571211037" upper="1.570796326795" effort="2.5" velocity="20"/>
   </joint>
   <link name="leg5_yoke">
     <inertial>
@@ -685,7 +685,7 @@
     <child link="leg6_yoke"/>
     <origin xyz="0.021259904757 -0.161439570559 0" rpy="1.119556772981 -0.2750695273 -0.215513585335"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.570796326795" upper="1.570796326795" effort="2.5" velocity="20"/>
+    <limit lower="-0.907571211037" upper="1.570796326795" effort="2.5" velocity="20"/>
   </joint>
   <link name="leg6_yoke">
     <inertial>

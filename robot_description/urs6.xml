@@ -35,7 +35,7 @@
     </body>
     <!-- leg 1 -->
     <body name="leg1_yoke" pos="0.129180816902 -0.099131402881 0" quat="0.40423733499 0.436663209449 -0.720533805766 -0.356017490107">
-      <joint name="leg1_motor" type="hinge" axis="0 0 1" range="-1.570796326795 1.570796326795" armature="0.000506"/>
+      <joint name="leg1_motor" type="hinge" axis="0 0 1" range="-0.907571211037 1.570796326795" armature="0.000506"/>
       <inertial pos="0 0 0" mass="0.004" fullinertia="2e-7 2e-7 2e-7 0 0 0"/>
       <geom name="yoke1_motor_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0 -0.707106781187" rgba="0.55 0.56 0.6 1"/>
       <geom name="yoke1_spin_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0.707106781187 0" rgba="0.55 0.56 0.6 1"/>
@@ -53,7 +53,7 @@
     </body>
     <!-- leg 2 -->
     <body name="leg2_yoke" pos="0.129180816902 0.099131402881 0" quat="0.436663209449 0.40423733499 0.356017490107 0.720533805766">
-      <joint name="leg2_motor" type="hinge" axis="0 0 1" range="-1.570796326795 1.570796326795" armature="0.000506"/>
+      <joint name="leg2_motor" type="hinge" axis="0 0 1" range="-0.907571211037 1.570796326795" armature="0.000506"/>
       <inertial pos="0 0 0" mass="0.004" fullinertia="2e-7 2e-7 2e-7 0 0 0"/>
       <geom name="yoke2_motor_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0 -0.707106781187" rgba="0.55 0.56 0.6 1"/>
       <geom name="yoke2_spin_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0.707106781187 0" rgba="0.55 0.56 0.6 1"/>
@@ -71,7 +71,7 @@
     </body>
     <!-- leg 3 -->
     <body name="leg3_yoke" pos="0.021259904757 0.161439570559 0" quat="0.510438858119 0.842332184803 0.017894529398 0.172071056206">
-      <joint name="leg3_motor" type="hinge" axis="0 0 1" range="-1.570796326795 1.570796326795" armature="0.000506"/>
+      <joint name="leg3_motor" type="hinge" axis="0 0 1" range="-0.907571211037 1.570796326795" armature="0.000506"/>
       <inertial pos="0 0 0" mass="0.004" fullinertia="2e-7 2e-7 2e-7 0 0 0"/>
       <geom name="yoke3_motor_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0 -0.707106781187" rgba="0.55 0.56 0.6 1"/>
       <geom name="yoke3_spin_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0.707106781187 0" rgba="0.55 0.56 0.6 1"/>
@@ -89,7 +89,7 @@
     </body>
     <!-- leg 4 -->
     <body name="leg4_yoke" pos="-0.150440721658 0.062308167678 0" quat="0.405668975354 0.106201523129 -0.528088546313 -0.738428335164">
-      <joint name="leg4_motor" type="hinge" axis="0 0 1" range="-1.570796326795 1.570796326795" armature="0.000506"/>
+      <joint name="leg4_motor" type="hinge" axis="0 0 1" range="-0.907571211037 1.570796326795" armature="0.000506"/>
       <inertial pos="0 0 0" mass="0.004" fullinertia="2e-7 2e-7 2e-7 0 0 0"/>
       <geom name="yoke4_motor_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0 -0.707106781187" rgba="0.55 0.56 0.6 1"/>
       <geom name="yoke4_spin_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0.707106781187 0" rgba="0.55 0.56 0.6 1"/>
@@ -107,7 +107,7 @@
     </body>
     <!-- leg 5 -->
     <body name="leg5_yoke" pos="-0.150440721658 -0.062308167678 0" quat="0.106201523129 0.405668975354 0.738428335164 0.528088546313">
-      <joint name="leg5_motor" type="hinge" axis="0 0 1" range="-1.570796326795 1.570796326795" armature="0.000506"/>
+      <joint name="leg5_motor" type="hinge" axis="0 0 1" range="-0.907571211037 1.570796326795" armature="0.000506"/>
       <inertial pos="0 0 0" mass="0.004" fullinertia="2e-7 2e-7 2e-7 0 0 0"/>
       <geom name="yoke5_motor_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0 -0.707106781187" rgba="0.55 0.56 0.6 1"/>
       <geom name="yoke5_spin_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0.707106781187 0" rgba="0.55 0.56 0.6 1"/>
@@ -125,7 +125,7 @@
     </body>
     <!-- leg 6 -->
     <body name="leg6_yoke" pos="0.021259904757 -0.161439570559 0" quat="0.842332184803 0.510438858119 -0.172071056206 -0.017894529398">
-      <joint name="leg6_motor" type="hinge" axis="0 0 1" range="-1.570796326795 1.570796326795" armature="0.000506"/>
+      <joint name="leg6_motor" type="hinge" axis="0 0 1" range="-0.907571211037 1.570796326795" armature="0.000506"/>
       <inertial pos="0 0 0" mass="0.004" fullinertia="2e-7 2e-7 2e-7 0 0 0"/>
       <geom name="yoke6_motor_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0 -0.707106781187" rgba="0.55 0.56 0.6 1"/>
       <geom name="yoke6_spin_pin" type="cylinder" size="0.0025 0.01" pos="0 0 0" quat="0.707106781187 0 0.707106781187 0" rgba="0.55 0.56 0.6 1"/>

@@ -39,6 +39,25 @@ def test_the_shipped_file_is_the_synthesis_output(report):
     assert report["evaluations"] >= 10000 and report["settings"]["targets"] == Targets().as_dict()
 
 
+def test_the_recorded_search_gives_the_shipped_design_with_its_stops(design, report):
+    """The shipped lower stops (-52 deg) were chosen after the search, from the homing path of the geometry it
+    found; the search bounds |theta| by the upper stop alone, so the shipped file, stops and all, as its
+    template scores the recorded parameters as the run did (its metrics to 1e-9), and they build the shipped
+    geometry: the documented command gives the shipped file again."""
+    from urs6_pin.analysis.synthesis import Problem
+    st = report["settings"]
+    assert np.array_equal(np.degrees(design.limits.theta), np.tile([-52.0, 90.0], (6, 1)))
+    assert report["limits"]["theta_stops_deg"] == [[-52.0, 90.0]] * 6
+    problem = Problem(design, seed=st["seed"], n_samples=st["n_samples"], targets=Targets(**st["targets"]))
+    x = np.array(report["x"])
+    m = problem.metrics(x)
+    for k, v in report["metrics"].items():
+        assert m[k] == pytest.approx(v, rel=1e-9, abs=1e-12), k
+    built = problem.design(x, name=design.name, dense=True)
+    for name in ("a", "u", "b0", "h", "c_platform", "ball_axis"):
+        assert np.allclose(getattr(built, name), getattr(design, name), rtol=0, atol=1e-14), name
+
+
 def test_the_12cm_sphere_at_home_orientation_is_useful(verification):
     assert verification.home_useful_fraction == 1.0 and verification.home_connected
     assert verification.interference_points == 0

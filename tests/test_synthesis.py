@@ -1,6 +1,8 @@
 """Design synthesis: reproducible from a seed, the same on every evaluator
 (serial, local process pool, Dask LocalCluster), outputs that load."""
+import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -106,4 +108,19 @@ def test_outputs_load_and_report_the_verification(problem, tmp_path):
     assert not np.allclose(d.ball_axis, d.replace(ball_axis=None).ball_axis)      # the synthesis' own sockets
     text = paths["md"].read_text()
     assert "urs6 design --test" in text and "Checked with the full tools" in text
+    assert "the lower stops (-52 deg, chosen after the search) bind only in the check" in text
+    assert json.loads(paths["json"].read_text())["limits"]["theta_stops_deg"] == [[-52.0, 90.0]] * 6
     assert set(ver.met) == {"home_sphere_useful", "orientation_sphere", "orientation_goal", "force"}
+
+
+def test_the_search_bounds_the_motor_range_by_the_upper_stop_alone(problem, design):
+    """The same candidate scores the same with the shipped lower stops (-52 deg) and with symmetric ones at
+    +-90 deg: the lower stops, chosen after the search, do not steer it; a lower upper stop does."""
+    x = np.array([0.1277, 0.5076, -1.794, -0.4348, 0.0766, -1.308, 0.02366, 0.2526, 0.4])
+
+    def with_theta(lo, hi):
+        th = np.radians(np.tile([lo, hi], (6, 1)))
+        return syn.Problem(design.replace(limits=replace(design.limits, theta=th)), seed=3, n_samples=200,
+                           shell_samples=6)
+    assert problem.metrics(x) == with_theta(-90.0, 90.0).metrics(x)
+    assert problem.metrics(x)["cost"] < with_theta(-52.0, 52.0).metrics(x)["cost"]

@@ -93,7 +93,9 @@ def test_classify_and_measures_agree_with_the_reference_functions(design, rng):
     assert np.allclose(pm.sigma_min[reach], m.sigma_min, rtol=1e-9) and np.allclose(pm.moment[reach], mo, rtol=1e-9)
     theta = u.inverse_kinematics_batch(design, R[reach], P[reach])
     assert np.allclose(pm.theta_max[reach], np.abs(theta).max(1), atol=1e-12)
-    assert np.array_equal(c1.theta_ok[reach], (np.abs(theta) <= design.limits.theta[:, 1]).all(1))
+    lo, hi = design.limits.theta[:, 0], design.limits.theta[:, 1]
+    assert np.array_equal(c1.theta_ok[reach], ((theta >= lo) & (theta <= hi)).all(1))
+    assert ((theta < lo) & (theta > -hi)).any()     # lower stops nearer than the upper: each side binds alone
     cone_ok = pm.cone <= design.limits.ball_cone
     assert np.array_equal(c1.cone_ok[reach], cone_ok[reach])
     d = np.array([0.3, -1.0, 0.2, 0.0, 0.01, 0.0])

@@ -18,8 +18,9 @@ over the others).  ``margins`` are normalised so that 0 is the target and 1 comf
 12 cm sphere at the home orientation ("home") and on the tilt/torsion set
 over the orientation sphere, enlarged by the targets' ``orientation_margin``
 ("orient"), the leg margin min |K_ii|/(b h), the sigma_min of the
-dimensionless J (with the home sign of det J), the motor range, the elbow
-range and the ball-joint cone (each with its margin), the clearance between
+dimensionless J (with the home sign of det J), the motor range (max |theta|
+against the template's upper stop: the search treats the range as
+symmetric), the elbow range and the ball-joint cone (each with its margin), the clearance between
 parts (urs6_pin.collision.clearance, conservative against the coal shapes), and on
 "home" the force guaranteed in every direction (with its margin).  ``goal_fraction`` is the share of
 the stretch-goal samples (the tilt/torsion set over the 12 cm sphere) that
@@ -31,6 +32,10 @@ is how a designer mounts it.
 
 The result is checked afterwards with the full tools (urs6_pin.analysis.workspace on
 dense grids and on shells, coal for interference): :func:`verify_design`.
+That check uses the template's stops as they are, lower and upper: lower
+stops chosen after the search from the found geometry (the shipped design's
+-52 deg, the lowest its homing path reaches, README "The robot as built")
+leave the search unchanged and bind only there.
 """
 from __future__ import annotations
 
@@ -592,7 +597,8 @@ def write_outputs(result: SynthesisResult, problem: Problem, out_dir, *, name: s
     write_design(d, out / "design.yaml", header)
     lim = problem.template.limits
     limits = {"theta_deg": float(np.degrees(lim.theta[0, 1])), "elbow_deg": [float(np.degrees(e)) for e in lim.elbow],
-              "ball_cone_deg": float(np.degrees(lim.ball_cone))}
+              "ball_cone_deg": float(np.degrees(lim.ball_cone)),
+              "theta_stops_deg": np.degrees(lim.theta).tolist()}     # per motor [lower, upper], the check's
     try:                                                 # the paper's figure 6, to compare with it
         _, tau = load_torques_along_vertical(d, 3.0, 0.06)
         worst = {k: float(np.abs(v).max()) for k, v in tau.items()}
@@ -629,6 +635,11 @@ def _report_md(rep: dict) -> str:
                 ("clearance (mm)", "clearance", lambda v: v * 1e3, f">= {t['clearance'] * 1e3:.1f}")]
         for label, key, f, limit in rows:
             lines.append(f"| {label} | {f(m['home_' + key]):.3f} | {f(m['orient_' + key]):.3f} | {limit} |")
+        lower = np.array(L.get("theta_stops_deg", [[-L["theta_deg"], L["theta_deg"]]]))[:, 0]
+        if (lower != -L["theta_deg"]).any():
+            lines += ["", f"The search bounds \\|theta\\| by the upper stop ({L['theta_deg']:.0f} deg) alone; the lower "
+                      f"stops ({', '.join(f'{v:g}' for v in sorted(set(lower.tolist())))} deg, chosen after the search) "
+                      "bind only in the check with the full tools below (`theta_ok`)."]
         lines += ["", f"Guaranteed force at home orientation: {m['home_force']:.2f} N (target {t['force']:.1f} N).",
                   f"Share of the stretch-goal samples (12 cm sphere with tilt and torsion) passing: "
                   f"{100 * m['goal_fraction']:.1f} %.", f"Worst normalised margin: {m['worst_margin']:.3f} "

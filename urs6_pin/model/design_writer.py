@@ -52,9 +52,16 @@ home:
 working_mode: {mode}
 
 limits:
-  # actuated joint range about home (our choice; the target workspace uses
-  # less than +-62 deg; interference with the base plate is the collision
-  # checker's business, urs6_pin.collision)
+  # crank end stops about home, [lower, upper] (one pair for every motor, or
+  # six, legs 1..6).  Homing finds each encoder's zero on the lower stops,
+  # all six cranks going down together (theta(s) = s theta_lo).  The shipped
+  # design's -52 deg, chosen after the synthesis, is the lowest lower stop
+  # that path reaches 1 mm clear of self-collision (urs6_pin.calibration.
+  # homing_plan: 1.06 mm; leg 4's distal link meets motor 4 near -53 deg),
+  # and keeps the verified workspace (10 cm sphere, tilt 30 deg, torsion
+  # +-60 deg), which needs -51.8 deg at the lowest; 90 deg is our choice
+  # (that workspace needs up to +66 deg).  Interference with the base plate
+  # is the collision checker's business, urs6_pin.collision.
   theta_deg: {theta}
   # spin: second dof of the U joint (proximal link about its axis A_i B_i),
   # typical of a cross-pin universal joint (our choice)
