@@ -9,9 +9,8 @@ stops (where a robot without brakes is after power-off), at home and halfway dow
 simulator's ``encoder_zero``.  Printed per robot: the largest error of the zero found (counts, over the
 motors and the homings), the spread of the zeros found (the largest max - min over the homings of one
 motor's zero minus its truth), and the homing time in robot time (mean per start) with the wall time per
-homing.  The design is the shipped one if its homing path passes ``homing_plan``, else the shipped one
-with its lower stops at ``--stop-deg`` (default -51 deg, the first angle 2 mm clear of the self-collision
-on the path; the shipped -90 deg lies beyond it).
+homing.  The design is the shipped one (lower stops at -52 deg, the lowest its homing path reaches 1 mm
+clear of self-collision), or the shipped one with its lower stops at ``--stop-deg``.
 """
 from __future__ import annotations
 
@@ -26,7 +25,6 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import urs6_pin as u  # noqa: E402
 from urs6_pin import calibration as cal  # noqa: E402
-from urs6_pin.exceptions import HomingError  # noqa: E402
 from urs6_pin.sim import Simulator  # noqa: E402
 
 STARTS = ("stops", "home", "halfway")
@@ -35,11 +33,7 @@ STARTS = ("stops", "home", "halfway")
 def homing_design(stop_deg: float | None):
     d = u.Design.default()
     if stop_deg is None:
-        try:
-            return d, cal.homing_plan(d), "shipped design"
-        except HomingError as e:
-            print(f"shipped design refused by homing_plan: {e}\n")
-            stop_deg = -51.0
+        return d, cal.homing_plan(d), "shipped design"
     th = np.array(d.limits.theta)
     th[:, 0] = np.radians(stop_deg)
     d = d.replace(limits=replace(d.limits, theta=th))

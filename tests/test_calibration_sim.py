@@ -8,7 +8,6 @@ base frame, which the motor points define, the data tell only as well as the cra
 tests/test_calibration.py, the report.)
 """
 import math
-from dataclasses import replace
 
 import numpy as np
 import pinocchio as pin
@@ -22,14 +21,11 @@ from urs6_pin.sim import Simulator
 
 @pytest.fixture(scope="module")
 def calibrated():
-    d = u.Design.default()
-    th = d.limits.theta.copy()
-    th[:, 0] = np.radians(-51.0)                     # stops the homing path reaches (README, the robot as built)
-    d51 = d.replace(limits=replace(d.limits, theta=th))
-    truth = cal.design_with_build_errors(d51, seed=4)
+    nominal = u.Design.default()             # its lower stops (-52 deg) are the ones its homing path reaches
+    truth = cal.design_with_build_errors(nominal, seed=4)
     sim = Simulator(truth, encoder_zero="random", initial_theta=truth.limits.theta[:, 0], seed=4)
-    homed = cal.HomedRobot(sim, cal.home(sim, d51, progress=False))
-    cam = true_camera(d51)
+    homed = cal.HomedRobot(sim, cal.home(sim, nominal, progress=False))
+    cam = true_camera(nominal)
     rng = np.random.default_rng(11)
     sp, sr = 0.1e-3, math.radians(0.1)
 
@@ -38,9 +34,9 @@ def calibrated():
         return pin.SE3(T.rotation @ pin.exp3(rng.normal(size=3) * sr), T.translation + rng.normal(size=3) * sp)
 
     t0 = homed.time
-    res = cal.calibrate(homed, d51, measure, progress=False, n_poses=30, n_holdout=6, frames=3,
+    res = cal.calibrate(homed, nominal, measure, progress=False, n_poses=30, n_holdout=6, frames=3,
                         noise=cal.NoiseModel(sp, sr))
-    return dict(nominal=d51, truth=truth, sim=sim, homed=homed, cam=cam, res=res, robot_time=homed.time - t0)
+    return dict(nominal=nominal, truth=truth, sim=sim, homed=homed, cam=cam, res=res, robot_time=homed.time - t0)
 
 
 def test_calibration_on_the_simulated_robot_as_built(calibrated):

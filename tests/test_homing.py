@@ -16,10 +16,6 @@ from urs6_pin.exceptions import HomingError, MotionError
 from urs6_pin.robot import Robot
 from urs6_pin.sim import Simulator
 
-#: lower stop angle of the designs homed here, deg: the shipped -90 deg lies beyond a self-collision of the
-#: homing path (test_the_shipped_stops_are_refused...); -51 deg keeps 2 mm of clearance and the workspace
-STOP_DEG = -51.0
-
 
 def with_stops(design, lower_deg, legs=slice(None)):
     """``design`` with the lower stops of ``legs`` (all by default) at ``lower_deg``."""
@@ -30,7 +26,8 @@ def with_stops(design, lower_deg, legs=slice(None)):
 
 @pytest.fixture(scope="module")
 def homing_design(design):
-    return with_stops(design, STOP_DEG)
+    """The shipped design: its lower stops (-52 deg) are the ones its homing path reaches."""
+    return design
 
 
 @pytest.fixture(scope="module")
@@ -43,14 +40,34 @@ def k_counts(design):
 
 
 # ------------------------------------------------------------------ the plan
-def test_the_shipped_stops_are_refused_naming_the_collision(design):
-    """Lower stops at -90 deg (the shipped design's until issue 18) lie beyond a self-collision on the way
-    down (a distal link against a motor near -53 deg): homing refuses them and says where to put them."""
-    with pytest.raises(HomingError) as e:
-        cal.homing_plan(with_stops(design, -90.0))
-    text = str(e.value)
-    assert "limits.theta_deg" in text and "motor" in text and "self-collision" in text
-    assert re.search(r"above -5\d(\.\d+)? deg", text), text
+def test_the_shipped_stops_are_the_lowest_the_homing_path_reaches(design):
+    """The shipped lower stops, -52 deg on every motor, pass the plan 1 mm clear of self-collision, and the
+    path's smallest distance is the collision checker's at the stops; half a degree lower (and the -90 deg
+    the design shipped with until issue 18) lies beyond a self-collision on the way down (leg 4's distal
+    link against motor 4 near -53 deg): refused, saying where to put them."""
+    assert np.array_equal(design.limits.theta[:, 0], np.full(6, math.radians(-52.0)))
+    plan = cal.homing_plan(design)
+    checker = u.collision.SelfCollisionChecker(design)
+    at_stops = checker.check_pose(u.forward_kinematics(design, design.limits.theta[:, 0]))
+    assert 1e-3 <= plan.clearance.min() < 1.2e-3
+    assert plan.clearance[-1] == pytest.approx(at_stops.min_distance, abs=1e-6)      # the cold DKP's tolerance
+    for lower in (-52.5, -90.0):
+        with pytest.raises(HomingError) as e:
+            cal.homing_plan(with_stops(design, lower))
+        text = str(e.value)
+        assert "limits.theta_deg" in text and "self-collision" in text
+        assert re.search(r"leg(\d)_distal and motor\1 are", text), text
+        assert re.search(r"above -5\d(\.\d+)? deg", text), text
+
+
+def test_the_shipped_design_homes_to_a_count(design):
+    """The shipped design itself, in the simulator, powered up at home with random counts: home() finds the
+    simulator's encoder zero to a count (exactly, the encoder ideal) and leaves the robot at home."""
+    sim = Simulator(design, encoder_zero="random", seed=21)
+    assert np.abs(sim.encoder_zero).max() > 100
+    zero = cal.home(sim, design, progress=False)
+    assert np.abs(zero - sim.encoder_zero).max() <= 1
+    assert np.abs(sim.theta).max() < 4 / k_counts(design)
 
 
 def test_the_plan_is_the_checked_path_to_the_stops(homing_design, plan):
@@ -105,10 +122,11 @@ def test_homing_with_noisy_encoders_and_the_time_it_takes(homing_design, plan):
 
 
 def test_the_stop_angles_are_per_motor_design_data(homing_design):
-    """A plant whose stops differ per motor (not on a count edge): homed with its own design, the zero is
+    """A plant whose stops differ per motor (above the shipped -52 deg, which the homing path just reaches;
+    not on a count edge): homed with its own design, the zero is
     exact; homed with the uniform stops, each zero is off by exactly the counts between the two stop
     angles, floor(theta_true k) - floor(theta_assumed k)."""
-    offsets = np.array([0.13, -0.21, 0.37, -0.05, 0.44, -0.3])
+    offsets = np.array([0.13, 0.21, 0.37, 0.05, 0.44, 0.3])
     th = np.array(homing_design.limits.theta)
     th[:, 0] += np.radians(offsets)
     plant = homing_design.replace(limits=replace(homing_design.limits, theta=th))
@@ -123,7 +141,7 @@ def test_the_stop_angles_are_per_motor_design_data(homing_design):
 
 # ------------------------------------------------------------------ refusals
 def test_a_crank_blocked_before_its_stop_is_named(homing_design, plan):
-    """An obstacle under crank 3 (it stops at -35 deg, its stop is at -51): refused, naming leg 3, the
+    """An obstacle under crank 3 (it stops at -35 deg, its stop is at -52): refused, naming leg 3, the
     drives off."""
     sim = Simulator(with_stops(homing_design, -35.0, 2), encoder_zero="random")
     with pytest.raises(HomingError) as e:
@@ -154,9 +172,10 @@ def test_a_push_that_holds_the_platform_up_is_refused(homing_design, plan, start
     assert not sim.currents.any()
 
 
-def test_a_plan_of_another_design_is_refused(homing_design, plan, design):
+def test_a_plan_of_another_design_is_refused(homing_design, plan):
+    other = with_stops(homing_design, -51.0)
     with pytest.raises(HomingError, match="another design"):
-        cal.run_homing(Simulator(homing_design), design, plan=plan)
+        cal.run_homing(Simulator(other), other, plan=plan)
 
 
 # ------------------------------------------------------------------ the homed robot

@@ -140,7 +140,7 @@ def test_simulation_is_deterministic(design):
 
 # ------------------------------------------------------------------ end stops and the closure guard
 def test_unpowered_robot_comes_to_rest_on_its_stops_with_the_loop_closed(design):
-    """Zero current from home for 3 s: the cranks fall (at about 8 rad/s) onto
+    """Zero current from home for 3 s: the cranks fall (at about 7 rad/s) onto
     their lower stops and stay there, inside the motor range, every ball
     joint closed to 1e-5 m at every tick; the stops are flagged."""
     sim = Simulator(design, dt=1e-3)
