@@ -15,7 +15,7 @@ def design():
 def target():
     """The 6D target the shipped design meets: tilt <= 30 deg at any azimuth
     and torsion <= 60 deg throughout the 10 cm sphere, interference counted
-    (checked on shells: 10.5 cm; the 12 cm sphere is the stretch goal;
+    (checked on shells: 10.0 cm, bound by the -52 deg lower stops; the 12 cm sphere is the stretch goal;
     robot_description/synthesis/report.md)."""
     return TargetWorkspace(radius=0.05)
 

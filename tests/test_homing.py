@@ -118,7 +118,7 @@ def test_homing_with_noisy_encoders_and_the_time_it_takes(homing_design, plan):
     assert r.duration == pytest.approx(r.descent_time + r.stop_time + r.return_time, abs=2e-3)
     assert r.duration == pytest.approx(sim.time, abs=1e-9)
     assert np.abs(r.travel).max() < 0.02 and r.descent_time < 0.5     # it started on its stops
-    assert 3.0 < r.return_time < 10.0                                 # 0.89 rad at 0.3 rad/s, minimum jerk: 5.6 s
+    assert 3.0 < r.return_time < 10.0                                 # 0.91 rad at 0.3 rad/s, minimum jerk: 5.7 s
 
 
 def test_the_stop_angles_are_per_motor_design_data(homing_design):

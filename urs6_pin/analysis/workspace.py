@@ -96,9 +96,11 @@ class TargetWorkspace:
 VERIFIED_WORKSPACE = TargetWorkspace(radius=0.05)
 """The 6D set the shipped design is verified to reach (its synthesis report,
 ``robot_description/synthesis/report.md``): tilt up to 30 deg at any azimuth
-with torsion up to +-60 deg throughout the 10 cm sphere around home.  Tests
-and benchmarks sample it; the 12 cm sphere of :class:`TargetWorkspace`'s
-default is the stretch goal, reached only at the home orientation."""
+with torsion up to +-60 deg throughout the 10 cm sphere around home (its
+motor angles span -51.8..+65.8 deg, within the -52 deg lower stops by 0.2
+deg).  Tests and benchmarks sample it; the 12 cm sphere of
+:class:`TargetWorkspace`'s default is the stretch goal, reached only at the
+home orientation."""
 
 
 # ------------------------------------------------------------------ shared leg state
