@@ -19,6 +19,7 @@ from controllers.scenarios import demo
 from urs6_cli.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
+POWER_UP_COUNTS = np.array([1234, -52011, 7, 409600, -3, 88888])
 
 
 def children_of(pid: int) -> set[int]:
@@ -55,6 +56,11 @@ def demo_run(tmp_path_factory):
     run_demo = demo.run_demo
 
     def recording(*args, **kw):
+        # a robot powered up with its encoders anywhere, and the zero homing would find: the controllers read
+        # it through HomedRobot (the robot as built's path, controllers.scenarios.as_built); a zero not applied,
+        # or counts the simulator does not use, and the run fails
+        kw.setdefault("encoder_zero", POWER_UP_COUNTS)
+        kw.setdefault("zero", POWER_UP_COUNTS)
         results.append(run_demo(*args, **kw))
         return results[-1]
 

@@ -61,11 +61,13 @@ from controllers.scenarios.peg_in_hole import SEARCH_DAMPING, SEARCH_STIFFNESS, 
 from controllers.scenarios.vision_scene import OperatorMotion, VisionScene, base_gravity, block_contact, default_scene
 from controllers.state import StateEstimator
 from controllers.vision_guided import VisionGuidedController
+from urs6_pin.calibration.encoders import HomedRobot
 from urs6_pin.exceptions import InvalidInput
 from urs6_pin.model.design import Design
 from urs6_pin.sim import BaseMotion, Simulator
 from urs6_pin.sim.contact import HoleBlock
 from urs6_pin.sim.vision_process import SimulatedVision
+from urs6_pin.vision.frames import marker_on_platform
 
 __all__ = ["DemoSettings", "DemoResult", "run_demo", "OPERATOR_WAYPOINTS", "summary_lines", "write_plots",
            "write_replay", "draw_scene", "operator_end_pose", "block_gap", "PHASES", "PHASE_TITLES", "LOG_EXTRAS"]
@@ -166,21 +168,33 @@ class _Shifted:
         return self.trajectory.sample(t - self.t0)
 
 
-def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phase=None, on_frame=None) -> DemoResult:
-    """Run the scenario (module docstring).  ``on_phase(name, t)`` is called when a phase starts (and with
-    ``"done"`` at the end); ``on_frame(t, platform_pose, frames)`` at ``REPLAY_FPS`` of simulated time (a
-    live viewer).  Never raises for a failure of the task: ``success`` False and ``message`` say it."""
+def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, plant: Design | None = None,
+             encoder_zero=None, zero=None, on_phase=None, on_frame=None) -> DemoResult:
+    """Run the scenario (module docstring) with the controllers on ``design``.  ``on_phase(name, t)`` is
+    called when a phase starts (and with ``"done"`` at the end); ``on_frame(t, platform_pose, frames)`` at
+    ``REPLAY_FPS`` of simulated time (a live viewer).  Never raises for a failure of the task: ``success``
+    False and ``message`` say it.
+
+    The robot as built (:mod:`controllers.scenarios.as_built`): ``plant`` is the design the simulator runs
+    (default ``design``: the robot is its model); the scene (camera, taught marker pose, hole block) is
+    the plant's, the world the task was taught in.  ``encoder_zero`` goes to the simulator (None: zeroed at
+    home; six counts: a robot powered up before, still powered); with ``zero`` (six counts, from homing)
+    the controllers see ``HomedRobot(sim, zero)``.  The controllers' marker on the platform is ``design``'s
+    (``marker_on_platform(design)``); the truth (success, the marker error) is the plant's."""
     s = settings
     if s.vision_mode not in ("process", "inprocess"):
         raise InvalidInput(f"vision_mode must be 'process' or 'inprocess', got {s.vision_mode!r}")
     wall0 = time.perf_counter()
     rng = np.random.default_rng(s.seed)
-    scene = default_scene(design, block=True)
+    plant = design if plant is None else plant
+    scene = default_scene(plant, block=True)
     operator = OperatorMotion(OPERATOR_WAYPOINTS, reference=scene.reference_base)
     base = BaseMotion(pose=operator.pose)
     contact = block_contact(scene, friction=s.friction)
-    sim = Simulator(design, dt=1e-3, substeps=s.substeps, world_gravity=scene.world_gravity, base_motion=base,
-                    environment=[contact], seed=int(rng.integers(1 << 31)))
+    sim = Simulator(plant, dt=1e-3, substeps=s.substeps, world_gravity=scene.world_gravity, base_motion=base,
+                    environment=[contact], seed=int(rng.integers(1 << 31)), encoder_zero=encoder_zero)
+    robot = sim if zero is None else HomedRobot(sim, zero)
+    T_P_M = scene.marker_pose if plant is design else marker_on_platform(design)
     total = operator.end_time + s.approach_timeout + s.insertion_timeout + s.dwell + 0.1
     rec = RunRecorder(int(round(total / sim.dt)), sim, LOG_EXTRAS)
     block = scene.block
@@ -194,7 +208,7 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
     with SimulatedVision(scene.camera_config(seed=s.seed), mode=s.vision_mode) as vision:
         vision_pid = vision.pid
         estimator = StateEstimator(design, gravity=base_gravity(base, scene.world_gravity))
-        vgc = VisionGuidedController(design, vision.receiver, scene.marker_target, marker_pose=scene.marker_pose,
+        vgc = VisionGuidedController(design, vision.receiver, scene.marker_target, marker_pose=T_P_M,
                                      max_speed=s.max_speed, max_acceleration=s.max_acceleration,
                                      max_jerk=s.max_jerk, estimator=estimator, engaged=False)
         compliance = Compliance.along_tool(s.centre_offset, stiffness=s.stiffness, damping=s.damping)
@@ -252,7 +266,7 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
                     break
             # ---- the tick
             vision.on_tick(k, t, lambda: scene.marker_in_camera(sim.base_pose, sim.platform_pose))
-            ctl.step(sim)
+            ctl.step(robot)
             if ctl is rcc:                  # vision still watches: keep the link drained, log what it sees
                 sample = vision.receiver.poll(t)
                 if sample is not None and sample.visible:
@@ -277,7 +291,7 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, on_phas
     x = log.extra
     worker = vision.worker_stats.summary() if vision.worker_stats else {}
     # the truth: the tip in the hole's frame
-    tip_k = block.pose.actInv((sim.base_pose * sim.platform_pose).act(np.array([0.0, 0.0, design.shapes.tool_length])))
+    tip_k = block.pose.actInv((sim.base_pose * sim.platform_pose).act(np.array([0.0, 0.0, plant.shapes.tool_length])))
     depth, radial = float(-tip_k[2]), float(math.hypot(tip_k[0], tip_k[1]))
     success = depth > s.success_depth and radial < block.hole_radius and not message and ctl.fault is None
     if not success and not message:
