@@ -27,7 +27,10 @@ Steps of :func:`identify`:
 4. The fit: ``scipy.optimize.least_squares`` (trust region reflective, analytic Jacobian, steps by LSMR,
    ``loss`` default ``soft_l1``) over the kept directions, from the "before" solution.  The loss's scale
    starts at ``f_scale`` (default 3) times the residuals' robust scale and comes down with them to
-   ``f_scale``: quadratic within 3 sigma, linear beyond, once near the solution.
+   ``f_scale``: quadratic within 3 sigma, linear beyond, once near the solution.  Then step 3 again at that
+   solution (the robot as built has a Jacobian a build's errors away from the nominal one, enough to move a
+   direction near the threshold across it) and, if the kept directions changed, the fit again on the new ones
+   from where it is: the kept and dropped directions are those of the solution.
 5. Outliers: a pose whose whitened residual norm exceeds the 1e-4 quantile of chi(6) (5.3) times the robust
    noise scale (at least 1) is rejected and steps 1-4 repeated from the start on the others (so the answer
    is that of the inliers alone), until the inliers no longer change.
@@ -39,7 +42,8 @@ Steps of :func:`identify`:
    camera assumes (the fit would follow it with a robot of another size and small residuals).
 7. Statistics at the solution: the covariance ``S B (J_k^T J_k)^-1 B^T S`` of the gauge-fixed parameters
    (times the a-posteriori variance factor when it exceeds 1), the singular values, the condition number of
-   the kept directions, the dropped directions with the parameters they mix.
+   the kept directions, the dropped directions with the parameters they mix: the complement of the kept ones
+   (chosen in step 3), with their singular values at the solution, so that kept + dropped = 66 always.
 """
 from __future__ import annotations
 
@@ -164,6 +168,11 @@ class Identification:
     def camera(self) -> pin.SE3:
         """T_B_C identified (a copy)."""
         return self.layout.geometry(self.x).camera
+
+    @property
+    def camera_before(self) -> pin.SE3:
+        """T_B_C fitted to the nominal geometry (the "before" of the report; a copy)."""
+        return self.layout.geometry(self.x_before).camera
 
     @property
     def marker(self) -> pin.SE3:
@@ -347,10 +356,11 @@ def _robust_scale(r6: np.ndarray) -> float:
     return math.sqrt(float(np.median(c2)) / _MEDIAN_CHI2_6)
 
 
-def _directions(layout: ParameterLayout, basis, Vt, sv, idx, n_components: int = 6) -> tuple:
+def _directions(layout: ParameterLayout, basis, Vt, sv, idx, n_components: int = 6, smax: float | None = None) -> tuple:
     names = layout.names()
     out = []
-    smax = float(sv[0]) if sv.size else 1.0
+    if smax is None:
+        smax = float(sv[0]) if sv.size else 1.0
     for j in idx:
         v = basis @ Vt[j]
         top = np.argsort(-np.abs(v))[:n_components]
@@ -464,8 +474,32 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
     # solution nearly quadratic (Gauss-Newton steps), near it the outliers weigh linearly
     scale = _robust_scale(before.data_residuals(sol_b.x))
     prob = _Problem(layout, theta, R_meas, t_meas, W, Rb, pb, x_before, basis, rows, prior)
-    return _robust_passes(prob, layout, W, x_before, basis, k_keep, rows, np.zeros(k_keep), scale, nfev, loss=loss,
-                          f_scale=f_scale, max_nfev=max_nfev, max_passes=max_passes)
+    fit = _robust_passes(prob, layout, W, x_before, basis, k_keep, rows, np.zeros(k_keep), scale, nfev, loss=loss,
+                         f_scale=f_scale, max_nfev=max_nfev, max_passes=max_passes)
+    # 3 again, at the solution: the Jacobian of the robot as built differs from the nominal one's by its build
+    # errors, enough to move a direction near the threshold across it; the kept directions are chosen again
+    # there and the fit goes on from where it is (the dropped ones stay at their "before" values)
+    try:
+        Jw1, _, _ = _whitened_jacobian(layout, fit.x, theta[rows], R_meas[rows], t_meas[rows], W[rows],
+                                       fit.R[rows], fit.p[rows])
+    except CalibrationError:              # a fit gone where the model fails (data no geometry explains): the
+        return fit                        # checks after the fit refuse it, naming the residuals
+    sv1, Vt1 = _svd((np.vstack([Jw1, prior]) * layout.scales) @ basis_g)
+    keep1 = sv1 >= max(threshold, 1e-9 * sv1[0])
+    k1 = int(keep1.sum())
+    P0 = Vt0[keep].T @ Vt0[keep]
+    P1 = Vt1[keep1].T @ Vt1[keep1]
+    if k1 == k_keep and np.abs(P1 - P0).max() < 1e-9:
+        return fit
+    basis1 = basis_g @ Vt1[keep1].T / sv1[keep1]
+    SB1 = layout.scales[:, None] * basis1
+    z1 = np.linalg.lstsq(SB1, fit.x - x_before, rcond=None)[0]
+    prob1 = _Problem(layout, theta, R_meas, t_meas, W, fit.R, fit.p, x_before, basis1, rows, prior)
+    try:
+        return _robust_passes(prob1, layout, W, x_before, basis1, k1, rows, z1, fit.scale, fit.nfev, loss=loss,
+                              f_scale=f_scale, max_nfev=max_nfev, max_passes=max_passes)
+    except CalibrationError:
+        return fit
 
 
 def _robust_passes(prob, layout, W, x_before, basis, k_keep, rows, z, scale, nfev, *, loss, f_scale, max_nfev,
@@ -611,10 +645,18 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
     cov_z = np.linalg.inv(Jk.T @ Jk) * max(1.0, variance_factor)
     SB = layout.scales[:, None] * basis
     cov = SB @ cov_z @ SB.T
-    kept_sv = sv[:k_keep]
-    dropped_idx = np.flatnonzero(sv < max(threshold, 1e-9 * sv[0]))
-    dropped = _directions(layout, basis_g, Vt, sv, dropped_idx)
-    dropped_basis = layout.scales[:, None] * (basis_g @ Vt[dropped_idx].T)
+    # the dropped directions: the complement of the kept ones (chosen at the "before" solution, step 3) in the
+    # gauge-free coordinates, ordered by their singular values at the solution, so that kept + dropped = 66
+    K, _ = np.linalg.qr(basis_g.T @ basis)                  # (66, k) orthonormal, the span of the kept directions
+    Dc = np.linalg.svd(K, full_matrices=True)[0][:, k_keep:].T       # (66 - k, 66) the complement, orthonormal
+    if len(Dc):
+        sd, Vd = _svd(Jz_hat @ Dc.T)
+        Vt_d = Vd @ Dc
+    else:
+        sd, Vt_d = np.zeros(0), np.zeros((0, basis_g.shape[1]))
+    kept_sv = np.linalg.svd(Jz_hat @ K, compute_uv=False)
+    dropped = _directions(layout, basis_g, Vt_d, sd, range(len(sd)), smax=float(sv[0]))
+    dropped_basis = layout.scales[:, None] * (basis_g @ Vt_d.T)
     e_after = pose_errors(predict(layout, x_hat, theta, Rc, pc), R_meas, t_meas)
     nb = np.linalg.norm(np.einsum("nij,nj->ni", W, e_before), axis=1)
     na = np.linalg.norm(np.einsum("nij,nj->ni", W, e_after), axis=1)

@@ -4,9 +4,13 @@ encoders' quantisation carried to the marker pose through the kinematics.
 Per calibration pose k the 6-vector error ``e_k = [t - t_meas (m, camera frame), log(R_meas^T R) (rad,
 measured marker frame)]`` (:func:`urs6_pin.calibration.prediction.pose_errors`) has the covariance::
 
-    Sigma_k = diag(s_p^2, s_p^2, s_p^2, s_r^2, s_r^2, s_r^2) / n_k  +  D_k (q^2 / 12) D_k^T
+    Sigma_k = diag(s_p^2, s_p^2, s_d^2, s_r^2, s_r^2, s_r^2) / n_k  +  D_k (q^2 / 12) D_k^T
 
 with ``s_p``, ``s_r`` the per-image standard deviations of the marker's position (m) and rotation (rad),
+``s_d`` that of its depth (the position along the camera's optical axis, z_C; by default ``s_p``: a single
+camera measures a marker's distance far less well than its place across the image, 0.1 mm against 0.005 mm
+for the 40 mm marker at 0.55 m with the shipped detector, so a noise model that knows it weighs the
+measurements as they deserve),
 ``n_k`` the number of frames averaged at that pose, ``q = 2 pi / counts_per_turn`` one encoder count (a
 uniform error within a count has variance q^2 / 12: the mean half count is a constant per motor, which the
 crank phase absorbs) and ``D_k = de/dtheta`` (6 x 6) at pose k.  On the shipped design with 4096-count
@@ -35,13 +39,16 @@ DEFAULT_SIGMA_ROTATION = math.radians(0.35)
 @dataclass(frozen=True)
 class NoiseModel:
     """``sigma_position`` (m) and ``sigma_rotation`` (rad) per image; ``counts_per_turn`` of the encoders (0
-    or None: no quantisation term)."""
+    or None: no quantisation term); ``sigma_depth`` (m) per image along the optical axis (None: ``sigma_position``)."""
     sigma_position: float = DEFAULT_SIGMA_POSITION
     sigma_rotation: float = DEFAULT_SIGMA_ROTATION
     counts_per_turn: int | None = 4096
+    sigma_depth: float | None = None
 
     def __post_init__(self):
-        for name in ("sigma_position", "sigma_rotation"):
+        if self.sigma_depth is None:
+            object.__setattr__(self, "sigma_depth", self.sigma_position)
+        for name in ("sigma_position", "sigma_rotation", "sigma_depth"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise InvalidInput(f"{name} must be a positive number, got {v!r}")
@@ -66,7 +73,8 @@ class NoiseModel:
             raise InvalidInput(f"frames must be >= 1 per pose, got {np.asarray(frames)!r}")
         S = self.encoder_variance * (D @ np.swapaxes(D, 1, 2))
         idx = np.arange(3)
-        S[:, idx, idx] += (self.sigma_position ** 2 / n)[:, None]
+        S[:, idx[:2], idx[:2]] += (self.sigma_position ** 2 / n)[:, None]
+        S[:, 2, 2] += self.sigma_depth ** 2 / n
         S[:, idx + 3, idx + 3] += (self.sigma_rotation ** 2 / n)[:, None]
         return S
 
