@@ -17,6 +17,9 @@ the gains and the model's inertia predict.  Prints, for the README:
     python examples/rcc_compliance.py [--no-viewer] [--out DIR] [--quick] [--stability]
 """
 
+import contextlib
+import logging
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pinocchio as pin
@@ -52,9 +55,27 @@ def steady_deflection_error(offset):
     return float(np.abs(e_t - pred).max() / np.abs(pred).max())
 
 
+@contextlib.contextmanager
+def expected_faults():
+    """Mute the controllers' fault log (``logging``, module ``controllers.base``): the bisection drives the RCC
+    into instability on purpose, and a fault is how an unstable run ends."""
+    log = logging.getLogger("controllers")
+    level = log.level
+    log.setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        log.setLevel(level)
+
+
 def settles(offset, damping, model_based):
     """True if the RCC about a centre ``offset`` m along the tool, with ``damping`` N s/m at the centre,
     settles after a push (no fault, within 1e-2 of home after 1.1 s)."""
+    with expected_faults():
+        return _settles(offset, damping, model_based)
+
+
+def _settles(offset, damping, model_based):
     c = ctl.Compliance.along_tool(offset, damping=((damping,) * 3, (0.02,) * 3), damping_at="centre")
     sim = Simulator(d)
     rcc = ctl.RCCController(d, target=d.home, compliance=c,
