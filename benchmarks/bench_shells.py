@@ -81,6 +81,7 @@ def main():
     t_old = (time.perf_counter() - t0) / len(P)
     chk = SelfCollisionChecker(d)
     m = 300
+    chk.check_pose(pin.SE3(R[0], P[0]))      # warm-up: the first call compiles (about 0.5 s once per process)
     t0 = time.perf_counter()
     for r, p in zip(R[:m], P[:m], strict=True):
         chk.check_pose(pin.SE3(r, p))
