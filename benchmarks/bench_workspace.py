@@ -76,6 +76,7 @@ def main():
     chk = None
     from urs6_pin.collision import SelfCollisionChecker
     chk = SelfCollisionChecker(d)
+    ws.interference_free(d, R[idx[:1]], P[idx[:1]], checker=chk)   # warm-up: the first check imports the dynamics
     t0 = time.perf_counter()
     ws.classify(d, R[idx], P[idx], force_threshold=10.0)
     ws.interference_free(d, R[idx], P[idx], checker=chk)
