@@ -20,7 +20,7 @@ from .build_errors import (
     home_of_geometry,
     rigid_fit,
 )
-from .calibrate import CalibrationResult, Capture, calibrate
+from .calibrate import CALIBRATION_TILT, DITHER_COUNTS, CalibrationResult, Capture, Observation, calibrate
 from .encoders import HomedRobot, RateEstimator, homed_angles, zero_counts
 from .homing import HomingPlan, HomingResult, home, homing_plan, run_homing
 from .identification import DEFAULT_THRESHOLD, Direction, Identification, identify, mean_pose
@@ -29,7 +29,7 @@ from .noise import NoiseModel
 from .parameters import BLOCKS, DEFAULT_SCALES, N_PARAMETERS, Geometry, ParameterLayout
 from .poses import CalibrationPoses, Candidates, candidate_poses, select_poses
 from .prediction import Prediction, pose_errors, predict
-from .report import CalibrationReport, ParameterChange, ResidualStats
+from .report import AccuracyStats, CalibrationReport, ParameterChange, ResidualStats, platform_errors
 
 __all__ = [
     # build_errors
@@ -41,7 +41,8 @@ __all__ = [
     # homing
     "home", "run_homing", "homing_plan", "HomingPlan", "HomingResult",
     # kinematic calibration
-    "calibrate", "CalibrationResult", "Capture", "CalibrationReport", "ParameterChange", "ResidualStats",
+    "calibrate", "CalibrationResult", "Capture", "Observation", "DITHER_COUNTS", "CALIBRATION_TILT",
+    "CalibrationReport", "ParameterChange", "ResidualStats", "AccuracyStats", "platform_errors",
     "identify", "Identification", "Direction", "DEFAULT_THRESHOLD", "mean_pose", "select_poses",
     "candidate_poses", "CalibrationPoses", "Candidates", "NoiseModel", "ParameterLayout", "Geometry",
     "N_PARAMETERS", "BLOCKS", "DEFAULT_SCALES", "predict", "pose_errors", "Prediction",

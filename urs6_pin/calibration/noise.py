@@ -27,7 +27,7 @@ import numpy as np
 
 from urs6_pin.exceptions import InvalidInput
 
-__all__ = ["NoiseModel", "DEFAULT_SIGMA_POSITION", "DEFAULT_SIGMA_ROTATION"]
+__all__ = ["NoiseModel", "DEFAULT_SIGMA_POSITION", "DEFAULT_SIGMA_ROTATION", "estimate_camera_noise"]
 
 DEFAULT_SIGMA_POSITION = 0.4e-3
 """m, per image: the 40 mm marker at 0.55 m (calibration notes; the shipped detector does better,
@@ -81,3 +81,31 @@ class NoiseModel:
     def whitening(self, de_dtheta: np.ndarray, frames) -> np.ndarray:
         """``W_k = chol(Sigma_k)^-1`` (N, 6, 6): ``W_k e_k`` has unit covariance."""
         return np.linalg.inv(np.linalg.cholesky(self.covariance(de_dtheta, frames)))
+
+
+def estimate_camera_noise(errors, de_dtheta, frames, counts_per_turn: int | None, n_fitted: int = 0,
+                          floor_position: float = 2e-6, floor_rotation: float = math.radians(0.002)) -> NoiseModel:
+    """The camera's per-image noise estimated from the residuals of a fit (variance components): ``errors`` (N, 6)
+    the residuals ``[dt (m, camera frame), dr (rad, marker frame)]`` of N observations, ``de_dtheta`` (N, 6, 6)
+    their derivatives by the motor angles, ``frames`` (N,) or one number the images averaged in each,
+    ``n_fitted`` the parameters the fit used (the residuals are smaller than the noise by the fraction
+    ``1 - n_fitted / (6 N)`` of their variance: corrected).  Per component j the expected squared residual is
+    ``c_j / n_k + (D_k Q D_k^T)_jj`` (Q the encoders' quantisation, :attr:`NoiseModel.encoder_variance`), so
+    ``c_j`` is the mean over k of ``n_k (e_kj^2 / (1 - n_fitted / 6N) - (D_k Q D_k^T)_jj)``; the lateral
+    position pools x and y, the rotation its three components.  Returns the :class:`NoiseModel` with
+    ``sigma_position`` (lateral), ``sigma_depth`` and ``sigma_rotation`` = sqrt(c), each at least its floor (m,
+    rad: a quantisation that explains everything leaves the camera a floor, not zero)."""
+    e = np.asarray(errors, dtype=float).reshape(-1, 6)
+    D = np.asarray(de_dtheta, dtype=float).reshape(-1, 6, 6)
+    n = np.broadcast_to(np.asarray(frames, dtype=float), (len(e),))
+    if len(e) == 0 or len(D) != len(e) or not np.isfinite(e).all():
+        raise InvalidInput(f"estimate_camera_noise needs finite residuals (N, 6) and N derivatives (N, 6, 6), got "
+                           f"{e.shape} and {D.shape}")
+    base = NoiseModel(counts_per_turn=counts_per_turn)
+    quant = base.encoder_variance * np.einsum("nij,nij->ni", D, D)       # diag(D Q D^T), (N, 6)
+    shrink = max(1.0 - n_fitted / e.size, 0.1)
+    c = (n[:, None] * (e * e / shrink - quant)).mean(0)
+    lateral = math.sqrt(max(0.5 * (c[0] + c[1]), floor_position ** 2))
+    depth = math.sqrt(max(c[2], floor_position ** 2))
+    rotation = math.sqrt(max(c[3:].mean(), floor_rotation ** 2))
+    return NoiseModel(lateral, rotation, counts_per_turn, sigma_depth=depth)
