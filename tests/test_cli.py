@@ -137,3 +137,30 @@ def test_a_misspelt_design_key_is_named_with_the_close_match(tmp_path):
     f.write_text(yaml.safe_dump(data))
     with pytest.raises(u.DesignError, match=r"limits.twist_deg.*renamed to 'spin_deg'"):
         u.load_design(f)
+
+
+# ------------------------------------------------------------ urs6 calibrate (issue 18), a short run
+def test_calibrate_command_homes_calibrates_and_writes_the_design_and_the_report(tmp_path, capsys):
+    """A short run (20 poses of one frame, no held-out validation poses, one accuracy pose): homing, calibration with the rendered camera, the
+    calibrated design that loads back, the report in text and JSON, the plot, and the accuracy before and after
+    printed with the times.  benchmarks/bench_calibration.py runs the full one on five robots."""
+    import json
+    out = tmp_path / "cal"
+    assert main(["calibrate", "--build-errors", "1", "--poses", "20", "--frames", "1", "--holdout", "0",
+                 "--accuracy-poses", "1", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    for says in ("homing: zero counts", "(exact against the plant's)", "accuracy on held-out poses",
+                 "nominal    camera frame", "calibrated camera frame", "base frame (the plant's gauge)",
+                 "robot time: calibration", "identification", "urs6 urdf --design"):
+        assert says in text, says
+    back = u.load_design(out / "calibrated.yaml")
+    assert isinstance(back, u.Design) and np.abs(back.c_platform - u.Design.default().c_platform).max() > 1e-6
+    report = json.loads((out / "report.json").read_text())
+    assert report["build_errors"] == 1 and report["zero_error"] == [0] * 6 and len(report["accuracy"]) == 4
+    assert "Positioning accuracy on held-out poses" in (out / "report.txt").read_text()
+    assert (out / "accuracy.png").stat().st_size > 5000
+
+
+def test_calibrate_command_refuses_too_few_poses_in_one_line():
+    code, out, err = run_urs6("calibrate", "--poses", "5")
+    assert code == 2 and out == "" and "must be at least 20, got 5" in err and len(err.strip().splitlines()) == 1

@@ -3,6 +3,10 @@
     urs6 demo [--seed N] [--no-viewer] [--out DIR] [--plot FILE] [--design FILE]
                                               the main job: the whole scenario on the simulator (operator,
                                               vision-guided approach, RCC spiral search and insertion)
+    urs6 calibrate [--build-errors SEED] [--design FILE] [--out DIR] [--seed N] [--poses N] [--frames N]
+                   [--accuracy-poses N]       the robot as built on the simulator: homing on the end stops,
+                                              calibration with the rendered camera, the calibrated design,
+                                              its report and the accuracy before and after
     urs6 kinematics [--design FILE] [--plot FILE]   kinematics demo on a circle
     urs6 loads [--load N] [--plot FILE]       the paper's figure 6: torques for a load on the effector
     urs6 urdf [--design FILE] [--out DIR]     regenerate the URDF, closures and MuJoCo twin from the design
@@ -162,6 +166,80 @@ def cmd_demo(args) -> int:
     if not r.success:
         print(f"urs6 demo: failed: {r.message}", file=sys.stderr)
         return 1
+    return 0
+
+
+def _accuracy_plot(run, path: Path) -> Path:
+    """Per-pose positioning errors before and after, camera frame (PNG)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    names = {"before": "nominal design (before)", "after": "calibrated design (after)"}
+    for label, (ec, _) in run.errors.items():
+        k = np.arange(1, len(ec) + 1)
+        ax[0].semilogy(k, 1e3 * np.linalg.norm(ec[:, :3], axis=1), "o-", label=names[label])
+        ax[1].semilogy(k, np.degrees(np.linalg.norm(ec[:, 3:], axis=1)), "o-", label=names[label])
+    for a, what, target in ((ax[0], "position error, mm", (0.15, 0.4)), (ax[1], "rotation error, deg", (0.2, 0.4))):
+        for v, style in zip(target, (":", "--")):
+            a.axhline(v, color="k", ls=style, lw=0.8)
+        a.set_xlabel("held-out pose")
+        a.set_ylabel(what)
+        a.grid(True, which="both", alpha=0.3)
+    ax[0].legend()
+    fig.suptitle("true platform vs commanded, camera frame (position control); targets: median dotted, max dashed",
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def cmd_calibrate(args) -> int:
+    """The robot as built on the simulator (controllers.scenarios.calibration_cell): a plant with build
+    errors (or the nominal one) powered up with random encoder counts, homed on its end stops, calibrated with
+    the rendered camera; writes the calibrated design, the report and a plot, prints the accuracy before and
+    after on held-out poses and the times."""
+    import json
+
+    from controllers.scenarios.calibration_cell import run_cell
+    d = _design(args.design)
+    out = Path(args.out)
+    plant = ("the nominal plant" if args.build_errors is None else
+             f"a plant built with errors (seed {args.build_errors}: positions 0.5 mm, axes 0.3 deg, crank phases "
+             "0.5 deg)")
+    print(f"urs6 calibrate: design {d.name!r}, {plant}, random power-up counts (seed {args.seed}); the vision "
+          "scene's camera rendered and the marker detected (simulated)", flush=True)
+    opts = {}
+    if args.poses is not None:
+        opts["n_poses"] = args.poses
+    if args.frames is not None:
+        opts["frames"] = args.frames
+    if args.holdout is not None:
+        opts["n_holdout"] = args.holdout
+    run = run_cell(d, args.build_errors, seed=args.seed, n_accuracy=args.accuracy_poses, progress=True,
+                   calibration_options=opts)
+    res = run.result
+    path_design = res.save(out / "calibrated.yaml")
+    (out / "report.txt").write_text(run.report.text() + "\n")
+    info = run.report.to_dict()
+    info.update(build_errors=args.build_errors, seed=args.seed, zero=run.zero.tolist(),
+                zero_error=run.zero_error.tolist(), homing_time=run.homing_time, wall_time=run.wall_time,
+                camera_frames=run.frames, camera_detections=run.found)
+    (out / "report.json").write_text(json.dumps(info, indent=1) + "\n")
+    plot = _accuracy_plot(run, out / "accuracy.png")
+    print(f"homing: zero counts {run.zero.tolist()} ({'exact' if not run.zero_error.any() else 'off by ' + str(run.zero_error.tolist())} "
+          f"against the plant's), {run.homing_time:.2f} s of robot time")
+    print(f"calibration: {res.report.fit_after.poses} identification poses, {res.report.holdout_after.poses} held out, "
+          f"marker seen in {run.found} of {run.frames} frames; {res.report.n_kept} of {res.report.n_parameters} "
+          f"directions identified")
+    print("accuracy on held-out poses, true platform vs commanded (position control):")
+    for a in (run.before[0], run.after[0], run.before[1], run.after[1]):
+        print("  " + a.text())
+    print(f"robot time: calibration {run.calibration_time:.1f} s (homing {run.homing_time:.1f} s); identification "
+          f"{run.identification_time:.2f} s; wall time {run.wall_time:.0f} s")
+    print(f"wrote {path_design}, {out / 'report.txt'}, {out / 'report.json'}, {plot}")
+    print(f"regenerate the robot description from it: urs6 urdf --design {path_design} --out DIR")
     return 0
 
 
@@ -391,6 +469,23 @@ def main(argv=None) -> int:
     p.add_argument("--plot", type=_output_file, help="also copy the marker-error plot (PNG) to this file")
     p.add_argument("--design", type=_existing_file, help=design_help)
     p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("calibrate", help="the robot as built (simulated): homing, calibration with the camera, "
+                       "accuracy before and after")
+    p.add_argument("--build-errors", type=_nonnegative_int, metavar="SEED",
+                   help="build the plant with errors of this seed (default: the nominal plant)")
+    p.add_argument("--design", type=_existing_file, help=design_help + "; the nominal design calibrated")
+    p.add_argument("--out", type=_output_dir, default="calibration-output",
+                   help="folder for calibrated.yaml, report.txt, report.json, accuracy.png "
+                   "(default: calibration-output/)")
+    p.add_argument("--seed", type=_nonnegative_int, default=0,
+                   help="seed of the power-up counts and the camera noise (default 0)")
+    p.add_argument("--poses", type=_int_at_least(20), help="identification poses (default: calibrate's, 150)")
+    p.add_argument("--frames", type=_positive_int, help="camera frames a pose (default: calibrate's, 4)")
+    p.add_argument("--holdout", type=_nonnegative_int, help="held-out poses of the calibration's own validation "
+                   "(default 10)")
+    p.add_argument("--accuracy-poses", type=_positive_int, default=12,
+                   help="held-out poses of the accuracy before and after (default 12)")
+    p.set_defaults(func=cmd_calibrate)
     p = sub.add_parser("kinematics", help="kinematics demo on a circle (IKP, warm DKP, singularity margins)")
     p.add_argument("--design", type=_existing_file, help=design_help)
     p.add_argument("--plot", type=_output_file, help="save a plot (PNG) of joint angles and margins")

@@ -71,6 +71,8 @@ class ResidualStats:
         return cls(s["position_rms"], s["position_max"], s["rotation_rms"], s["rotation_max"], poses, nr, len(e))
 
     def text(self) -> str:
+        if self.poses == 0:
+            return "no poses"
         norm = "" if math.isnan(self.normalised_rms) else f"; {self.normalised_rms:.2f} x the assumed noise"
         obs = "" if self.observations == self.poses else f", {self.observations} observations"
         return (f"position RMS {self.position_rms * 1e3:.3f} mm, max {self.position_max * 1e3:.3f} mm; rotation RMS "
@@ -130,7 +132,7 @@ class AccuracyStats:
         where = "camera frame" if self.frame == "camera" else "base frame (the plant's gauge)"
         return (f"{self.design:10s} {where}: position median {self.position_median * 1e3:.3f} mm, max "
                 f"{self.position_max * 1e3:.3f} mm; rotation median {math.degrees(self.rotation_median):.3f} deg, "
-                f"max {math.degrees(self.rotation_max):.3f} deg ({self.poses} poses)")
+                f"max {math.degrees(self.rotation_max):.3f} deg ({self.poses} pose{'s' if self.poses != 1 else ''})")
 
 
 @dataclass(frozen=True)
