@@ -4,7 +4,8 @@
                                               the main job: the whole scenario on the simulator (operator,
                                               vision-guided approach, RCC spiral search and insertion)
     urs6 calibrate [--build-errors SEED] [--design FILE] [--out DIR] [--seed N] [--poses N] [--frames N]
-                   [--accuracy-poses N]       the robot as built on the simulator: homing on the end stops,
+                   [--holdout N] [--accuracy-poses N]
+                                              the robot as built on the simulator: homing on the end stops,
                                               calibration with the rendered camera, the calibrated design,
                                               its report and the accuracy before and after
     urs6 kinematics [--design FILE] [--plot FILE]   kinematics demo on a circle
