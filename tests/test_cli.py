@@ -65,6 +65,8 @@ def run_urs6(*args, timeout=60):
     (["design", "--evaluations", "0"], "must be at least 1, got 0"),
     (["design", "--evaluations", "-5"], "must be at least 1, got -5"),
     (["check-design", "/no/such/design.yaml"], "no such file"),
+    (["demo", "--no-calibration"], "--no-calibration needs --build-errors SEED"),
+    (["demo", "--build-errors", "-1"], "-1"),
 ])
 def test_a_user_error_is_one_line(args, says):
     code, out, err = run_urs6(*args)
@@ -164,3 +166,44 @@ def test_calibrate_command_homes_calibrates_and_writes_the_design_and_the_report
 def test_calibrate_command_refuses_too_few_poses_in_one_line():
     code, out, err = run_urs6("calibrate", "--poses", "5")
     assert code == 2 and out == "" and "must be at least 20, got 5" in err and len(err.strip().splitlines()) == 1
+
+
+def test_demo_on_a_robot_as_built_runs_the_scenario_with_what_the_bench_gave(tmp_path, capsys, monkeypatch):
+    """``urs6 demo --build-errors SEED [--no-calibration]``: the bench (controllers.scenarios.as_built.
+    prepare_robot) is asked for the robot of that seed, calibrated or not, and the scenario then runs on that
+    robot: the controllers on the design the bench gave, the simulator on the plant, its encoders at the
+    plant's power-up counts read through homing's zero.  The bench and the run are stand-ins here (the real
+    ones: tests/test_demo.py runs the scenario through a homing zero, tests/test_calibration_rendered.py the
+    cell; benchmarks/RESULTS.md, section Calibration, the whole on five robots)."""
+    from controllers.scenarios import as_built, demo
+
+    d = u.Design.default()
+    counts = np.array([5, -7, 9, 11, -13, 17])
+    asked, ran = [], []
+
+    def bench(design, build_errors, *, calibrate, progress):
+        asked.append((build_errors, calibrate))
+        return as_built.PreparedRobot(plant="the plant", design="the design used", encoder_zero=counts,
+                                      zero=counts + 1, cell=None, robot_time=7.0)
+
+    class Stop(Exception):
+        pass
+
+    def run_demo(design, settings, **kw):
+        ran.append((design, kw))
+        raise Stop
+
+    monkeypatch.setattr(as_built, "prepare_robot", bench)
+    monkeypatch.setattr(demo, "run_demo", run_demo)
+    with pytest.raises(Stop):
+        main(["demo", "--build-errors", "3", "--no-calibration", "--no-viewer", "--out", str(tmp_path)])
+    assert asked == [(3, False)]
+    design, kw = ran[0]
+    assert design == "the design used" and kw["plant"] == "the plant"
+    assert np.array_equal(kw["encoder_zero"], counts) and np.array_equal(kw["zero"], counts + 1)
+    out = capsys.readouterr().out
+    assert "homing: zero counts off by [1, 1, 1, 1, 1, 1] against the plant's" in out and "robot time 7.0 s" in out
+    ran.clear()
+    with pytest.raises(Stop):
+        main(["demo", "--build-errors", "4", "--no-viewer", "--out", str(tmp_path)])
+    assert asked[-1] == (4, True)

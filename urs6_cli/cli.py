@@ -134,11 +134,22 @@ def cmd_demo(args) -> int:
     from controllers.scenarios.vision_scene import default_scene
     d = _design(args.design)
     out = Path(args.out)
+    if args.no_calibration and args.build_errors is None:
+        print("urs6 demo: --no-calibration needs --build-errors SEED (the nominal robot needs no calibration)",
+              file=sys.stderr)
+        return 2
     print(f"urs6 demo: design {d.name!r}, seed {args.seed}; the robot on its side on a passive arm, a fixed "
           f"camera, a hole block fixed in the world (simulated)")
-    view = None if args.no_viewer else _live_viewer(d)
+    prepared = None
+    if args.build_errors is not None:
+        prepared = _prepare_as_built(d, args, out)
+    plant = d if prepared is None else prepared.plant
+    used = d if prepared is None else prepared.design
+    as_built = {} if prepared is None else dict(plant=prepared.plant, encoder_zero=prepared.encoder_zero,
+                                                zero=prepared.zero)
+    view = None if args.no_viewer else _live_viewer(plant)
     if view is not None:
-        demo.draw_scene(view, default_scene(d, block=True))
+        demo.draw_scene(view, default_scene(plant, block=True))
     titles = demo.PHASE_TITLES
 
     def on_phase(name, t):
@@ -148,17 +159,17 @@ def cmd_demo(args) -> int:
         view.display_pose(pose)
 
     try:
-        r = demo.run_demo(d, demo.DemoSettings(seed=args.seed), on_phase=on_phase,
-                          on_frame=on_frame if view is not None else None)
-        for line in demo.summary_lines(r, d):
+        r = demo.run_demo(used, demo.DemoSettings(seed=args.seed), on_phase=on_phase,
+                          on_frame=on_frame if view is not None else None, **as_built)
+        for line in demo.summary_lines(r, used):
             print(line)
         paths = demo.write_plots(r, out)
-        replay = demo.write_replay(r, d, out / "replay.html", view=view)
+        replay = demo.write_replay(r, plant, out / "replay.html", view=view)
     finally:
         if view is not None:
             view.close()
     summary = out / "summary.txt"
-    summary.write_text("\n".join(demo.summary_lines(r, d)) + "\n")
+    summary.write_text("\n".join(demo.summary_lines(r, used)) + "\n")
     if args.plot:
         shutil.copyfile(paths[0], args.plot)
         paths.append(Path(args.plot))
@@ -194,6 +205,29 @@ def _accuracy_plot(run, path: Path) -> Path:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def _prepare_as_built(d, args, out: Path):
+    """``urs6 demo --build-errors``: the robot of that seed homed (and calibrated) in the calibration cell
+    (controllers.scenarios.as_built); prints what the bench gave and writes the calibrated design and its
+    report to ``out``.  Returns the PreparedRobot."""
+    from controllers.scenarios import as_built
+    what = "homing only (--no-calibration): the scenario runs on the nominal design" if args.no_calibration else \
+        "homing and calibration in the calibration cell (upright, the vision scene's camera rendered)"
+    print(f"robot as built: build errors of seed {args.build_errors} (positions 0.5 mm, axes 0.3 deg, crank phases "
+          f"0.5 deg), encoders powered up anywhere; {what}", flush=True)
+    p = as_built.prepare_robot(d, args.build_errors, calibrate=not args.no_calibration, progress=True)
+    err = np.asarray(p.zero) - np.asarray(p.encoder_zero)
+    print(f"  homing: zero counts {'exact' if not err.any() else 'off by ' + str(err.tolist())} against the plant's")
+    if p.cell is not None:
+        for a in (p.cell.before[0], p.cell.after[0]):
+            print("  " + a.text())
+        out.mkdir(parents=True, exist_ok=True)
+        saved = p.cell.result.save(out / "calibrated.yaml")
+        (out / "calibration_report.txt").write_text(p.cell.report.text() + "\n")
+        print(f"  wrote {saved}, {out / 'calibration_report.txt'}")
+    print(f"  bench robot time {p.robot_time:.1f} s; the robot stays powered and goes onto the passive arm", flush=True)
+    return p
 
 
 def cmd_calibrate(args) -> int:
@@ -469,6 +503,12 @@ def main(argv=None) -> int:
                    help="folder for the plots, the replay and the summary (default: demo-output/)")
     p.add_argument("--plot", type=_output_file, help="also copy the marker-error plot (PNG) to this file")
     p.add_argument("--design", type=_existing_file, help=design_help)
+    p.add_argument("--build-errors", type=_nonnegative_int, metavar="SEED",
+                   help="the robot as built: the plant built with errors of this seed (positions 0.5 mm, axes 0.3 "
+                   "deg, crank phases 0.5 deg), its encoders powered up anywhere; it is homed and calibrated in the "
+                   "calibration cell first (as urs6 calibrate), then the scenario runs with the calibrated design")
+    p.add_argument("--no-calibration", action="store_true",
+                   help="with --build-errors: home only, and run the scenario with the nominal design")
     p.set_defaults(func=cmd_demo)
     p = sub.add_parser("calibrate", help="the robot as built (simulated): homing, calibration with the camera, "
                        "accuracy before and after")
