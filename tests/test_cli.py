@@ -177,7 +177,6 @@ def test_demo_on_a_robot_as_built_runs_the_scenario_with_what_the_bench_gave(tmp
     cell; benchmarks/RESULTS.md, section Calibration, the whole on five robots)."""
     from controllers.scenarios import as_built, demo
 
-    d = u.Design.default()
     counts = np.array([5, -7, 9, 11, -13, 17])
     asked, ran = [], []
 
