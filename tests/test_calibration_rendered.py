@@ -94,8 +94,8 @@ def test_homing_and_a_short_calibration_on_a_robot_as_built(cell):
 def test_the_default_calibration_meets_the_targets(nominal):
     """calibrate()'s defaults on this file's robot: issue 18's targets on 12 held-out poses across the 10 cm sphere,
     position control, true platform vs commanded, camera frame.  Of the five robots of
-    benchmarks/bench_calibration.py three meet every target and two miss one median by 0.003-0.004 (mm, deg) and
-    one of them a max (RESULTS.md, "Calibration (issue 18)")."""
+    benchmarks/bench_calibration.py four meet every target and one misses the position median by 0.012 mm
+    (RESULTS.md, "Calibration (issue 18)")."""
     r = run_cell(nominal, SEED, seed=SEED, n_accuracy=12, progress=False)
     cam = r.after[0]
     assert cam.position_median <= 0.15e-3 and cam.position_max <= 0.4e-3
@@ -109,6 +109,20 @@ def test_the_calibrated_design_regenerates_a_robot_description(cell, tmp_path):
     path = cell.result.save(tmp_path / "calibrated.yaml")
     assert main(["urdf", "--design", str(path), "--out", str(tmp_path)]) == 0
     assert (tmp_path / "urs6.xml").stat().st_size > 300
+
+
+def test_the_noise_estimate_recovers_a_known_camera_and_quantisation():
+    """Variance components on synthetic residuals drawn from a known NoiseModel (camera 0.01 mm across, 0.1 mm
+    in depth, 0.02 deg; quantisation 0.7 of the model's, half the readings on a count edge): each within 15 %."""
+    rng = np.random.default_rng(0)
+    n = 500
+    D = rng.normal(size=(n, 6, 6)) * np.array([0.05, 0.05, 0.05, 1, 1, 1])[None, :, None]
+    scale = rng.choice([cal.EDGE_VARIANCE, cal.READING_VARIANCE], size=(n, 6))
+    true = cal.NoiseModel(1e-5, math.radians(0.02), 4096, sigma_depth=1e-4, encoder_factor=0.7)
+    e = np.array([rng.multivariate_normal(np.zeros(6), S) for S in true.covariance(D, 1, scale)])
+    est = cal.estimate_camera_noise(e, D, 1, 4096, encoder_scale=scale)
+    for name in ("sigma_position", "sigma_depth", "sigma_rotation", "encoder_factor"):
+        assert getattr(est, name) == pytest.approx(getattr(true, name), rel=0.15), name
 
 
 # ------------------------------------------------------------------------------------------ bad measure

@@ -20,12 +20,21 @@ from .build_errors import (
     home_of_geometry,
     rigid_fit,
 )
-from .calibrate import CALIBRATION_TILT, DITHER_COUNTS, CalibrationResult, Capture, Observation, calibrate
+from .calibrate import (
+    CALIBRATION_TILT,
+    DITHER_COUNTS,
+    EDGE_VARIANCE,
+    READING_VARIANCE,
+    CalibrationResult,
+    Capture,
+    Observation,
+    calibrate,
+)
 from .encoders import HomedRobot, RateEstimator, homed_angles, zero_counts
 from .homing import HomingPlan, HomingResult, home, homing_plan, run_homing
 from .identification import DEFAULT_THRESHOLD, Direction, Identification, identify, mean_pose
 from .motion import MotionGains, MotionResult, minimum_jerk_path, move_joints
-from .noise import NoiseModel
+from .noise import NoiseModel, estimate_camera_noise
 from .parameters import BLOCKS, DEFAULT_SCALES, N_PARAMETERS, Geometry, ParameterLayout
 from .poses import CalibrationPoses, Candidates, candidate_poses, select_poses
 from .prediction import Prediction, pose_errors, predict
@@ -41,9 +50,11 @@ __all__ = [
     # homing
     "home", "run_homing", "homing_plan", "HomingPlan", "HomingResult",
     # kinematic calibration
-    "calibrate", "CalibrationResult", "Capture", "Observation", "DITHER_COUNTS", "CALIBRATION_TILT",
+    "calibrate", "CalibrationResult", "Capture", "Observation", "DITHER_COUNTS", "CALIBRATION_TILT", "EDGE_VARIANCE",
+    "READING_VARIANCE",
     "CalibrationReport", "ParameterChange", "ResidualStats", "AccuracyStats", "platform_errors",
     "identify", "Identification", "Direction", "DEFAULT_THRESHOLD", "mean_pose", "select_poses",
-    "candidate_poses", "CalibrationPoses", "Candidates", "NoiseModel", "ParameterLayout", "Geometry",
+    "candidate_poses", "CalibrationPoses", "Candidates", "NoiseModel", "estimate_camera_noise",
+    "ParameterLayout", "Geometry",
     "N_PARAMETERS", "BLOCKS", "DEFAULT_SCALES", "predict", "pose_errors", "Prediction",
 ]

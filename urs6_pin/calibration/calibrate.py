@@ -18,15 +18,19 @@ marker detected).  Its steps (the defaults):
    move_joints` at 1 rad/s, or ``move_to(theta)`` when given), then the *capture* (:func:`capture`): ``frames``
    (4) calls of ``measure()``, each after an active hold of at least ``frame_period`` (30 Hz) at the pose's
    target moved by up to :data:`DITHER_COUNTS` encoder counts per motor (a short settling move, 0.04-0.1 s;
-   a drive left on its last current lets the robot sag), the encoder counts read with each.  The frames are
-   grouped by their counts: each group is an *observation* (its counts as theta, the mean of its frames,
+   a drive left on its last current lets the robot sag), the encoder counts read with each.  A motor whose
+   counts toggled between two neighbours over the hold's settled window sat on the edge between them: its
+   angle is that edge (to about a tenth of a count, :data:`EDGE_VARIANCE`), the others are their readings
+   (half a count either way, :data:`READING_VARIANCE`).  The frames are grouped by their angles: each group
+   is an *observation* (its angles as theta, the mean of its frames,
    :func:`~urs6_pin.calibration.identification.mean_pose`).  A pose where no frame sees the marker is
    skipped.  On the simulated robot as built the whole run (161 poses) takes about 130 s of robot time.
 4. Back home; :func:`~urs6_pin.calibration.identification.identify` on the observations of the identification
-   poses seen (home included), with the assumed noise; then (``estimate_noise``) the camera's per-image noise
-   estimated from that fit's residuals (:func:`~urs6_pin.calibration.noise.estimate_camera_noise`: across the
-   image, in depth and in rotation apart) and the identification repeated with it, dropping the directions
-   the data tell less well than the build tolerance (scaled singular value below ``refit_threshold`` = 1).
+   poses seen (home included), with the assumed noise; then (``estimate_noise``) the noise estimated from
+   that fit's residuals (:func:`~urs6_pin.calibration.noise.estimate_camera_noise`: the camera's across the
+   image, in depth and in rotation, and a factor of the modelled quantisation) and the identification
+   repeated with it, dropping the directions the data tell less well than the build tolerance (scaled
+   singular value below ``refit_threshold`` = 1).
 5. Validation: the calibrated model's marker poses against the measured ones at the held-out poses; refused
    (:class:`~urs6_pin.exceptions.CalibrationError`) when their whitened RMS exceeds ``max_normalised_rms``
    (the fit explains its own poses, not the robot).
@@ -50,16 +54,18 @@ Decisions (figures: benchmarks/RESULTS.md, "Calibration (issue 18)")
     orientation to about 0.3 deg (one sigma, 60 poses; the first robot calibrated so commanded its platform
     0.68 deg off in the camera frame, median); tilts and torsions up to 35 deg (beyond the 30 deg of the
     verified workspace, so each candidate is checked: reach, limits and clearance with margins, the marker
-    within 40 deg of face-on) halve it.  What is left is the encoders' and the detector's: one count
+    within 40 deg of face-on) halve it.  What is left is the encoders' and the detector's.  One count
     (1.5 mrad) moves the marker by about 0.1 mm and 0.1 deg, and a robot held by an integrating controller
-    on quantised angles rests at a count edge, so a frame's quantisation error is half a count either way
-    (variance q^2/5, not q^2/12) and the frames at one count share it; the detector's pose of the 40 mm
-    marker at 0.55 m is 5 um across the image and 0.1 mm in depth per image, with per-pose biases of
-    about 0.07 mm in depth that no number of frames removes.  Hence the dither (each frame at its own counts),
-    the camera noise estimated rather than assumed (the default 0.4 mm / 0.35 deg per image is a safe start
-    for any camera; the estimate weighs depth and the image plane as the data deserve), and many poses with
-    few frames each (the errors fall as 1/sqrt(poses)): 150 poses take about 130 s of robot time against the
-    3 minutes allowed.
+    on quantised angles rests at a count edge, so a plain reading is half a count off either way (variance
+    q^2/4, not q^2/12) and the frames at one count share it -- but in three readings out of four the counts
+    toggle between two neighbours while the motor is held, and then the angle is the edge between them:
+    the calibration uses it, and dithers each frame's hold so that the frames of a pose sit on different
+    edges.  The detector's pose of the 40 mm marker at 0.55 m is 5 um across the image and 0.1 mm in depth
+    per image, with per-pose biases of about 0.07 mm in depth that no number of frames removes.  Hence the
+    noise estimated rather than assumed (the default 0.4 mm / 0.35 deg per image is a safe start for any
+    camera; the estimate weighs depth, the image plane and the encoders as the data deserve), and many poses
+    with few frames each (the errors fall as 1/sqrt(poses)): 150 poses take about 130 s of robot time against
+    the 3 minutes allowed.
 """
 from __future__ import annotations
 
@@ -87,21 +93,27 @@ from urs6_pin.model.kinematics import forward_kinematics, inverse_kinematics
 from urs6_pin.robot import Robot, counts_to_angles
 
 __all__ = ["calibrate", "CalibrationResult", "Capture", "Observation", "capture", "DITHER_COUNTS",
-           "CALIBRATION_TILT"]
+           "CALIBRATION_TILT", "EDGE_VARIANCE", "READING_VARIANCE"]
 
 
 @dataclass(frozen=True, eq=False)
 class Observation:
-    """The frames of one capture that read the same encoder counts: ``theta`` (6,) rad those counts,
-    ``measurement`` the mean marker pose of those frames (camera frame, m), ``frames`` how many."""
+    """The frames of one capture that read the same encoder counts (and sat on the same count edges):
+    ``theta`` (6,) rad the angles of those readings (:func:`capture`), ``measurement`` the mean marker pose of
+    those frames (camera frame, m), ``frames`` how many, ``encoder_scale`` (6,) each angle's quantisation
+    variance in units of q^2/12 (:data:`EDGE_VARIANCE`, :data:`READING_VARIANCE`; 1 when not known)."""
     theta: np.ndarray
     measurement: pin.SE3 = PoseField()
     frames: int = 1
+    encoder_scale: np.ndarray = None
 
     def __post_init__(self):
         a = np.array(self.theta, dtype=float)
         a.setflags(write=False)
         object.__setattr__(self, "theta", a)
+        sc = np.ones(6) if self.encoder_scale is None else np.array(self.encoder_scale, dtype=float)
+        sc.setflags(write=False)
+        object.__setattr__(self, "encoder_scale", sc)
 
 
 @dataclass(frozen=True, eq=False)
@@ -141,23 +153,58 @@ class Capture:
         return self.measurement is not None
 
 
+EDGE_VARIANCE = 0.1
+"""The quantisation variance (units of q^2/12, q one count) of a motor angle read on a count edge: its counts
+toggled between two neighbours while it was held, so it sat on the edge between them (within about a tenth
+of a count)."""
+
+READING_VARIANCE = 3.0
+"""The same for a plain reading (no toggle): a robot held by an integrating controller on quantised angles
+rests at a count edge, above or below it, so its reading is half a count off either way (q^2/4)."""
+
+
+def _frame_angles(counts, held, counts_per_turn: int):
+    """The motor angles (6,) rad of one frame's reading ``counts`` and their variance scales (6,): a motor
+    whose counts toggled between two neighbours over the hold ``held`` (a MotionResult's ``counts_low`` /
+    ``counts_high``, or None) sat on the edge between them, its angle that edge less half a count (the same
+    mean offset from the truth as a plain reading's, which the crank phase carries: so both kinds fit one
+    model); the others read their counts."""
+    c = np.asarray(counts, dtype=float)
+    angle = c.copy()
+    scale = np.full(6, READING_VARIANCE if held is not None else 1.0)
+    low = getattr(held, "counts_low", None)
+    high = getattr(held, "counts_high", None)
+    if low is not None and high is not None:
+        lo, hi = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+        edge = (hi - lo == 1) & ((c == lo) | (c == hi))
+        angle[edge] = hi[edge] - 0.5
+        scale[edge] = EDGE_VARIANCE
+    else:
+        scale[:] = 1.0
+    return counts_to_angles(angle, counts_per_turn), scale
+
+
 def capture(robot: Robot, measure, frames: int, settle=None, frame_period: float = 1 / 30,
             max_count_change: int = 2, dither_counts: float = 0.0):
     """``frames`` calls of ``measure()``, each right after ``settle(k)`` for frame k (which must keep the robot
-    at its pose, or dithered around it, for at least a frame period: an active hold; None:
-    ``robot.advance(frame_period)``, for a robot that holds itself), the encoder counts read with each.  The
-    seen frames are grouped by their counts: each group is an :class:`Observation` (its counts, the mean of
-    its frames), largest first.  Returns ``(theta, mean pose or None, frames used, deviations, moved,
-    observations)`` where the first three are the largest group's (see :class:`Capture`); ``moved`` when the
-    counts of the frames spread over more than ``max_count_change + 2 dither_counts`` (the dither's own span,
-    counts)."""
-    counts, meas = [], []
+    at its pose, or dithered around it, for at least a frame period: an active hold; it may return the hold's
+    :class:`~urs6_pin.calibration.motion.MotionResult`, whose counts over the settled window tell the motors
+    that sat on a count edge; None: ``robot.advance(frame_period)``, for a robot that holds itself), the encoder
+    counts read with each.  The seen frames are grouped by their angles (:func:`_frame_angles`): each group
+    is an :class:`Observation` (its angles, the mean of its frames), largest first.  Returns ``(theta, mean
+    pose or None, frames used, deviations, moved, observations)`` where the first three are the largest
+    group's (see :class:`Capture`); ``moved`` when the counts of the frames spread over more than
+    ``max_count_change + 2 dither_counts`` (the dither's own span, counts)."""
+    counts, meas, angles = [], [], []
     for k in range(frames):
         if settle is None:
             robot.advance(frame_period)
+            held = None
         else:
-            settle(k)
-        counts.append(tuple(int(c) for c in robot.read_encoders()))
+            held = settle(k)
+        c = tuple(int(v) for v in robot.read_encoders())
+        counts.append(c)
+        angles.append(_frame_angles(c, held, robot.counts_per_turn))
         m = measure()
         if m is not None:
             try:
@@ -172,16 +219,17 @@ def capture(robot: Robot, measure, frames: int, settle=None, frame_period: float
     pool = seen if seen else list(range(frames))
     groups: dict = {}
     for k in pool:
-        groups.setdefault(counts[k], []).append(k)
-    ordered = sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[1][0]))     # largest, then first seen
+        key = (counts[k], tuple(angles[k][1] == EDGE_VARIANCE))
+        groups.setdefault(key, []).append(k)
+    ordered = sorted(groups.values(), key=lambda ks: (-len(ks), ks[0]))     # largest, then first seen
     if not seen:
-        theta = counts_to_angles(np.array(ordered[0][0], dtype=float), robot.counts_per_turn)
-        return theta, None, 0, np.zeros((0, 6)), moved, ()
+        return angles[ordered[0][0]][0], None, 0, np.zeros((0, 6)), moved, ()
     obs, dev = [], []
-    for key, ks in ordered:
+    for ks in ordered:
         frames_k = [meas[k] for k in ks]
         mean = mean_pose(frames_k)
-        obs.append(Observation(counts_to_angles(np.array(key, dtype=float), robot.counts_per_turn), mean, len(ks)))
+        theta_k, scale_k = angles[ks[0]]
+        obs.append(Observation(theta_k, mean, len(ks), scale_k))
         dev += [np.concatenate([f.translation - mean.translation, pin.log3(mean.rotation.T @ f.rotation)])
                 for f in frames_k]
     first = obs[0]
@@ -246,7 +294,7 @@ def _holdout_errors(ident: Identification, theta, meas, guesses, before: bool) -
 
 DITHER_COUNTS = 1.5
 """Encoder counts (per motor, uniform in +- this) by which each frame's hold target is moved off the pose's
-target (:func:`calibrate`'s ``dither``): the robot then rests a count or two apart from frame to frame, so
+target (:func:`calibrate`'s ``dither``): the robot then rests on another count edge from frame to frame, so
 the quantisation errors of the frames are independent and average out like the camera's noise (module
 docstring, "Decisions")."""
 
@@ -310,14 +358,14 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
 
         def move_to(theta, settle_time=None):
             kw = dict(opts) if settle_time is None else dict(opts, settle_time=settle_time)
-            move_joints(robot, design, theta, speed=speed, feedforward=ff, guess=last_pose[0], progress=False,
-                        description="calibration move", **kw)
+            return move_joints(robot, design, theta, speed=speed, feedforward=ff, guess=last_pose[0],
+                               progress=False, description="calibration move", **kw)
 
         def hold(theta):
-            move_to(theta, settle_time=frame_period)        # an active hold of at least one frame period
+            return move_to(theta, settle_time=frame_period)  # an active hold of at least one frame period
     else:
         def hold(theta):
-            move_to(theta)
+            return move_to(theta)
     count = 2.0 * math.pi / robot.counts_per_turn
     rng = np.random.default_rng(seed)
     lo, hi = design.limits.theta[:, 0], design.limits.theta[:, 1]
@@ -331,7 +379,7 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
         offsets = rng.uniform(-dither, dither, (int(frames), 6)) * count
 
         def settle(k):
-            hold(np.clip(target + offsets[k], lo, hi))     # within the stops (a pose's target is 5 deg inside)
+            return hold(np.clip(target + offsets[k], lo, hi))   # within the stops (a pose's target is 5 deg inside)
         th, m, seen, dev, moved, obs = capture(robot, measure, int(frames), settle, frame_period,
                                                max_count_change, dither)
         c = Capture(kind, index, target, th, m, seen, int(frames), dev, moved, pose, obs)
@@ -391,9 +439,10 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
                                "capture): check the camera sees the marker across the workspace, or choose poses "
                                "it sees (candidate_options max_facing / max_view)")
     fit_obs = [(k, c, o) for k, c in enumerate(usable) for o in c.observations]
+    enc_fit = np.array([o.encoder_scale for _, _, o in fit_obs])
     ident = identify(design, np.array([o.theta for _, _, o in fit_obs]), [o.measurement for _, _, o in fit_obs],
                      frames=np.array([o.frames for _, _, o in fit_obs]), camera=camera0,
-                     guesses=[c.pose for _, c, _ in fit_obs], noise=noise, **id_opts)
+                     guesses=[c.pose for _, c, _ in fit_obs], noise=noise, encoder_scale=enc_fit, **id_opts)
     fit_pose_of = np.array([k for k, _, _ in fit_obs])
     ident_seconds = ident.seconds
     notes = []
@@ -404,13 +453,13 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
         pr1 = predict(ident.layout, ident.x, th_fit[inl], ident.R[inl], ident.p[inl], jacobian=True)
         est = estimate_camera_noise(ident.errors_after[inl], pr1.dM_dtheta,
                                     np.array([o.frames for _, _, o in fit_obs])[inl], noise.counts_per_turn,
-                                    ident.n_kept)
+                                    ident.n_kept, encoder_scale=enc_fit[inl])
         opts2 = dict(id_opts)
         opts2.setdefault("threshold", refit_threshold)
         try:
             ident = identify(design, th_fit, [o.measurement for _, _, o in fit_obs],
                              frames=np.array([o.frames for _, _, o in fit_obs]), camera=camera0,
-                             guesses=[c.pose for _, c, _ in fit_obs], noise=est, **opts2)
+                             guesses=[c.pose for _, c, _ in fit_obs], noise=est, encoder_scale=enc_fit, **opts2)
             noise, noise_estimated = est, True
             ident_seconds += ident.seconds
         except CalibrationError as e:
@@ -428,7 +477,8 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
     if hold_obs:
         pr = predict(ident.layout, ident.x, th_h, np.array([p.rotation for p in guess_h]),
                      np.array([p.translation for p in guess_h]), jacobian=True)
-        W = noise.whitening(pr.dM_dtheta, np.array([o.frames for _, _, o in hold_obs]))
+        W = noise.whitening(pr.dM_dtheta, np.array([o.frames for _, _, o in hold_obs]),
+                            np.array([o.encoder_scale for _, _, o in hold_obs]))
         z = np.einsum("nij,nj->ni", W, pose_errors(pr, np.array([m.rotation for m in meas_h]),
                                                     np.array([m.translation for m in meas_h])))
         rms = float(np.sqrt(np.mean(z ** 2)))
@@ -461,5 +511,5 @@ def calibrate(robot: Robot, design: Design, measure, *, poses=None, holdout=None
                           fit_pose_of=fit_pose_of, holdout_pose_of=hold_pose_of, identification_time=ident_seconds,
                           noise=dict(sigma_position=noise.sigma_position, sigma_depth=noise.sigma_depth,
                                      sigma_rotation=noise.sigma_rotation, counts_per_turn=noise.counts_per_turn,
-                                     estimated=noise_estimated))
+                                     encoder_factor=noise.encoder_factor, estimated=noise_estimated))
     return CalibrationResult(calibrated, ident, report, poses, tuple(captures), zero)

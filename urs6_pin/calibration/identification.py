@@ -427,7 +427,7 @@ class _Fit:
 
 
 def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera, *, loss, f_scale, threshold,
-              max_nfev, scales, max_passes, priors, previous: _Fit | None = None) -> _Fit:
+              max_nfev, scales, max_passes, priors, encoder_scale=None, previous: _Fit | None = None) -> _Fit:
     """Steps 1-4 of :func:`identify` on the poses ``rows``: the camera's first estimate, the whitening, the
     "before" fit, the kept directions (SVD there), the robust fit with the loss's scale coming down to
     ``f_scale``.  The whitening and the platform poses are for every pose (the rejected ones too).
@@ -452,7 +452,7 @@ def _fit_rows(design, theta, R_meas, t_meas, frames, noise, R0, p0, rows, camera
         k = int(np.flatnonzero(~pr0.ok)[0])
         raise CalibrationError(f"the nominal design has no platform pose near the guess of pose {k}")
     R0, p0 = pr0.R, pr0.p
-    W = noise.whitening(pr0.dM_dtheta, frames)
+    W = noise.whitening(pr0.dM_dtheta, frames, encoder_scale)
     # 2. before: nominal geometry, camera and marker fitted
     before = _Problem(layout, theta, R_meas, t_meas, W, R0, p0, x0, np.eye(N_PARAMETERS)[:, 66:78], rows, prior)
     scale = _robust_scale(before.data_residuals(np.zeros(12)))
@@ -529,11 +529,13 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
              f_scale: float = 3.0, min_poses: int = 20, max_outlier_fraction: float = 0.25,
              max_normalised_rms: float = 3.0, max_sigmas: float = MAX_SIGMAS, max_nfev: int = 100,
              scales: dict | None = None, max_passes: int = 4, camera_prior=None,
-             marker_prior=None) -> Identification:
+             marker_prior=None, encoder_scale=None) -> Identification:
     """Identify the geometry, the camera and the marker from ``measured`` marker poses (N pin.SE3 or 4x4,
     camera frame, m) at the homed robot's motor angles ``theta`` (N, 6), rad (module docstring).
 
-    ``frames``: images averaged per pose (N,) or one number (the noise scales as 1/sqrt); ``camera``: a first
+    ``frames``: images averaged per pose (N,) or one number (the noise scales as 1/sqrt); ``encoder_scale``
+    (N, 6) or None: each reading's quantisation variance in units of q^2/12
+    (:meth:`~urs6_pin.calibration.noise.NoiseModel.covariance`); ``camera``: a first
     T_B_C (default: from the data); ``guesses``: platform poses near the truth (e.g. the commanded ones;
     default the nominal DKP); ``noise``: the assumed :class:`NoiseModel` (default 0.4 mm and 0.35 deg per
     image, the design's encoder counts); ``threshold``: see step 3; ``loss``, ``f_scale``: as in
@@ -577,8 +579,12 @@ def identify(design: Design, theta, measured, *, frames=1, camera=None, guesses=
         priors["marker"] = _pose_prior(marker_prior, "marker_prior", with_pose=False)
     if camera is not None:
         camera = as_pose(camera, "camera")
+    if encoder_scale is not None:
+        encoder_scale = np.broadcast_to(np.asarray(encoder_scale, dtype=float), (n, 6)).copy()
+        if not (np.isfinite(encoder_scale).all() and (encoder_scale >= 0).all()):
+            raise InvalidInput("encoder_scale must be finite and >= 0, one row of six a pose")
     fit_kw = dict(loss=loss, f_scale=f_scale, threshold=threshold, max_nfev=max_nfev, scales=scales,
-                  max_passes=max_passes, priors=priors)
+                  max_passes=max_passes, priors=priors, encoder_scale=encoder_scale)
 
     # the whole fit on the inliers (rows), again from the start each time they change, so that the result is
     # that of the inliers alone, whatever was rejected on the way

@@ -34,6 +34,7 @@ controller at the next tick.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,12 +78,17 @@ DEFAULT_GAINS = MotionGains()
 class MotionResult:
     """What a guarded motion did: ``theta`` (6,) rad, the angles read at the end; ``duration`` s of robot
     time; ``max_error`` (6,) rad, the largest tracking error of each motor; ``max_current`` (6,) A, the
-    largest |current| commanded; ``path_time`` s, the path's duration ``T``."""
+    largest |current| commanded; ``path_time`` s, the path's duration ``T``; ``counts_low`` /
+    ``counts_high`` (6,) int64, the lowest and highest counts each motor read over the last ``settle_time`` of
+    the motion (the settled window, the last reading included): a motor whose counts toggled between two
+    neighbours there sits on the edge between them."""
     theta: np.ndarray
     duration: float
     max_error: np.ndarray
     max_current: np.ndarray
     path_time: float
+    counts_low: np.ndarray | None = None
+    counts_high: np.ndarray | None = None
 
 
 def minimum_jerk_path(theta0, theta1, duration: float, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -143,7 +149,9 @@ def move_joints(robot: Robot, design: Design, theta_target, zero=None, speed: fl
     kt = design.motor.torque_constant
     tau_peak = design.motor.peak_torque
     est = RateEstimator(dt, robot.counts_per_turn, zero)
-    theta0, _ = est.update(robot.read_encoders())
+    counts = np.asarray(robot.read_encoders())
+    window = deque([counts], maxlen=max(1, int(round(settle_time / dt)) + 1))
+    theta0, _ = est.update(counts)
     delta = np.abs(target - theta0).max()
     T = 1.875 * delta / speed
     t0 = robot.time
@@ -160,7 +168,12 @@ def move_joints(robot: Robot, design: Design, theta_target, zero=None, speed: fl
     try:
         while True:
             t = robot.time - t0
-            th, thd = (est.theta, est.theta_dot) if k == 0 else est.update(robot.read_encoders())
+            if k == 0:
+                th, thd = est.theta, est.theta_dot
+            else:
+                counts = np.asarray(robot.read_encoders())
+                window.append(counts)
+                th, thd = est.update(counts)
             k += 1
             ref, ref_d, _ = minimum_jerk_path(theta0, target, T, t)
             e = ref - th
@@ -214,5 +227,6 @@ def move_joints(robot: Robot, design: Design, theta_target, zero=None, speed: fl
         raise
     finally:
         bar.close()
+    w = np.array(window, dtype=np.int64)
     return MotionResult(theta=th.copy(), duration=robot.time - t0, max_error=max_err, max_current=max_cur,
-                        path_time=T)
+                        path_time=T, counts_low=w.min(0), counts_high=w.max(0))

@@ -187,7 +187,8 @@ class CalibrationReport:
     the data place the platform relative to the motor points (:meth:`Identification.platform_pose_std`)."""
     noise: dict | None = None
     """The camera noise the final fit assumed: ``sigma_position`` (across the image), ``sigma_depth``,
-    ``sigma_rotation`` per image (m, rad), ``counts_per_turn``, ``estimated`` (from a first fit's residuals)."""
+    ``sigma_rotation`` per image (m, rad), ``counts_per_turn``, ``encoder_factor`` (the quantisation variance in
+    units of q^2/12), ``estimated`` (from a first fit's residuals)."""
     accuracy: tuple = ()
     """:class:`AccuracyStats` of the positioning accuracy, when measured (:meth:`with_accuracy`; module
     docstring): empty from :func:`~urs6_pin.calibration.calibrate` alone, which has no truth."""
@@ -234,7 +235,8 @@ class CalibrationReport:
             lines.append(f"Camera noise assumed by the fit, per image: {n['sigma_position'] * 1e3:.4f} mm across the "
                          f"image, {n['sigma_depth'] * 1e3:.4f} mm in depth, {math.degrees(n['sigma_rotation']):.4f} deg"
                          + (" (estimated from the residuals of a first fit with the default noise)"
-                            if n.get("estimated") else "") + f"; encoders {n['counts_per_turn']} counts a turn.")
+                            if n.get("estimated") else "") + f"; encoders {n['counts_per_turn']} counts a turn, "
+                         f"the quantisation variance {n.get('encoder_factor', 1.0):.2f} times the modelled one.")
         hs = np.asarray(self.home_std)
         if np.isfinite(hs).all():
             lines.append("The base frame (the motor points' Kabsch frame) is seen only through the legs: the home pose in "
