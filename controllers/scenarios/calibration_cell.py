@@ -38,7 +38,7 @@ from controllers.scenarios.vision_scene import default_scene
 from controllers.trajectory import Dwell, MinimumJerk, Sequence
 from urs6_pin import calibration as cal
 from urs6_pin.exceptions import InvalidInput
-from urs6_pin.inputs import as_pose, finite_number
+from urs6_pin.inputs import PoseField, as_pose, finite_number
 from urs6_pin.model.design import Design
 from urs6_pin.sim import RenderedCamera, Simulator
 from urs6_pin.vision import Camera
@@ -176,7 +176,7 @@ class CellRun:
     zero_error: np.ndarray
     result: cal.CalibrationResult
     report: cal.CalibrationReport
-    camera: pin.SE3
+    camera: pin.SE3 = PoseField()                  # kept and handed out as copies
     before: tuple | None
     after: tuple
     errors: dict
