@@ -194,7 +194,7 @@ def run_demo(design: Design, settings: DemoSettings = DemoSettings(), *, plant: 
     sim = Simulator(plant, dt=1e-3, substeps=s.substeps, world_gravity=scene.world_gravity, base_motion=base,
                     environment=[contact], seed=int(rng.integers(1 << 31)), encoder_zero=encoder_zero)
     robot = sim if zero is None else HomedRobot(sim, zero)
-    T_P_M = scene.marker_pose if plant is design else marker_on_platform(design)
+    T_P_M = marker_on_platform(design)               # the controllers' (the scene's is the plant's)
     total = operator.end_time + s.approach_timeout + s.insertion_timeout + s.dwell + 0.1
     rec = RunRecorder(int(round(total / sim.dt)), sim, LOG_EXTRAS)
     block = scene.block
